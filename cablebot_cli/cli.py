@@ -1,0 +1,223 @@
+"""The `cablebot` command line (DESIGN.md §3.1): parse the arguments, call the library, print, exit.
+
+A command is a few lines: load the scenario, call one library function, print its answer. The exit codes are
+applied once, for every command, by `_ExitCodeGroup`:
+
+* 0 — success (a run that violates a constraint or diverges is a result, not an error);
+* 2 — invalid input: an `InputError` (printed as `error: <message>`) or a usage error;
+* 1 — an unexpected internal failure (printed as `internal error: <type>: <message>`; `--debug` re-raises
+  it to show the traceback).
+
+Library modules are imported inside the commands, so that `cablebot --help` and `cablebot validate` never
+load numba, scipy, h5py or python-control.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+from typer.core import TyperGroup
+
+from cablebot_cli.errors import InputError
+
+if TYPE_CHECKING:
+    from cablebot_cli.scenario import Scenario
+
+EXIT_INTERNAL_ERROR = 1
+EXIT_INPUT_ERROR = 2
+
+
+class _ExitCodeGroup(TyperGroup):
+    """The command group, turning the exceptions of any command into the documented exit codes."""
+
+    def invoke(self, ctx: typer.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except (typer.Exit, typer.Abort, typer.TyperException):
+            raise  # normal exits and usage errors keep typer's handling and exit codes
+        except InputError as error:
+            typer.echo(f"error: {error}", err=True)
+            raise typer.Exit(EXIT_INPUT_ERROR) from None
+        except Exception as error:
+            if ctx.params.get("debug"):
+                raise
+            message = f"internal error: {type(error).__name__}: {error} (rerun with --debug for the traceback)"
+            typer.echo(message, err=True)
+            raise typer.Exit(EXIT_INTERNAL_ERROR) from None
+
+
+app = typer.Typer(
+    cls=_ExitCodeGroup,
+    name="cablebot",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# Options shared by several commands.
+ScenarioArgument = Annotated[
+    Path, typer.Argument(metavar="SCENARIO", help="Scenario YAML file.", show_default=False)
+]
+OverridesOption = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--set",
+        metavar="PATH=VALUE",
+        help="Override one scenario field, e.g. --set payload.mass=2 or --set robot.cables.0.base_point=[0,0.7,0]. "
+        "VALUE is YAML. Repeatable.",
+        show_default=False,
+    ),
+]
+ForceOption = Annotated[bool, typer.Option("--force", help="Overwrite the output file if it exists.")]
+OutputOption = Annotated[
+    Path | None,
+    typer.Option("--output", "-o", help="Result file (default: results/<scenario name>.h5).", show_default=False),
+]
+QuietOption = Annotated[bool, typer.Option("--quiet", "-q", help="Print nothing but errors.")]
+
+
+@app.callback()
+def _global_options(
+    debug: Annotated[bool, typer.Option("--debug", help="Show the traceback of an internal error.")] = False,
+) -> None:
+    """Closed-loop sliding-mode simulation and Dynamic Load Carrying Capacity of cable-suspended robots.
+
+    Exit codes: 0 success, 2 invalid input, 1 internal error.
+    """
+    # `debug` is read from the context by _ExitCodeGroup when a command fails.
+
+
+@app.command()
+def validate(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
+    """Check a scenario file against the schema and print a one-line summary of it."""
+    from cablebot_cli.scenario import load_scenario
+
+    scenario = load_scenario(scenario_file, overrides or ())
+    typer.echo(f"ok: {scenario_file} ({_summary(scenario)})")
+
+
+@app.command()
+def schema(
+    output: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Write the schema to this file instead of stdout.", show_default=False),
+    ] = None,
+    force: ForceOption = False,
+) -> None:
+    """Print the JSON Schema of the scenario file (for editors and linters)."""
+    import json
+
+    from cablebot_cli.scenario import scenario_json_schema
+
+    text = json.dumps(scenario_json_schema(), indent=2, ensure_ascii=False) + "\n"
+    if output is None:
+        typer.echo(text, nl=False)
+        return
+    _write_text(output, text, force)
+    typer.echo(f"wrote {output}")
+
+
+@app.command()
+def simulate(
+    scenario_file: ScenarioArgument,
+    output: OutputOption = None,
+    force: ForceOption = False,
+    overrides: OverridesOption = None,
+    quiet: QuietOption = False,
+) -> None:
+    """Run the closed loop of a scenario and write the HDF5 result and its summary tables."""
+    from cablebot_cli.jobs import simulate_to_file
+    from cablebot_cli.results import format_table
+    from cablebot_cli.scenario import load_scenario
+
+    scenario = load_scenario(scenario_file, overrides or ())
+    _announce_compile(quiet)
+    job = simulate_to_file(scenario, output, force=force)
+    if not quiet:
+        typer.echo(format_table(job.summary))
+        typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+
+
+@app.command()
+def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
+    """Print the controller gains of every DOF: k_p, k_d, the SMC λ and k (Eq. 20) and the closed-loop poles."""
+    from cablebot_cli.controllers.design import design_gains
+    from cablebot_cli.scenario import load_scenario
+
+    scenario = load_scenario(scenario_file, overrides or ())
+    typer.echo(_gain_table(design_gains(scenario.controller), scenario))
+
+
+def main() -> None:
+    """Entry point of the `cablebot` console script and of `python -m cablebot_cli`."""
+    app(prog_name="cablebot")
+
+
+def _summary(scenario: Scenario) -> str:
+    """`scenario 'icasbot_circle', circle, smc/sat, 8.0 s`: what `validate` found."""
+    controller = scenario.controller
+    law = f"{controller.law}/{controller.switching}" if controller.law == "smc" else controller.law
+    summary = f"scenario {scenario.name!r}, {scenario.trajectory.kind}, {law}, {scenario.duration} s"
+    if scenario.dlcc is not None:
+        summary += f", DLCC search: {scenario.dlcc.method}"
+    return summary
+
+
+def _refuse_to_overwrite(path: Path, force: bool) -> None:
+    """Raise `InputError` unless `path` may be written: it is not a directory, and it is new or `force` is set."""
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory; expected an output file name")
+    if path.exists() and not force:
+        raise InputError(f"{path}: already exists; pass --force to overwrite it")
+
+
+def _write_text(path: Path, text: str, force: bool) -> None:
+    """Write `text` to `path` (UTF-8), refusing to replace an existing file unless `force`."""
+    _refuse_to_overwrite(path, force)
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"{path}: cannot write the file: {error.strerror}") from None
+
+
+def _announce_compile(quiet: bool) -> None:
+    """Say why the first run after an install takes a while (numba compiles the kernel once, then caches it)."""
+    from cablebot_cli.jit import kernel_cache_is_warm
+
+    if not quiet and not kernel_cache_is_warm():
+        typer.echo(
+            "compiling the simulation kernel (first run after install; about 20-30 s, cached for later runs)...",
+            err=True,
+        )
+
+
+def _format_pole(pole: complex) -> str:
+    if pole != pole:  # NaN: no linear band, no in-band poles
+        return "-"
+    if abs(pole.imag) < 1e-12:
+        return f"{pole.real:.6g}"
+    return f"{pole.real:.6g}{pole.imag:+.6g}j"
+
+
+def _gain_table(gain_set: object, scenario: Scenario) -> str:
+    """Aligned table of GainSet.table_rows(), with the law and units in the header."""
+    controller = scenario.controller
+    header = ("DOF", "k_p [1/s^2]", "k_d [1/s]", "lambda [1/s]", "k [m/s^2]", "pole 1 [1/s]", "pole 2 [1/s]")
+    rows = [
+        (row.dof, f"{row.stiffness:.6g}", f"{row.damping:.6g}", f"{row.sliding_slope:.6g}",
+         f"{row.switching_gain:.6g}", _format_pole(row.slow_pole), _format_pole(row.fast_pole))
+        for row in gain_set.table_rows()
+    ]
+    widths = [max(len(line[column]) for line in [header, *rows]) for column in range(len(header))]
+    lines = [
+        f"gains of {scenario.name!r}: law {controller.law}, switching {controller.switching}, "
+        f"boundary layer {controller.boundary_layer:g} m/s, design {controller.gains.design}",
+        "  ".join(cell.ljust(width) for cell, width in zip(header, widths)),
+    ]
+    lines += ["  ".join(cell.ljust(width) for cell, width in zip(line, widths)) for line in rows]
+    if any(row.sliding_slope != row.sliding_slope for row in gain_set.table_rows()):
+        lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
+    lines.append("Rotational DOFs: k in rad/s^2.")
+    return "\n".join(lines)

@@ -1,0 +1,632 @@
+"""The compiled closed loop: plant + controller + monitors, integrated by fixed-step RK4 over a batch of payloads.
+
+This is the hot path (DESIGN.md §4). Everything that does not depend on the state — the reference X_d, Ẋ_d, Ẍ_d
+and the disturbances — arrives pre-sampled on the half-step grid t_j = j·dt/2 (j = 0 … 2n), so that the RK4
+stages of step k read rows 2k (t_k), 2k+1 (t_k + dt/2) and 2k+2 (t_k + dt). The controller and the plant share one
+kinematics evaluation per stage. Monitors reduce inside the loop (MODEL.md §6 `check`), so a DLCC trial needs no
+time series and stops at its first violation; a recording run fills a preallocated trace.
+
+Batch axis: element b carries payload b (its own plant mass/inertia and controller model mass/inertia);
+slices of the batch run in parallel on the cores.
+"""
+
+import os
+from concurrent.futures import ThreadPoolExecutor
+from typing import NamedTuple
+
+import numpy as np
+
+from cablebot_cli.controllers.smc import commanded_acceleration_into, motor_torque_command_into
+from cablebot_cli.jit import compiled, compiled_nogil
+from cablebot_cli.robot.dynamics import coupled_acceleration_into, rigid_body_terms_into
+from cablebot_cli.robot.kinematics import cable_kinematics_into
+from cablebot_cli.robot.linalg import one_norm_condition
+from cablebot_cli.robot.motors import cable_tension, envelope_usage, torque_envelope, winding_speed
+
+# Kernel status codes; their names are in outcome.STATUS_CODES.
+STATUS_COMPLETED = 0
+STATUS_TORQUE_LIMIT = 1
+STATUS_ERROR_BOUND = 2
+STATUS_MIN_TENSION = 3
+STATUS_LEFT_WORKSPACE = 4
+STATUS_ILL_CONDITIONED = 5
+STATUS_NON_FINITE = 6
+STATUS_ORIENTATION_SINGULAR = 7
+
+# First column of each 6-wide channel of one recorded sample (the trace's last axis); see `trace_channel`.
+TRACE_POSE = 0
+TRACE_VELOCITY = 6
+TRACE_SURFACE = 12
+TRACE_TORQUE = 18
+TRACE_TENSION = 24
+TRACE_SPEED = 30
+TRACE_LENGTH = 36
+TRACE_UPPER = 42
+TRACE_LOWER = 48
+TRACE_CONDITION = 54
+TRACE_WIDTH = 55
+
+
+class RobotArrays(NamedTuple):
+    """The robot in SI units, frame F (MODEL.md §1–3). Per-motor quantities are (6,)."""
+
+    base_points: np.ndarray  # (6,3) A_i in F [m]
+    platform_points: np.ndarray  # (6,3) b_i in the body frame [m]
+    gravity: float  # g₀ [m/s²]
+    frame_height: float  # H [m]; the workspace is 0 < z < H
+    drum_radius: np.ndarray  # r [m]
+    rotor_inertia: np.ndarray  # J [kg·m²]
+    viscous_friction: np.ndarray  # c [N·m·s/rad]
+    stall_torque: np.ndarray  # k1 [N·m]
+    no_load_speed: np.ndarray  # ω_nl [rad/s]
+    cap_at_stall: bool  # [R6]
+
+
+class ControllerArrays(NamedTuple):
+    """Control law, switching mode and per-DOF gains (6,) (MODEL.md §4)."""
+
+    law: int  # smc.LAW_*
+    switching_mode: int  # smc.SWITCHING_*
+    boundary_layer: float  # Φ [m/s]
+    sliding_slope: np.ndarray  # λ [1/s]
+    switching_gain: np.ndarray  # k [m/s², rad/s²]
+    stiffness: np.ndarray  # k_p [1/s²]
+    damping: np.ndarray  # k_d [1/s]
+
+
+class LimitArrays(NamedTuple):
+    """Constraints and divergence monitors (MODEL.md §6). Absent bounds are +inf (or −inf for min_tension)."""
+
+    position_error_bound: float  # E on ‖e_xyz‖ [m]
+    dof_error_bound: np.ndarray  # (6,) bounds on |e_j| [m, rad]
+    error_window_final: bool  # True: only the final sample counts (point-to-point)
+    error_window_start_step: int  # first step of the 'all' window
+    min_tension: float  # [N]; below it is a violation (slack T < 0 is always flagged)
+    max_condition: float  # cond(S_j) above which the run has diverged
+    max_pitch: float  # |θ| at or above which the Euler coordinates are singular [rad]
+    stop_on_violation: bool  # a DLCC trial stops at its first constraint violation
+
+
+class Excitation(NamedTuple):
+    """State-independent inputs sampled on the half-step grid, (2n+1, 6) each."""
+
+    time_step: float  # dt [s]
+    reference_pose: np.ndarray
+    reference_velocity: np.ndarray
+    reference_acceleration: np.ndarray
+    disturbance_torque: np.ndarray  # d added to each motor's commanded torque [N·m]
+    disturbance_acceleration: np.ndarray  # added to Ẍ [m/s², rad/s²]
+
+
+class BatchOutput(NamedTuple):
+    """Per-element monitor reductions (B leading axis) and, when recording, the trace."""
+
+    status: np.ndarray  # (B,) int
+    stopped: np.ndarray  # (B,) bool
+    event_step: np.ndarray  # (B,) int, −1 when none
+    event_index: np.ndarray  # (B,) int, −1 when none
+    event_value: np.ndarray  # (B,)
+    end_step: np.ndarray  # (B,) int
+    max_torque_ratio: np.ndarray  # (B,6)
+    max_torque_ratio_step: np.ndarray  # (B,6) int
+    min_torque_margin: np.ndarray  # (B,6) N·m
+    max_position_error: np.ndarray  # (B,) m, over the error window
+    max_position_error_step: np.ndarray  # (B,) int
+    final_position_error: np.ndarray  # (B,) m
+    max_orientation_error: np.ndarray  # (B,) rad
+    sum_squared_position_error: np.ndarray  # (B,) m², over all integrated steps
+    max_dof_error: np.ndarray  # (B,6)
+    min_tension: np.ndarray  # (B,6) N
+    max_tension: np.ndarray  # (B,6) N
+    first_slack_step: np.ndarray  # (B,) int, −1 when never slack
+    max_condition: np.ndarray  # (B,)
+    trace: np.ndarray  # (B, n_rec, TRACE_WIDTH), n_rec = 0 when not recording
+    trace_length: np.ndarray  # (B,) int, samples written per element
+
+
+class _Workspace(NamedTuple):
+    rotation: np.ndarray
+    rate_matrix: np.ndarray
+    rate_matrix_dot: np.ndarray
+    lengths: np.ndarray
+    jacobian: np.ndarray
+    jacobian_rate_term: np.ndarray
+    cable_speed: np.ndarray
+    error: np.ndarray
+    error_rate: np.ndarray
+    surface: np.ndarray
+    command: np.ndarray
+    model_mass_matrix: np.ndarray
+    model_bias: np.ndarray
+    transposed_factors: np.ndarray
+    model_tension: np.ndarray
+    torque: np.ndarray
+    applied_torque: np.ndarray
+    plant_mass_matrix: np.ndarray
+    plant_bias: np.ndarray
+    coupled_mass_matrix: np.ndarray
+    pivots: np.ndarray
+    reflected_mass: np.ndarray
+    drum_load: np.ndarray
+    acceleration: np.ndarray
+    scratch: np.ndarray
+
+
+@compiled
+def _new_workspace() -> _Workspace:
+    return _Workspace(
+        np.empty((3, 3)),
+        np.empty((3, 3)),
+        np.empty((3, 3)),
+        np.empty(6),
+        np.empty((6, 6)),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+        np.empty((6, 6)),
+        np.empty(6),
+        np.empty((6, 6)),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+        np.empty((6, 6)),
+        np.empty(6),
+        np.empty((6, 6)),
+        np.empty(6, dtype=np.int64),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+        np.empty(6),
+    )
+
+
+@compiled
+def _evaluate_stage(
+    state: np.ndarray,
+    grid_index: int,
+    robot: RobotArrays,
+    controller: ControllerArrays,
+    excitation: Excitation,
+    plant_mass: float,
+    plant_inertia: np.ndarray,
+    model_mass: float,
+    model_inertia: np.ndarray,
+    work: _Workspace,
+    derivative: np.ndarray,
+) -> bool:
+    """One closed-loop evaluation at `state` (12,) = [X, Ẋ] and half-step row `grid_index`.
+
+    Fills `derivative` (12,) = [Ẋ, Ẍ] and the workspace (kinematics, τ_c, τ applied, Ẍ). Returns False when a
+    linear solve met a singular matrix.
+    """
+    pose = state[:6]
+    velocity = state[6:]
+    cable_kinematics_into(
+        pose,
+        velocity,
+        robot.base_points,
+        robot.platform_points,
+        work.rotation,
+        work.rate_matrix,
+        work.rate_matrix_dot,
+        work.lengths,
+        work.jacobian,
+        work.jacobian_rate_term,
+    )
+    for cable in range(6):
+        speed = 0.0
+        for j in range(6):
+            speed += work.jacobian[cable, j] * velocity[j]
+        work.cable_speed[cable] = speed
+    for dof in range(6):
+        work.error[dof] = pose[dof] - excitation.reference_pose[grid_index, dof]
+        work.error_rate[dof] = velocity[dof] - excitation.reference_velocity[grid_index, dof]
+    commanded_acceleration_into(
+        controller.law,
+        controller.switching_mode,
+        controller.boundary_layer,
+        controller.sliding_slope,
+        controller.switching_gain,
+        controller.stiffness,
+        controller.damping,
+        work.error,
+        work.error_rate,
+        excitation.reference_acceleration[grid_index],
+        work.surface,
+        work.command,
+    )
+    rigid_body_terms_into(
+        model_mass,
+        model_inertia,
+        robot.gravity,
+        velocity,
+        work.rate_matrix,
+        work.rate_matrix_dot,
+        work.model_mass_matrix,
+        work.model_bias,
+    )
+    solved = motor_torque_command_into(
+        work.model_mass_matrix,
+        work.model_bias,
+        work.command,
+        work.jacobian,
+        work.jacobian_rate_term,
+        work.cable_speed,
+        robot.drum_radius,
+        robot.rotor_inertia,
+        robot.viscous_friction,
+        work.transposed_factors,
+        work.pivots,
+        work.model_tension,
+        work.torque,
+    )
+    if not solved:
+        return False
+    for cable in range(6):
+        work.applied_torque[cable] = work.torque[cable] + excitation.disturbance_torque[grid_index, cable]
+    if plant_mass == model_mass and plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
+            and plant_inertia[2] == model_inertia[2]:
+        # A controller that knows the payload has the plant's own rigid-body terms.
+        work.plant_mass_matrix[:, :] = work.model_mass_matrix
+        work.plant_bias[:] = work.model_bias
+    else:
+        rigid_body_terms_into(
+            plant_mass,
+            plant_inertia,
+            robot.gravity,
+            velocity,
+            work.rate_matrix,
+            work.rate_matrix_dot,
+            work.plant_mass_matrix,
+            work.plant_bias,
+        )
+    solved = coupled_acceleration_into(
+        work.plant_mass_matrix,
+        work.plant_bias,
+        work.jacobian,
+        work.jacobian_rate_term,
+        work.cable_speed,
+        work.applied_torque,
+        robot.drum_radius,
+        robot.rotor_inertia,
+        robot.viscous_friction,
+        excitation.disturbance_acceleration[grid_index],
+        work.coupled_mass_matrix,
+        work.reflected_mass,
+        work.drum_load,
+        work.acceleration,
+    )
+    for dof in range(6):
+        derivative[dof] = velocity[dof]
+        derivative[6 + dof] = work.acceleration[dof]
+    return solved
+
+
+@compiled
+def _record_sample(trace_row: np.ndarray, state: np.ndarray, work: _Workspace, tension: np.ndarray,
+                   speed: np.ndarray, upper: np.ndarray, lower: np.ndarray, condition: float) -> None:
+    for i in range(6):
+        trace_row[TRACE_POSE + i] = state[i]
+        trace_row[TRACE_VELOCITY + i] = state[6 + i]
+        trace_row[TRACE_SURFACE + i] = work.surface[i]
+        trace_row[TRACE_TORQUE + i] = work.torque[i]
+        trace_row[TRACE_TENSION + i] = tension[i]
+        trace_row[TRACE_SPEED + i] = speed[i]
+        trace_row[TRACE_LENGTH + i] = work.lengths[i]
+        trace_row[TRACE_UPPER + i] = upper[i]
+        trace_row[TRACE_LOWER + i] = lower[i]
+    trace_row[TRACE_CONDITION] = condition
+
+
+@compiled
+def _all_finite(values: np.ndarray) -> bool:
+    for value in values:
+        if not np.isfinite(value):
+            return False
+    return True
+
+
+@compiled
+def _integrate_one(
+    element: int,
+    initial_state: np.ndarray,
+    n_steps: int,
+    robot: RobotArrays,
+    controller: ControllerArrays,
+    limits: LimitArrays,
+    excitation: Excitation,
+    plant_mass: float,
+    plant_inertia: np.ndarray,
+    model_mass: float,
+    model_inertia: np.ndarray,
+    record_every: int,
+    out: BatchOutput,
+) -> None:
+    """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of MODEL.md §6 at every step."""
+    work = _new_workspace()
+    state = initial_state.copy()
+    stage_state = np.empty(12)
+    k1 = np.empty(12)
+    k2 = np.empty(12)
+    k3 = np.empty(12)
+    k4 = np.empty(12)
+    tension = np.empty(6)
+    speed = np.empty(6)
+    upper = np.empty(6)
+    lower = np.empty(6)
+    recording = out.trace.shape[1] > 0
+    dt = excitation.time_step
+
+    status = STATUS_COMPLETED
+    stopped = False
+    event_step = -1
+    event_index = -1
+    event_value = np.nan
+    # Running reductions live in this thread's own buffers: rows of `out` share cache lines between threads.
+    max_ratio = np.empty(6)
+    max_ratio_step = np.empty(6, dtype=np.int64)
+    min_margin = np.empty(6)
+    max_dof_error = np.empty(6)
+    min_tension = np.empty(6)
+    max_tension = np.empty(6)
+    for motor in range(6):
+        max_ratio[motor] = -np.inf
+        max_ratio_step[motor] = -1
+        min_margin[motor] = np.inf
+        max_dof_error[motor] = 0.0
+        min_tension[motor] = np.inf
+        max_tension[motor] = -np.inf
+    max_position_error = 0.0
+    max_position_error_step = -1
+    max_orientation_error = 0.0
+    sum_squared_error = 0.0
+    first_slack_step = -1
+    max_condition = 0.0
+    position_error = 0.0
+    n_recorded = 0
+    step = 0
+
+    while True:
+        solved = _evaluate_stage(state, 2 * step, robot, controller, excitation, plant_mass, plant_inertia,
+                                 model_mass, model_inertia, work, k1)
+        condition = np.inf
+        if solved:
+            condition = one_norm_condition(work.jacobian.T, work.transposed_factors, work.pivots, work.scratch)
+        for cable in range(6):
+            cable_acceleration = work.jacobian_rate_term[cable]
+            for j in range(6):
+                cable_acceleration += work.jacobian[cable, j] * work.acceleration[j]
+            tension[cable] = cable_tension(work.applied_torque[cable], cable_acceleration, work.cable_speed[cable],
+                                           robot.drum_radius[cable], robot.rotor_inertia[cable],
+                                           robot.viscous_friction[cable])
+            speed[cable] = winding_speed(work.cable_speed[cable], robot.drum_radius[cable])
+            lower[cable], upper[cable] = torque_envelope(speed[cable], robot.stall_torque[cable],
+                                                         robot.no_load_speed[cable], robot.cap_at_stall)
+
+        diverged = STATUS_COMPLETED
+        divergence_index = -1
+        divergence_value = np.nan
+        if not (solved and _all_finite(state) and _all_finite(k1) and _all_finite(work.torque)):
+            diverged = STATUS_NON_FINITE
+        elif not (0.0 < state[2] < robot.frame_height):
+            diverged, divergence_index, divergence_value = STATUS_LEFT_WORKSPACE, 2, state[2]
+        elif abs(state[4]) >= limits.max_pitch:
+            diverged, divergence_index, divergence_value = STATUS_ORIENTATION_SINGULAR, 4, abs(state[4])
+        elif condition > limits.max_condition:
+            diverged, divergence_index, divergence_value = STATUS_ILL_CONDITIONED, -1, condition
+        if diverged != STATUS_COMPLETED:
+            status = diverged
+            event_step = step
+            event_index = divergence_index
+            event_value = divergence_value
+            stopped = step < n_steps
+            if recording:
+                _record_sample(out.trace[element, n_recorded], state, work, tension, speed, upper, lower, condition)
+                n_recorded += 1
+            break
+
+        # Monitors that only report.
+        position_error = np.sqrt(work.error[0] ** 2 + work.error[1] ** 2 + work.error[2] ** 2)
+        sum_squared_error += position_error**2
+        for angle in range(3, 6):
+            max_orientation_error = max(max_orientation_error, abs(work.error[angle]))
+        max_condition = max(max_condition, condition)
+        worst_motor = -1
+        worst_ratio = -np.inf
+        for motor in range(6):
+            ratio = envelope_usage(work.torque[motor], lower[motor], upper[motor])
+            if ratio > max_ratio[motor]:
+                max_ratio[motor] = ratio
+                max_ratio_step[motor] = step
+            min_margin[motor] = min(min_margin[motor], upper[motor] - work.torque[motor], work.torque[motor] - lower[motor])
+            if (work.torque[motor] > upper[motor] or work.torque[motor] < lower[motor]) and ratio > worst_ratio:
+                worst_motor = motor
+                worst_ratio = ratio
+            min_tension[motor] = min(min_tension[motor], tension[motor])
+            max_tension[motor] = max(max_tension[motor], tension[motor])
+            if tension[motor] < 0.0 and first_slack_step < 0:
+                first_slack_step = step
+
+        # Constraints (MODEL.md §6): the first violation is the run's event.
+        violation = STATUS_COMPLETED
+        violation_index = -1
+        violation_value = np.nan
+        if worst_motor >= 0:
+            violation, violation_index, violation_value = STATUS_TORQUE_LIMIT, worst_motor, worst_ratio
+        in_error_window = step == n_steps if limits.error_window_final else step >= limits.error_window_start_step
+        if in_error_window:
+            if position_error > max_position_error:
+                max_position_error = position_error
+                max_position_error_step = step
+            for dof in range(6):
+                max_dof_error[dof] = max(max_dof_error[dof], abs(work.error[dof]))
+            if violation == STATUS_COMPLETED:
+                if position_error > limits.position_error_bound:
+                    largest = 0
+                    for dof in range(1, 3):
+                        if abs(work.error[dof]) > abs(work.error[largest]):
+                            largest = dof
+                    violation, violation_index, violation_value = STATUS_ERROR_BOUND, largest, position_error
+                else:
+                    for dof in range(6):
+                        if abs(work.error[dof]) > limits.dof_error_bound[dof]:
+                            violation, violation_index, violation_value = STATUS_ERROR_BOUND, dof, abs(work.error[dof])
+                            break
+        if violation == STATUS_COMPLETED:
+            for motor in range(6):
+                if tension[motor] < limits.min_tension:
+                    violation, violation_index, violation_value = STATUS_MIN_TENSION, motor, tension[motor]
+                    break
+        if violation != STATUS_COMPLETED and status == STATUS_COMPLETED:
+            status = violation
+            event_step = step
+            event_index = violation_index
+            event_value = violation_value
+
+        stop_now = violation != STATUS_COMPLETED and limits.stop_on_violation
+        # The sample where the run ends is always kept, so a recording ends where the run did.
+        if recording and (step % record_every == 0 or stop_now or step == n_steps):
+            _record_sample(out.trace[element, n_recorded], state, work, tension, speed, upper, lower, condition)
+            n_recorded += 1
+        if stop_now:
+            stopped = step < n_steps
+            break
+        if step == n_steps:
+            break
+
+        half_grid = 2 * step + 1
+        for i in range(12):
+            stage_state[i] = state[i] + 0.5 * dt * k1[i]
+        _evaluate_stage(stage_state, half_grid, robot, controller, excitation, plant_mass, plant_inertia,
+                        model_mass, model_inertia, work, k2)
+        for i in range(12):
+            stage_state[i] = state[i] + 0.5 * dt * k2[i]
+        _evaluate_stage(stage_state, half_grid, robot, controller, excitation, plant_mass, plant_inertia,
+                        model_mass, model_inertia, work, k3)
+        for i in range(12):
+            stage_state[i] = state[i] + dt * k3[i]
+        _evaluate_stage(stage_state, half_grid + 1, robot, controller, excitation, plant_mass, plant_inertia,
+                        model_mass, model_inertia, work, k4)
+        for i in range(12):
+            state[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        step += 1
+
+    out.max_torque_ratio[element] = max_ratio
+    out.max_torque_ratio_step[element] = max_ratio_step
+    out.min_torque_margin[element] = min_margin
+    out.max_dof_error[element] = max_dof_error
+    out.min_tension[element] = min_tension
+    out.max_tension[element] = max_tension
+    out.status[element] = status
+    out.stopped[element] = stopped
+    out.event_step[element] = event_step
+    out.event_index[element] = event_index
+    out.event_value[element] = event_value
+    out.end_step[element] = step
+    out.max_position_error[element] = max_position_error
+    out.max_position_error_step[element] = max_position_error_step
+    out.final_position_error[element] = position_error
+    out.max_orientation_error[element] = max_orientation_error
+    out.sum_squared_position_error[element] = sum_squared_error
+    out.first_slack_step[element] = first_slack_step
+    out.max_condition[element] = max_condition
+    out.trace_length[element] = n_recorded
+
+
+@compiled_nogil
+def _integrate_slice(
+    first: int,
+    stop: int,
+    initial_state: np.ndarray,
+    n_steps: int,
+    robot: RobotArrays,
+    controller: ControllerArrays,
+    limits: LimitArrays,
+    excitation: Excitation,
+    plant_mass: np.ndarray,
+    plant_inertia: np.ndarray,
+    model_mass: np.ndarray,
+    model_inertia: np.ndarray,
+    record_every: int,
+    out: BatchOutput,
+) -> None:
+    for element in range(first, stop):
+        _integrate_one(element, initial_state[element], n_steps, robot, controller, limits, excitation,
+                       plant_mass[element], plant_inertia[element], model_mass[element], model_inertia[element],
+                       record_every, out)
+
+
+def integrate_batch(
+    initial_state: np.ndarray,
+    n_steps: int,
+    robot: RobotArrays,
+    controller: ControllerArrays,
+    limits: LimitArrays,
+    excitation: Excitation,
+    plant_mass: np.ndarray,
+    plant_inertia: np.ndarray,
+    model_mass: np.ndarray,
+    model_inertia: np.ndarray,
+    record_every: int,
+    out: BatchOutput,
+    threads: int | None = None,
+) -> None:
+    """Integrate B closed loops, filling `out` (allocate it with `allocate_output`), on `threads` threads
+    (default: one per core), each running a contiguous slice of the batch in compiled code without the GIL.
+
+    Parameters
+    ----------
+    initial_state : (B,12) [X(0), Ẋ(0)].
+    n_steps : number of RK4 steps; the excitation has 2·n_steps + 1 rows.
+    plant_mass, model_mass : (B,) true and controller-model mass [kg].
+    plant_inertia, model_inertia : (B,3) true and model principal inertia [kg·m²].
+    record_every : keep every n-th step in `out.trace` (ignored when the trace has no rows).
+    """
+    batch_size = initial_state.shape[0]
+    threads = min(batch_size, threads or os.cpu_count() or 1)
+    arguments = (initial_state, n_steps, robot, controller, limits, excitation, plant_mass, plant_inertia,
+                 model_mass, model_inertia, record_every, out)
+    bounds = np.linspace(0, batch_size, threads + 1).astype(int)
+    if threads == 1:
+        _integrate_slice(0, batch_size, *arguments)
+        return
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        slices = [pool.submit(_integrate_slice, first, stop, *arguments) for first, stop in zip(bounds[:-1], bounds[1:])]
+        for finished in slices:
+            finished.result()
+
+
+def allocate_output(batch_size: int, n_steps: int, record_every: int | None) -> BatchOutput:
+    """Output buffers for `integrate_batch`; `record_every=None` keeps no trace (a DLCC trial)."""
+    n_trace = 0 if record_every is None else n_steps // record_every + 2
+    return BatchOutput(
+        status=np.zeros(batch_size, dtype=np.int64),
+        stopped=np.zeros(batch_size, dtype=np.bool_),
+        event_step=np.zeros(batch_size, dtype=np.int64),
+        event_index=np.zeros(batch_size, dtype=np.int64),
+        event_value=np.zeros(batch_size),
+        end_step=np.zeros(batch_size, dtype=np.int64),
+        max_torque_ratio=np.zeros((batch_size, 6)),
+        max_torque_ratio_step=np.zeros((batch_size, 6), dtype=np.int64),
+        min_torque_margin=np.zeros((batch_size, 6)),
+        max_position_error=np.zeros(batch_size),
+        max_position_error_step=np.zeros(batch_size, dtype=np.int64),
+        final_position_error=np.zeros(batch_size),
+        max_orientation_error=np.zeros(batch_size),
+        sum_squared_position_error=np.zeros(batch_size),
+        max_dof_error=np.zeros((batch_size, 6)),
+        min_tension=np.zeros((batch_size, 6)),
+        max_tension=np.zeros((batch_size, 6)),
+        first_slack_step=np.zeros(batch_size, dtype=np.int64),
+        max_condition=np.zeros(batch_size),
+        trace=np.zeros((batch_size, n_trace, TRACE_WIDTH)),
+        trace_length=np.zeros(batch_size, dtype=np.int64),
+    )
+
+
+def trace_channel(trace: np.ndarray, first_column: int) -> np.ndarray:
+    """The (..., 6) channel of a trace that starts at `first_column` (one of the TRACE_* constants)."""
+    return trace[..., first_column : first_column + 6]

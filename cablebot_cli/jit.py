@@ -1,0 +1,73 @@
+"""The one place that sets how the physics is compiled (numba, DESIGN.md §4).
+
+`cache=True` keeps the machine code on disk, so only the first run after an install or an edit pays the
+compile. numba checks a cached function only against its own source file, not against the functions it calls
+from other files, so an edit to, say, `robot/linalg.py` would leave a stale `closed_loop` kernel in use. The cache
+therefore lives in a directory named after a hash of every compiled module's source: any edit starts a fresh one.
+
+`error_model="numpy"` lets a division by zero give inf/NaN (which the monitors catch and report as a non-finite
+state) instead of raising, and removes a branch from every division in the hot loop.
+"""
+
+import hashlib
+import os
+import tempfile
+from functools import partial
+from pathlib import Path
+
+import numba
+from numba import njit
+
+_PACKAGE_ROOT = Path(__file__).resolve().parent
+COMPILED_MODULES = (
+    "jit.py",
+    "closed_loop.py",
+    "controllers/smc.py",
+    "robot/dynamics.py",
+    "robot/kinematics.py",
+    "robot/linalg.py",
+    "robot/motors.py",
+)
+"""The package's modules that hold compiled code, relative to the package root."""
+
+
+def _source_fingerprint() -> str:
+    digest = hashlib.sha256(numba.__version__.encode())
+    for module in COMPILED_MODULES:
+        digest.update((_PACKAGE_ROOT / module).read_bytes())
+    return digest.hexdigest()[:16]
+
+
+CACHE_ENVIRONMENT_VARIABLE = "CABLEBOT_CACHE_DIR"
+
+
+def _cache_directory() -> Path:
+    """`$CABLEBOT_CACHE_DIR/numba-<fingerprint>` when set, else `cablebot_cli/__pycache__/numba-<fingerprint>`,
+    or a user cache directory where the package is read-only."""
+    name = f"numba-{_source_fingerprint()}"
+    if os.environ.get(CACHE_ENVIRONMENT_VARIABLE):
+        return Path(os.environ[CACHE_ENVIRONMENT_VARIABLE]) / name
+    beside_package = _PACKAGE_ROOT / "__pycache__"
+    if os.access(_PACKAGE_ROOT, os.W_OK):
+        return beside_package / name
+    user_cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "cablebot"
+    return user_cache / name if os.access(user_cache.parent, os.W_OK) else Path(tempfile.gettempdir()) / "cablebot" / name
+
+
+KERNEL_CACHE_DIRECTORY = _cache_directory()
+numba.config.CACHE_DIR = str(KERNEL_CACHE_DIRECTORY)
+
+compiled = partial(njit, cache=True, error_model="numpy")
+"""Decorator for a compiled function."""
+
+compiled_inline = partial(njit, cache=True, error_model="numpy", inline="always")
+"""Decorator for a small compiled helper that is inlined into its callers."""
+
+compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True)
+"""Decorator for the batch driver, which releases the GIL so that threads can run slices of a batch at once.
+(numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
+
+
+def kernel_cache_is_warm() -> bool:
+    """Whether the compiled closed loop for these exact sources is already on disk."""
+    return any(KERNEL_CACHE_DIRECTORY.rglob("closed_loop._integrate_slice-*.nbi"))

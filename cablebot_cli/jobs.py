@@ -1,0 +1,59 @@
+"""The batch jobs behind the CLI commands, callable from a notebook too: scenario in, result files out.
+
+Each job runs the library on a validated `Scenario`, writes its HDF5 file and summary tables atomically, and
+returns what it wrote. Output paths default to `results/<scenario name>.h5` (simulation) and
+`results/<scenario name>.dlcc.h5` (DLCC) under the current directory.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from cablebot_cli.outcome import Run
+from cablebot_cli.provenance import software_versions
+from cablebot_cli.results import SummaryRow, refuse_overwrite, simulation_summary, summary_table_paths, write_simulation
+from cablebot_cli.scenario import Scenario
+from cablebot_cli.simulator import prepare, run_payloads
+
+DEFAULT_RESULTS_DIRECTORY = Path("results")
+
+
+@dataclass(frozen=True)
+class SimulationJob:
+    """What `simulate_to_file` produced."""
+
+    run: Run
+    summary: list[SummaryRow]
+    result_path: Path
+    table_paths: tuple[Path, Path]
+
+
+def default_output_path(scenario: Scenario, suffix: str = ".h5") -> Path:
+    return DEFAULT_RESULTS_DIRECTORY / f"{scenario.name}{suffix}"
+
+
+def simulate_to_file(scenario: Scenario, output: Path | None = None, *, force: bool = False) -> SimulationJob:
+    """Run `cablebot simulate`: one closed-loop run with the scenario's payload, written as DESIGN.md §3.3–3.4.
+
+    Refuses (InputError) before any computation when an output exists and `force` is False.
+    """
+    result_path = Path(output) if output is not None else default_output_path(scenario)
+    table_paths = summary_table_paths(result_path)
+    refuse_overwrite([result_path, *table_paths], force=force)
+    prepared = prepare(scenario)
+    (run,) = run_payloads(prepared, [scenario.payload.mass], record=True)
+    summary = simulation_summary(run, position_error_bound=scenario.limits.position_error)
+    write_simulation(
+        result_path,
+        run,
+        scenario_name=scenario.name,
+        scenario_yaml=scenario.to_yaml(),
+        scenario_sha256=scenario.sha256(),
+        gains=prepared.gains,
+        summary_rows=summary,
+        status=run.monitors.status,
+        extra_root_attrs=software_versions(),
+        force=force,
+    )
+    return SimulationJob(run=run, summary=summary, result_path=result_path, table_paths=table_paths)

@@ -1,0 +1,103 @@
+"""What one closed-loop run produces: its time series (when recorded) and its monitor verdict.
+
+These plain containers are the hand-over between the simulator (which fills them) and the results
+layer (which writes them to HDF5 and summary tables). They hold numbers only, in SI units and frame F
+of MODEL.md §1.1 (origin at the base centroid, z down); they know nothing of files or the CLI.
+
+Shapes: N recorded samples, 6 DOFs (x, y, z [m], ψ, θ, φ [rad]), 6 motors/cables.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+DOF_NAMES: tuple[str, ...] = ("x", "y", "z", "roll", "pitch", "yaw")
+"""Generalised coordinates X = (x, y, z, ψ, θ, φ), MODEL.md §1.1."""
+
+STATUS_COMPLETED = "completed"
+"""The run reached the end of its time span without stopping."""
+
+STATUS_CODES: dict[int, str] = {
+    0: STATUS_COMPLETED,
+    1: "torque_limit",
+    2: "error_bound",
+    3: "min_tension",
+    4: "left_workspace",
+    5: "ill_conditioned",
+    6: "non_finite",
+    7: "orientation_singular",
+}
+"""Kernel status code → status name. Codes 1–3 are constraint violations (they stop a run only when it was
+asked to stop at its first violation, as a DLCC trial is); codes 4–7 are divergence and always stop the run."""
+
+DIVERGENCE_STATUSES: frozenset[str] = frozenset(
+    {"left_workspace", "ill_conditioned", "non_finite", "orientation_singular"}
+)
+
+
+@dataclass(frozen=True)
+class Recording:
+    """Full time series of one run (one payload), sampled every `record_every` steps.
+
+    All arrays have N rows; the last sample is where the run ended (t_f, or the step at which it stopped).
+    """
+
+    time: np.ndarray  # (N,) s
+    pose: np.ndarray  # (N,6) X in frame F: m, rad
+    velocity: np.ndarray  # (N,6) Ẋ: m/s, rad/s
+    reference_pose: np.ndarray  # (N,6) X_d
+    reference_velocity: np.ndarray  # (N,6) Ẋ_d
+    reference_acceleration: np.ndarray  # (N,6) Ẍ_d
+    error: np.ndarray  # (N,6) e = X − X_d
+    sliding_surface: np.ndarray  # (N,6) s = ė + Λe: m/s, rad/s
+    motor_torque: np.ndarray  # (N,6) commanded τ_c, N·m
+    motor_torque_applied: np.ndarray  # (N,6) τ_c + d, N·m
+    motor_speed: np.ndarray  # (N,6) β̇, winding positive, rad/s
+    torque_upper: np.ndarray  # (N,6) τ_u = k1 − k2 β̇ (or capped), N·m
+    torque_lower: np.ndarray  # (N,6) τ_l = −k1 − k2 β̇ (or capped), N·m
+    cable_tension: np.ndarray  # (N,6) T, N (negative = slack, reported, never clipped)
+    cable_length: np.ndarray  # (N,6) q, m
+    jacobian_condition: np.ndarray  # (N,) ∞-norm condition number ‖S_j‖∞‖S_j⁻¹‖∞ (= 1-norm one of S_jᵀ)
+
+
+@dataclass(frozen=True)
+class Monitors:
+    """The verdict of one run, reduced at every integration step inside the kernel (MODEL.md §6 `check`).
+
+    `status` is a value of STATUS_CODES. When the run stopped or first violated a constraint,
+    `event_time`/`event_index`/`event_value` say when, on which motor (torque, tension) or DOF (error),
+    and the offending value (torque ratio, error in m, tension in N, z in m, condition number, |θ| in rad).
+    Before any event they are NaN / −1.
+    """
+
+    status: str
+    stopped: bool  # True when the integration ended before t_f
+    event_time: float  # s, NaN when no event
+    event_index: int  # motor (0-based) or DOF (0-based) of the event, −1 when not applicable
+    event_value: float
+    end_time: float  # s, time of the last integrated sample
+    max_torque_ratio: np.ndarray  # (6,) max over t of τ_c/τ_u (τ_c ≥ 0) or τ_c/τ_l (τ_c < 0); > 1 = violation
+    max_torque_ratio_time: np.ndarray  # (6,) s, when each motor's ratio peaked
+    min_torque_margin: np.ndarray  # (6,) N·m, min over t of min(τ_u − τ_c, τ_c − τ_l); < 0 = violation
+    max_position_error: float  # m, max over the error window of ‖e_xyz‖
+    max_position_error_time: float  # s
+    final_position_error: float  # m, ‖e_xyz‖ at end_time
+    max_orientation_error: float  # rad, max over t and the three angles of |e_angle|
+    rms_position_error: float  # m, RMS over all integrated steps of ‖e_xyz‖
+    max_dof_error: np.ndarray  # (6,) max over the error window of |e_j|
+    min_tension: np.ndarray  # (6,) N
+    max_tension: np.ndarray  # (6,) N
+    slack: bool  # any tension < 0 at any step
+    first_slack_time: float  # s, NaN when never slack
+    max_condition: float  # max over t of the ∞-norm condition number of S_j
+
+
+@dataclass(frozen=True)
+class Run:
+    """One closed-loop run: the payload it carried, its monitors, and its recording when one was kept."""
+
+    payload_mass: float  # kg
+    monitors: Monitors
+    recording: Recording | None

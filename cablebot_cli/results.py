@@ -1,0 +1,798 @@
+"""Result files: the HDF5 layout of DESIGN.md §3.3, the summary table of §3.4, and their readers.
+
+Everything here takes plain values (a `Run`, a gains object, text) and knows nothing of the scenario
+schema, the simulator kernel or the CLI.
+
+HDF5 layout (`layout_version` 1), for a run group G (the file root for a simulation file):
+
+* `G/payload_mass` — scalar dataset, kg.
+* `G/monitors/<field>` — one dataset per `Monitors` field (0-d for scalars, (6,) for per-motor/cable/DOF
+  figures); `status` is a UTF-8 string, `stopped` and `slack` are booleans, `event_index` is 0-based.
+* `G/time`, `G/pose`, …, `G/cable/jacobian_condition` — the `Recording`, only when the run kept one.
+
+Every dataset carries `units` and `description` attributes; a dataset with a column axis also carries
+`columns` (comma-separated names, 1-based motor and cable numbers). Dimensionless numbers have units
+"1"; text, flags and indices have units "n/a". Pose-like datasets have mixed units, stated per column.
+Recording datasets are gzip-compressed (level 4, byte shuffle), which keeps their content deterministic.
+
+A simulation file adds, at its root:
+
+* attributes `cablebot_version`, `created_utc`, `kind`, `scenario_name`, `scenario_yaml`,
+  `scenario_sha256`, `frame`, `status`, `layout_version` (int) and any extra attributes;
+* `controller/` — the gains: `stiffness` [1/s^2], `damping` [1/s], `sliding_slope` [1/s],
+  `switching_gain` [m/s^2, rad/s^2], each (6,) per DOF, and `poles` (6, 2) [1/s] stored as native
+  complex128 (HDF5 compound type with float64 fields `r` and `i`, which h5py reads back as complex);
+* `summary/` — a group with no datasets whose attributes are the summary rows in table order:
+  attribute `<quantity>` holds the value (float64, string or bool) and `<quantity>.unit` its unit
+  ("" for dimensionless figures and text). `ResultFile.summary()` reads them back as `SummaryRow`s.
+
+Files are written to a temporary file beside the target and renamed onto it (`atomic_h5_file`), so an
+interrupted write never leaves a half-written file under the requested name.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any, Protocol
+
+import h5py
+import numpy as np
+
+from cablebot_cli import __version__
+from cablebot_cli.errors import InputError
+from cablebot_cli.outcome import DOF_NAMES, STATUS_COMPLETED, Monitors, Recording, Run
+
+LAYOUT_VERSION = 1
+"""Version of the HDF5 layout this module writes and reads; bumped on any incompatible change."""
+
+RESULT_KINDS: tuple[str, ...] = ("simulation", "dlcc")
+FRAME_DESCRIPTION = "F: z down from the base plane"
+
+StrPath = str | os.PathLike[str]
+
+_DIMENSIONLESS = "1"
+_NOT_A_QUANTITY = "n/a"
+_POSE_UNITS = "m (x, y, z), rad (roll, pitch, yaw)"
+_VELOCITY_UNITS = "m/s (x, y, z), rad/s (roll, pitch, yaw)"
+_ACCELERATION_UNITS = "m/s^2 (x, y, z), rad/s^2 (roll, pitch, yaw)"
+_TORQUE_UNITS = "N m"
+_UNIT_SUFFIX = ".unit"
+_COMPRESSION = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
+
+
+# ---------------------------------------------------------------------------------------------------
+# Summary table (DESIGN.md §3.4)
+# ---------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SummaryRow:
+    """One line of the summary table: a readable quantity name, its value, and its unit ("" if none)."""
+
+    quantity: str
+    value: float | str | bool
+    unit: str
+
+
+@dataclass(frozen=True)
+class _EventValue:
+    """How the offending value of an event of one status is named and in which unit it is."""
+
+    quantity: str
+    unit: str
+
+
+_EVENT_VALUES: dict[str, _EventValue] = {
+    "torque_limit": _EventValue("event torque / envelope", ""),
+    "error_bound": _EventValue("event position error", "m"),
+    "min_tension": _EventValue("event tension", "N"),
+    "left_workspace": _EventValue("event z", "m"),
+    "ill_conditioned": _EventValue("event cond(S_j)", ""),
+    "orientation_singular": _EventValue("event |pitch|", "rad"),
+}
+"""Status → meaning of `Monitors.event_value`; statuses not listed (non_finite) carry no value."""
+
+
+def _event_target(status: str, index: int) -> str:
+    """Human name of what an event happened on ("motor 2", "cable 5", "DOF z"), "" when none.
+
+    `index` is the 0-based `Monitors.event_index`; the name uses 1-based motor and cable numbers.
+    """
+    if index < 0:
+        return ""
+    if status == "torque_limit":
+        return f"motor {index + 1}"
+    if status == "min_tension":
+        return f"cable {index + 1}"
+    if status == "error_bound":
+        return f"DOF {DOF_NAMES[index]}"
+    return ""
+
+
+def describe_event(monitors: Monitors) -> str:
+    """One line saying what stopped or violated the run, e.g. "torque_limit on motor 2 at t = 1.903 s"."""
+    target = _event_target(monitors.status, monitors.event_index)
+    where = f" on {target}" if target else ""
+    when = f" at t = {monitors.event_time:.6g} s" if math.isfinite(monitors.event_time) else ""
+    return f"{monitors.status}{where}{when}"
+
+
+def _status_rows(monitors: Monitors) -> list[SummaryRow]:
+    """Status, whether the run stopped early, its end time [s], and the event when there was one."""
+    rows = [
+        SummaryRow("status", monitors.status, ""),
+        SummaryRow("stopped before end time", bool(monitors.stopped), ""),
+        SummaryRow("end time", float(monitors.end_time), "s"),
+    ]
+    if monitors.status == STATUS_COMPLETED:
+        return rows
+    rows.append(SummaryRow("event", describe_event(monitors), ""))
+    event_value = _EVENT_VALUES.get(monitors.status)
+    if event_value is not None and math.isfinite(monitors.event_value):
+        rows.append(SummaryRow(event_value.quantity, float(monitors.event_value), event_value.unit))
+    return rows
+
+
+def _error_rows(monitors: Monitors, position_error_bound: float | None) -> list[SummaryRow]:
+    """Tracking error figures: max (and when), final and RMS position error [m], max orientation error [rad]."""
+    rows = [
+        SummaryRow("max position error", float(monitors.max_position_error), "m"),
+        SummaryRow("time of max position error", float(monitors.max_position_error_time), "s"),
+        SummaryRow("final position error", float(monitors.final_position_error), "m"),
+        SummaryRow("max orientation error", float(monitors.max_orientation_error), "rad"),
+        SummaryRow("RMS position error", float(monitors.rms_position_error), "m"),
+    ]
+    if position_error_bound is not None:
+        rows.append(SummaryRow("position error bound", float(position_error_bound), "m"))
+    return rows
+
+
+def _motor_rows(monitors: Monitors) -> list[SummaryRow]:
+    """Peak ratio of commanded torque to its torque–speed envelope, per motor (1-based), dimensionless."""
+    return [
+        SummaryRow(f"motor {motor + 1} peak torque / envelope", float(ratio), "")
+        for motor, ratio in enumerate(monitors.max_torque_ratio)
+    ]
+
+
+def _cable_rows(monitors: Monitors) -> list[SummaryRow]:
+    """Min and max tension [N] per cable (1-based), then the slack flag and the first slack time [s]."""
+    rows: list[SummaryRow] = []
+    for cable, (lowest, highest) in enumerate(zip(monitors.min_tension, monitors.max_tension)):
+        rows.append(SummaryRow(f"cable {cable + 1} min tension", float(lowest), "N"))
+        rows.append(SummaryRow(f"cable {cable + 1} max tension", float(highest), "N"))
+    rows.append(SummaryRow("slack (any tension < 0)", bool(monitors.slack), ""))
+    if monitors.slack:
+        rows.append(SummaryRow("first slack time", float(monitors.first_slack_time), "s"))
+    return rows
+
+
+def simulation_summary(run: Run, *, position_error_bound: float | None) -> list[SummaryRow]:
+    """The summary table of one simulation run (DESIGN.md §3.4), from its monitors alone.
+
+    Parameters
+    ----------
+    run : the run; its recording is not needed.
+    position_error_bound : the error bound E [m] of the scenario, or None when it has none.
+
+    Returns
+    -------
+    Rows in display order: status (and the event when the run stopped or violated a constraint), tracking
+    errors, per-motor peak torque ratios, per-cable tension range, slack, and max cond(S_j).
+    """
+    monitors = run.monitors
+    return [
+        *_status_rows(monitors),
+        *_error_rows(monitors, position_error_bound),
+        *_motor_rows(monitors),
+        *_cable_rows(monitors),
+        SummaryRow("max cond(S_j)", float(monitors.max_condition), ""),
+    ]
+
+
+def _display_value(value: float | str | bool) -> str:
+    """A value as people read it: floats to 6 significant digits, booleans as yes/no."""
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return value
+
+
+def _exact_value(value: float | str | bool) -> str:
+    """A value as the CSV stores it: floats with every digit (repr round-trips), booleans as true/false."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return value
+
+
+def _parse_exact_value(text: str) -> float | str | bool:
+    """Inverse of `_exact_value`: true/false → bool, a number → float, anything else stays text."""
+    if text in ("true", "false"):
+        return text == "true"
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def format_table(rows: Sequence[SummaryRow]) -> str:
+    """The summary as aligned terminal text: a header line, a rule, then one `quantity value unit` line each."""
+    lines = [("quantity", "value", "unit")] + [
+        (row.quantity, _display_value(row.value), row.unit) for row in rows
+    ]
+    quantity_width = max(len(quantity) for quantity, _, _ in lines)
+    value_width = max(len(value) for _, value, _ in lines)
+    text_lines = [
+        f"{quantity:<{quantity_width}}  {value:<{value_width}}  {unit}".rstrip()
+        for quantity, value, unit in lines
+    ]
+    text_lines.insert(1, f"{'-' * quantity_width}  {'-' * value_width}  ----")
+    return "\n".join(text_lines)
+
+
+def _summary_csv_text(rows: Sequence[SummaryRow]) -> str:
+    """CSV text with header `quantity,value,unit` and exact (round-tripping) values."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(("quantity", "value", "unit"))
+    writer.writerows((row.quantity, _exact_value(row.value), row.unit) for row in rows)
+    return buffer.getvalue()
+
+
+def _markdown_cell(text: str) -> str:
+    """Text made safe for a Markdown table cell (pipes escaped)."""
+    return text.replace("|", "\\|")
+
+
+def _summary_markdown_text(title: str, rows: Sequence[SummaryRow]) -> str:
+    """A Markdown document: a `# title` line, a blank line, then a pipe table quantity | value | unit."""
+    lines = [f"# {title}", "", "| quantity | value | unit |", "|---|---|---|"]
+    lines += [
+        f"| {_markdown_cell(row.quantity)} | {_markdown_cell(_display_value(row.value))} "
+        f"| {_markdown_cell(row.unit)} |"
+        for row in rows
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def summary_table_paths(h5_path: StrPath) -> tuple[Path, Path]:
+    """The CSV and Markdown summary paths beside an HDF5 file: `<stem>.summary.csv`, `<stem>.summary.md`."""
+    path = Path(h5_path)
+    return path.with_name(f"{path.stem}.summary.csv"), path.with_name(f"{path.stem}.summary.md")
+
+
+def write_summary_tables(
+    h5_path: StrPath, rows: Sequence[SummaryRow], *, force: bool
+) -> tuple[Path, Path]:
+    """Write the summary as CSV and Markdown beside `h5_path`, each atomically (temporary file + rename).
+
+    Raises InputError, before writing anything, if either table exists and `force` is False.
+    Returns the (CSV, Markdown) paths.
+    """
+    csv_path, markdown_path = summary_table_paths(h5_path)
+    refuse_overwrite([csv_path, markdown_path], force=force)
+    title = f"cablebot summary: {Path(h5_path).name}"
+    _atomic_write_text(csv_path, _summary_csv_text(rows))
+    _atomic_write_text(markdown_path, _summary_markdown_text(title, rows))
+    return csv_path, markdown_path
+
+
+def read_summary_csv(path: StrPath) -> list[SummaryRow]:
+    """Read a `<stem>.summary.csv` back into rows (floats, booleans and text as they were written)."""
+    with open(path, newline="", encoding="utf-8") as handle:
+        return [
+            SummaryRow(record["quantity"], _parse_exact_value(record["value"]), record["unit"])
+            for record in csv.DictReader(handle)
+        ]
+
+
+# ---------------------------------------------------------------------------------------------------
+# Safe output: refuse to overwrite, write to a temporary file, rename
+# ---------------------------------------------------------------------------------------------------
+
+
+def refuse_overwrite(paths: Sequence[Path], *, force: bool) -> None:
+    """Raise InputError naming every path of `paths` that already exists, unless `force` is True."""
+    existing = [str(path) for path in paths if path.exists()]
+    if existing and not force:
+        raise InputError(
+            f"refusing to overwrite existing output: {', '.join(existing)}. "
+            "Choose another output path or pass --force to replace it."
+        )
+
+
+def _temporary_path(target: Path) -> Path:
+    """A hidden temporary file beside `target` (same directory, so the final rename is atomic)."""
+    return target.with_name(f".{target.name}.tmp-{os.getpid()}")
+
+
+def _atomic_write_text(target: Path, text: str) -> None:
+    """Write UTF-8 text to `target` through a temporary file and a rename; no temporary file survives."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    temporary = _temporary_path(target)
+    try:
+        temporary.write_text(text, encoding="utf-8", newline="")
+        os.replace(temporary, target)
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+
+
+@contextmanager
+def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
+    """Yield a new, writable HDF5 file that appears at `path` only when the `with` block succeeds.
+
+    The file is created as `.<name>.tmp-<pid>` in the target's directory (created if missing), closed,
+    then renamed onto `path` with `os.replace`. If the block raises (or is interrupted), the temporary
+    file is removed and `path` is left as it was. Groups and attributes keep their creation order.
+
+    Raises InputError if `path` exists and `force` is False.
+    """
+    target = Path(path)
+    refuse_overwrite([target], force=force)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    temporary = _temporary_path(target)
+    try:
+        with h5py.File(temporary, "w", track_order=True) as file:
+            yield file
+        os.replace(temporary, target)
+    except BaseException:
+        temporary.unlink(missing_ok=True)
+        raise
+
+
+# ---------------------------------------------------------------------------------------------------
+# Writing a run into a group
+# ---------------------------------------------------------------------------------------------------
+
+
+def _motor_columns(count: int) -> str:
+    """`columns` attribute of a per-motor axis: "motor 1, …, motor <count>" (1-based)."""
+    return ", ".join(f"motor {motor + 1}" for motor in range(count))
+
+
+def _cable_columns(count: int) -> str:
+    """`columns` attribute of a per-cable axis: "cable 1, …, cable <count>" (1-based)."""
+    return ", ".join(f"cable {cable + 1}" for cable in range(count))
+
+
+def _dof_columns(count: int) -> str:
+    """`columns` attribute of a per-DOF axis: "x, y, z, roll, pitch, yaw"."""
+    return ", ".join(DOF_NAMES[:count])
+
+
+@dataclass(frozen=True)
+class _DatasetSpec:
+    """Where one field of a container goes in a run group, and the attributes that describe it.
+
+    `columns` maps the length of the column axis to the `columns` attribute; None for no column axis.
+    """
+
+    path: str
+    field: str
+    units: str
+    description: str
+    columns: Callable[[int], str] | None = None
+
+
+_RECORDING_SPECS: tuple[_DatasetSpec, ...] = (
+    _DatasetSpec("time", "time", "s", "simulation time of each recorded sample"),
+    _DatasetSpec("pose", "pose", _POSE_UNITS,
+                 "platform pose X = (x, y, z, roll psi, pitch theta, yaw phi) in frame F", _dof_columns),
+    _DatasetSpec("velocity", "velocity", _VELOCITY_UNITS, "pose rate dX/dt in frame F", _dof_columns),
+    _DatasetSpec("reference/pose", "reference_pose", _POSE_UNITS, "reference pose X_d in frame F",
+                 _dof_columns),
+    _DatasetSpec("reference/velocity", "reference_velocity", _VELOCITY_UNITS,
+                 "reference pose rate dX_d/dt in frame F", _dof_columns),
+    _DatasetSpec("reference/acceleration", "reference_acceleration", _ACCELERATION_UNITS,
+                 "reference pose acceleration d2X_d/dt2 in frame F", _dof_columns),
+    _DatasetSpec("error", "error", _POSE_UNITS, "tracking error e = X - X_d", _dof_columns),
+    _DatasetSpec("sliding_surface", "sliding_surface", _VELOCITY_UNITS,
+                 "sliding surface s = de/dt + lambda e", _dof_columns),
+    _DatasetSpec("motor/torque", "motor_torque", _TORQUE_UNITS, "commanded motor torque tau_c",
+                 _motor_columns),
+    _DatasetSpec("motor/torque_applied", "motor_torque_applied", _TORQUE_UNITS,
+                 "torque applied to the drum, tau_c + disturbance d", _motor_columns),
+    _DatasetSpec("motor/speed", "motor_speed", "rad/s", "motor shaft speed d(beta)/dt, winding positive",
+                 _motor_columns),
+    _DatasetSpec("motor/torque_upper", "torque_upper", _TORQUE_UNITS,
+                 "upper bound tau_u of the torque-speed envelope at the current speed", _motor_columns),
+    _DatasetSpec("motor/torque_lower", "torque_lower", _TORQUE_UNITS,
+                 "lower bound tau_l of the torque-speed envelope at the current speed", _motor_columns),
+    _DatasetSpec("cable/tension", "cable_tension", "N",
+                 "cable tension T (negative = slack; bilateral model, never clipped)", _cable_columns),
+    _DatasetSpec("cable/length", "cable_length", "m", "cable length q from exit point to attachment",
+                 _cable_columns),
+    _DatasetSpec("cable/jacobian_condition", "jacobian_condition", _DIMENSIONLESS,
+                 "infinity-norm condition number of the cable Jacobian S_j = dq/dX"),
+)
+"""Recording field → dataset of a run group (DESIGN.md §3.3)."""
+
+_MONITOR_SPECS: tuple[_DatasetSpec, ...] = (
+    _DatasetSpec("monitors/status", "status", _NOT_A_QUANTITY,
+                 "run status: completed, or the constraint violation / divergence that ended or marked the run"),
+    _DatasetSpec("monitors/stopped", "stopped", _NOT_A_QUANTITY,
+                 "true when the integration ended before the end time t_f"),
+    _DatasetSpec("monitors/event_time", "event_time", "s", "time of the event; NaN when no event"),
+    _DatasetSpec("monitors/event_index", "event_index", _NOT_A_QUANTITY,
+                 "0-based motor (torque), cable (tension) or DOF (error) of the event; -1 when not applicable"),
+    _DatasetSpec("monitors/event_value", "event_value", _NOT_A_QUANTITY,
+                 "offending value of the event (torque ratio, error, tension, z, condition number or |pitch|)"),
+    _DatasetSpec("monitors/end_time", "end_time", "s", "time of the last integrated sample"),
+    _DatasetSpec("monitors/max_torque_ratio", "max_torque_ratio", _DIMENSIONLESS,
+                 "max over t of tau_c/tau_u (tau_c >= 0) or tau_c/tau_l (tau_c < 0); > 1 is a violation",
+                 _motor_columns),
+    _DatasetSpec("monitors/max_torque_ratio_time", "max_torque_ratio_time", "s",
+                 "time at which each motor's torque ratio peaked", _motor_columns),
+    _DatasetSpec("monitors/min_torque_margin", "min_torque_margin", _TORQUE_UNITS,
+                 "min over t of min(tau_u - tau_c, tau_c - tau_l); < 0 is a violation", _motor_columns),
+    _DatasetSpec("monitors/max_position_error", "max_position_error", "m",
+                 "max over the error window of the Euclidean translational error |e_xyz|"),
+    _DatasetSpec("monitors/max_position_error_time", "max_position_error_time", "s",
+                 "time of the max translational error"),
+    _DatasetSpec("monitors/final_position_error", "final_position_error", "m",
+                 "translational error |e_xyz| at the end time"),
+    _DatasetSpec("monitors/max_orientation_error", "max_orientation_error", "rad",
+                 "max over t and the three angles of |e_angle|"),
+    _DatasetSpec("monitors/rms_position_error", "rms_position_error", "m",
+                 "RMS over all integrated steps of |e_xyz|"),
+    _DatasetSpec("monitors/max_dof_error", "max_dof_error", _POSE_UNITS,
+                 "max over the error window of |e_j| per DOF", _dof_columns),
+    _DatasetSpec("monitors/min_tension", "min_tension", "N", "min over t of each cable tension",
+                 _cable_columns),
+    _DatasetSpec("monitors/max_tension", "max_tension", "N", "max over t of each cable tension",
+                 _cable_columns),
+    _DatasetSpec("monitors/slack", "slack", _NOT_A_QUANTITY, "true when any tension was < 0 at any step"),
+    _DatasetSpec("monitors/first_slack_time", "first_slack_time", "s",
+                 "time of the first negative tension; NaN when never slack"),
+    _DatasetSpec("monitors/max_condition", "max_condition", _DIMENSIONLESS,
+                 "max over t of the infinity-norm condition number of S_j"),
+)
+"""Monitors field → dataset of a run group; `event_value` gets its units from the status."""
+
+_PAYLOAD_MASS_PATH = "payload_mass"
+
+
+def _event_value_units(status: str) -> str:
+    """Units of `Monitors.event_value` for a run of this status ("n/a" when it carries no value)."""
+    event_value = _EVENT_VALUES.get(status)
+    if event_value is None:
+        return _NOT_A_QUANTITY
+    return event_value.unit or _DIMENSIONLESS
+
+
+def _describe(dataset: h5py.Dataset, *, units: str, description: str, columns: str | None) -> None:
+    """Attach the `units`, `description` and (when given) `columns` attributes to a dataset."""
+    dataset.attrs["units"] = units
+    dataset.attrs["description"] = description
+    if columns is not None:
+        dataset.attrs["columns"] = columns
+
+
+def _write_array(group: h5py.Group, path: str, values: np.ndarray, *, compress: bool) -> h5py.Dataset:
+    """Create dataset `path` (intermediate groups as needed) holding `values` exactly as given."""
+    options = _COMPRESSION if compress and values.size > 0 else {}
+    return group.create_dataset(path, data=values, **options)
+
+
+def _write_scalar(group: h5py.Group, path: str, value: Any) -> h5py.Dataset:
+    """Create a 0-d dataset: a UTF-8 string for str, else the numpy scalar of `value` (bool, int, float)."""
+    if isinstance(value, str):
+        return group.create_dataset(path, data=value, dtype=h5py.string_dtype("utf-8"))
+    return group.create_dataset(path, data=np.asarray(value))
+
+
+def _write_spec(group: h5py.Group, spec: _DatasetSpec, value: Any, *, units: str, compress: bool) -> None:
+    """Write one container field as described by its spec."""
+    if isinstance(value, np.ndarray):
+        dataset = _write_array(group, spec.path, value, compress=compress)
+        columns = spec.columns(value.shape[-1]) if spec.columns is not None and value.ndim > 0 else None
+    else:
+        dataset = _write_scalar(group, spec.path, value)
+        columns = None
+    _describe(dataset, units=units, description=spec.description, columns=columns)
+
+
+def _write_monitors(group: h5py.Group, monitors: Monitors) -> None:
+    """Write every Monitors field under `group/monitors/`."""
+    for spec in _MONITOR_SPECS:
+        units = _event_value_units(monitors.status) if spec.field == "event_value" else spec.units
+        _write_spec(group, spec, getattr(monitors, spec.field), units=units, compress=False)
+
+
+def _write_recording(group: h5py.Group, recording: Recording) -> None:
+    """Write every Recording time series into `group` at its DESIGN.md §3.3 path, gzip-compressed."""
+    for spec in _RECORDING_SPECS:
+        values = np.asarray(getattr(recording, spec.field))
+        _write_spec(group, spec, values, units=spec.units, compress=True)
+
+
+def write_run_group(group: h5py.Group, run: Run) -> None:
+    """Write one run into an (empty) HDF5 group: payload mass, monitors and, when kept, its recording.
+
+    Use the file itself for a simulation file, or a subgroup (e.g. `dlcc/last_feasible`) to store
+    several runs in one file with the same layout. Arrays are stored exactly (same dtype and values).
+    """
+    payload = _write_scalar(group, _PAYLOAD_MASS_PATH, float(run.payload_mass))
+    _describe(payload, units="kg", description="payload mass carried by the platform in this run",
+              columns=None)
+    _write_monitors(group, run.monitors)
+    if run.recording is not None:
+        _write_recording(group, run.recording)
+
+
+class GainsLike(Protocol):
+    """What the writer needs of a gain set (duck-typed; see `cablebot_cli.controllers.lqr.GainSet`)."""
+
+    stiffness: np.ndarray  # (6,) k_p, 1/s^2
+    damping: np.ndarray  # (6,) k_d, 1/s
+    sliding_slope: np.ndarray  # (6,) lambda, 1/s, NaN when not mapped
+    switching_gain: np.ndarray  # (6,) k, m/s^2 or rad/s^2, NaN when not mapped
+    poles: np.ndarray  # (6, 2) complex closed-loop poles per DOF, 1/s
+
+
+_GAIN_SPECS: tuple[_DatasetSpec, ...] = (
+    _DatasetSpec("stiffness", "stiffness", "1/s^2",
+                 "LQR position gain k_p per DOF, a = Xdd_d - k_d de/dt - k_p e", _dof_columns),
+    _DatasetSpec("damping", "damping", "1/s", "LQR rate gain k_d per DOF", _dof_columns),
+    _DatasetSpec("sliding_slope", "sliding_slope", "1/s",
+                 "SMC sliding-surface slope lambda per DOF (s = de/dt + lambda e); NaN when not mapped",
+                 _dof_columns),
+    _DatasetSpec("switching_gain", "switching_gain", _ACCELERATION_UNITS,
+                 "SMC switching gain k per DOF; NaN when not mapped", _dof_columns),
+    _DatasetSpec("poles", "poles", "1/s",
+                 "closed-loop poles of each DOF's error dynamics (rows x, y, z, roll, pitch, yaw); "
+                 "complex128, stored as an HDF5 compound of float64 fields r (real) and i (imaginary)",
+                 lambda count: ", ".join(f"pole {pole + 1}" for pole in range(count))),
+)
+
+
+def write_gains_group(group: h5py.Group, gains: GainsLike) -> None:
+    """Write the controller gains into `group/controller/` (shapes (6,) per DOF, poles (6, 2) complex)."""
+    controller = group.create_group("controller", track_order=True)
+    for spec in _GAIN_SPECS:
+        values = np.asarray(getattr(gains, spec.field))
+        _write_spec(controller, spec, values, units=spec.units, compress=False)
+
+
+def write_summary_group(group: h5py.Group, rows: Sequence[SummaryRow]) -> None:
+    """Write the summary rows as attributes of `group/summary/`: `<quantity>` = value, `<quantity>.unit`."""
+    summary = group.create_group("summary", track_order=True)
+    for row in rows:
+        summary.attrs[row.quantity] = row.value
+        summary.attrs[row.quantity + _UNIT_SUFFIX] = row.unit
+
+
+_STANDARD_ROOT_ATTRIBUTES = frozenset(
+    {"cablebot_version", "created_utc", "kind", "scenario_name", "scenario_yaml", "scenario_sha256",
+     "frame", "status", "layout_version"}
+)
+
+
+def write_root_attributes(
+    file: h5py.File,
+    *,
+    kind: str,
+    scenario_name: str,
+    scenario_yaml: str,
+    scenario_sha256: str,
+    status: str,
+    extra_root_attrs: Mapping[str, str | float | int] | None = None,
+) -> None:
+    """Write the root attributes of DESIGN.md §3.3 (plus `scenario_name`, `layout_version` and extras).
+
+    `created_utc` is the current UTC time in ISO 8601. Raises ValueError if `kind` is unknown or an
+    extra attribute would replace a standard one.
+    """
+    if kind not in RESULT_KINDS:
+        raise ValueError(f"unknown result kind {kind!r}; expected one of {RESULT_KINDS}")
+    extras = dict(extra_root_attrs or {})
+    clashes = sorted(_STANDARD_ROOT_ATTRIBUTES.intersection(extras))
+    if clashes:
+        raise ValueError(f"extra root attributes would replace standard ones: {clashes}")
+    file.attrs["cablebot_version"] = __version__
+    file.attrs["created_utc"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    file.attrs["kind"] = kind
+    file.attrs["scenario_name"] = scenario_name
+    file.attrs["scenario_yaml"] = scenario_yaml
+    file.attrs["scenario_sha256"] = scenario_sha256
+    file.attrs["frame"] = FRAME_DESCRIPTION
+    file.attrs["status"] = status
+    file.attrs["layout_version"] = np.int64(LAYOUT_VERSION)
+    for name, value in extras.items():
+        file.attrs[name] = value
+
+
+def write_simulation(
+    path: StrPath,
+    run: Run,
+    *,
+    scenario_name: str,
+    scenario_yaml: str,
+    scenario_sha256: str,
+    gains: GainsLike,
+    summary_rows: Sequence[SummaryRow],
+    status: str,
+    extra_root_attrs: Mapping[str, str | float | int] | None = None,
+    force: bool = False,
+) -> Path:
+    """Write the result of `cablebot simulate`: the HDF5 file and its CSV and Markdown summary tables.
+
+    Parameters
+    ----------
+    path : the HDF5 file to create; its parent directory is created if missing.
+    run : the run; without a recording only payload mass, monitors, controller and summary are written.
+    scenario_name, scenario_yaml, scenario_sha256 : the scenario's name, fully resolved YAML text and hash.
+    gains : the controller gains (see `GainsLike`).
+    summary_rows : the summary table (usually `simulation_summary(run, ...)`), stored in `summary/` and
+        written beside the file as `<stem>.summary.csv` and `<stem>.summary.md`.
+    status : the run's status, stored as the root attribute `status`.
+    extra_root_attrs : further root attributes (e.g. library versions).
+    force : replace existing outputs. Without it, InputError is raised before anything is written if
+        the HDF5 file or either summary table exists.
+
+    Every file is written to a temporary file and renamed; on failure no temporary file is left.
+    Returns the HDF5 path.
+    """
+    target = Path(path)
+    refuse_overwrite([target, *summary_table_paths(target)], force=force)
+    with atomic_h5_file(target, force=force) as file:
+        write_root_attributes(
+            file,
+            kind="simulation",
+            scenario_name=scenario_name,
+            scenario_yaml=scenario_yaml,
+            scenario_sha256=scenario_sha256,
+            status=status,
+            extra_root_attrs=extra_root_attrs,
+        )
+        write_run_group(file, run)
+        write_gains_group(file, gains)
+        write_summary_group(file, summary_rows)
+    write_summary_tables(target, summary_rows, force=force)
+    return target
+
+
+# ---------------------------------------------------------------------------------------------------
+# Reader
+# ---------------------------------------------------------------------------------------------------
+
+
+def _python_scalar(value: Any) -> Any:
+    """numpy scalars (from attributes) as the matching Python scalar; other values unchanged."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def _read_attributes(attributes: h5py.AttributeManager) -> dict[str, Any]:
+    """All attributes of an HDF5 object, in stored order, with numpy scalars as Python scalars."""
+    return {name: _python_scalar(value) for name, value in attributes.items()}
+
+
+def _read_dataset(dataset: h5py.Dataset) -> np.ndarray:
+    """A dataset's full content as an array; strings decoded to a numpy str array (0-d for scalars)."""
+    if h5py.check_string_dtype(dataset.dtype) is not None:
+        return np.asarray(dataset.asstr()[()])
+    return np.asarray(dataset[()])
+
+
+def _join(group: str, name: str) -> str:
+    """Path of `name` inside `group` in the reader's dictionaries ("" is the root; no leading slash)."""
+    group = group.strip("/")
+    return f"{group}/{name}" if group else name
+
+
+@dataclass(frozen=True)
+class ResultFile:
+    """A cablebot result file read fully into memory.
+
+    `attrs`: root attributes (Python scalars and str). `datasets`: every dataset by its path without a
+    leading slash (e.g. "motor/torque", "monitors/status"), with its exact stored dtype and values;
+    string datasets are numpy str arrays. `dataset_attrs`: each dataset's attributes (units, description,
+    columns). `group_attrs`: each group's attributes by path ("" is the root, "summary" the summary).
+    """
+
+    path: Path
+    attrs: dict[str, Any]
+    datasets: dict[str, np.ndarray]
+    dataset_attrs: dict[str, dict[str, Any]]
+    group_attrs: dict[str, dict[str, Any]]
+
+    @property
+    def kind(self) -> str:
+        """"simulation" or "dlcc"."""
+        return self.attrs["kind"]
+
+    def _require(self, path: str) -> np.ndarray:
+        """The dataset at `path`, or InputError when the file has none there."""
+        try:
+            return self.datasets[path]
+        except KeyError:
+            raise InputError(f"{self.path}: missing dataset '{path}'; is this group a run?") from None
+
+    def _field_value(self, path: str) -> Any:
+        """A stored container field: a Python scalar for a 0-d dataset, else the array."""
+        values = self._require(path)
+        return _python_scalar(values[()]) if values.ndim == 0 else values
+
+    def _monitors(self, group: str) -> Monitors:
+        """The Monitors stored under `group/monitors/`."""
+        return Monitors(**{spec.field: self._field_value(_join(group, spec.path)) for spec in _MONITOR_SPECS})
+
+    def _recording(self, group: str) -> Recording | None:
+        """The Recording stored in `group`, or None when the run was written without one."""
+        if _join(group, "time") not in self.datasets:
+            return None
+        return Recording(**{spec.field: self._require(_join(group, spec.path)) for spec in _RECORDING_SPECS})
+
+    def run(self, group: str = "") -> Run:
+        """Rebuild the `Run` stored in `group` ("" for a simulation file, e.g. "dlcc/last_feasible")."""
+        payload_mass = float(self._require(_join(group, _PAYLOAD_MASS_PATH)))
+        return Run(payload_mass=payload_mass, monitors=self._monitors(group), recording=self._recording(group))
+
+    def summary(self, group: str = "") -> list[SummaryRow]:
+        """The summary rows stored in `group/summary/`, in table order."""
+        try:
+            attributes = self.group_attrs[_join(group, "summary")]
+        except KeyError:
+            raise InputError(f"{self.path}: no summary group in '{group or '/'}'") from None
+        return [
+            SummaryRow(name, value, attributes[name + _UNIT_SUFFIX])
+            for name, value in attributes.items()
+            if not name.endswith(_UNIT_SUFFIX)
+        ]
+
+
+def _check_layout(path: Path, attributes: Mapping[str, Any]) -> None:
+    """Raise InputError unless the root attributes mark a cablebot result of a layout this module reads."""
+    if "kind" not in attributes or "layout_version" not in attributes:
+        raise InputError(
+            f"{path} is an HDF5 file but not a cablebot result (no 'kind'/'layout_version' attribute)"
+        )
+    if attributes["layout_version"] != LAYOUT_VERSION:
+        raise InputError(
+            f"{path} has result layout_version {attributes['layout_version']!r}; "
+            f"this cablebot {__version__} reads layout_version {LAYOUT_VERSION}"
+        )
+    if attributes["kind"] not in RESULT_KINDS:
+        raise InputError(f"{path} has unknown result kind {attributes['kind']!r}; expected one of {RESULT_KINDS}")
+
+
+def read_result(path: StrPath) -> ResultFile:
+    """Read a cablebot result file (any kind) fully into memory.
+
+    Raises InputError for a missing file, a file that is not HDF5, an HDF5 file that is not a cablebot
+    result, or a layout_version other than `LAYOUT_VERSION`.
+    """
+    source = Path(path)
+    if not source.is_file():
+        raise InputError(f"{source}: no such result file")
+    if not h5py.is_hdf5(source):
+        raise InputError(f"{source} is not an HDF5 file")
+    datasets: dict[str, np.ndarray] = {}
+    dataset_attrs: dict[str, dict[str, Any]] = {}
+    with h5py.File(source, "r") as file:
+        root_attributes = _read_attributes(file.attrs)
+        _check_layout(source, root_attributes)
+        group_attrs: dict[str, dict[str, Any]] = {"": root_attributes}
+
+        def collect(name: str, item: h5py.Dataset | h5py.Group) -> None:
+            """Store one object's content and attributes under its path (visititems callback)."""
+            if isinstance(item, h5py.Dataset):
+                datasets[name] = _read_dataset(item)
+                dataset_attrs[name] = _read_attributes(item.attrs)
+            else:
+                group_attrs[name] = _read_attributes(item.attrs)
+
+        file.visititems(collect)
+    return ResultFile(source, root_attributes, datasets, dataset_attrs, group_attrs)

@@ -1,0 +1,136 @@
+"""Rigid-body terms of the platform and the coupled cable/drum equations of motion (MODEL.md §1.2, §1.5).
+
+Eq. 1 (corrected [R2]):  D(X) Ẍ + c(X, Ẋ) + g = −S_jᵀ T, in frame F with z down, so that gravity is +m g₀ ê_z.
+The functions fill caller-owned buffers; they are the single implementation used by both the controller's
+model (with its model mass) and the plant (with the true mass).
+"""
+
+import numpy as np
+
+from cablebot_cli.jit import compiled
+from cablebot_cli.robot.linalg import cholesky_factor_in_place, cholesky_solve_in_place
+
+
+@compiled
+def rigid_body_terms_into(
+    mass: float,
+    inertia: np.ndarray,
+    gravity: float,
+    velocity: np.ndarray,
+    rate_matrix: np.ndarray,
+    rate_matrix_dot: np.ndarray,
+    mass_matrix: np.ndarray,
+    bias: np.ndarray,
+) -> None:
+    """Fill D(X) (6×6) and the bias c(X, Ẋ) + g (6,) of Eq. 1 (MODEL.md §1.2, [R2]).
+
+    D = blkdiag(m I₃, Pᵀ I_b P);  c = [0₃ ; Pᵀ(I_b Ṗ Θ̇ + (PΘ̇) × I_b (PΘ̇))];  g = [0, 0, −m g₀, 0, 0, 0].
+
+    Parameters
+    ----------
+    mass : platform (+ payload) mass [kg].
+    inertia : (3,) principal body-frame inertia Ixx, Iyy, Izz [kg·m²].
+    gravity : g₀ [m/s²]; gravity acts along +z of frame F.
+    velocity : (6,) Ẋ; only the Euler rates Θ̇ = velocity[3:] enter.
+    rate_matrix, rate_matrix_dot : (3,3) P and Ṗ at the current pose.
+    """
+    for i in range(6):
+        for j in range(6):
+            mass_matrix[i, j] = 0.0
+    for i in range(3):
+        mass_matrix[i, i] = mass
+    for i in range(3):
+        for j in range(3):
+            accumulated = 0.0
+            for axis in range(3):
+                accumulated += rate_matrix[axis, i] * inertia[axis] * rate_matrix[axis, j]
+            mass_matrix[3 + i, 3 + j] = accumulated
+
+    body_rate = (
+        rate_matrix[0, 0] * velocity[3] + rate_matrix[0, 1] * velocity[4] + rate_matrix[0, 2] * velocity[5],
+        rate_matrix[1, 0] * velocity[3] + rate_matrix[1, 1] * velocity[4] + rate_matrix[1, 2] * velocity[5],
+        rate_matrix[2, 0] * velocity[3] + rate_matrix[2, 1] * velocity[4] + rate_matrix[2, 2] * velocity[5],
+    )
+    angular_momentum = (inertia[0] * body_rate[0], inertia[1] * body_rate[1], inertia[2] * body_rate[2])
+    gyroscopic = (
+        body_rate[1] * angular_momentum[2] - body_rate[2] * angular_momentum[1],
+        body_rate[2] * angular_momentum[0] - body_rate[0] * angular_momentum[2],
+        body_rate[0] * angular_momentum[1] - body_rate[1] * angular_momentum[0],
+    )
+    euler_torque = (
+        inertia[0] * (rate_matrix_dot[0, 0] * velocity[3] + rate_matrix_dot[0, 1] * velocity[4] + rate_matrix_dot[0, 2] * velocity[5]) + gyroscopic[0],
+        inertia[1] * (rate_matrix_dot[1, 0] * velocity[3] + rate_matrix_dot[1, 1] * velocity[4] + rate_matrix_dot[1, 2] * velocity[5]) + gyroscopic[1],
+        inertia[2] * (rate_matrix_dot[2, 0] * velocity[3] + rate_matrix_dot[2, 1] * velocity[4] + rate_matrix_dot[2, 2] * velocity[5]) + gyroscopic[2],
+    )
+    bias[0] = 0.0
+    bias[1] = 0.0
+    bias[2] = -mass * gravity
+    for i in range(3):
+        bias[3 + i] = rate_matrix[0, i] * euler_torque[0] + rate_matrix[1, i] * euler_torque[1] + rate_matrix[2, i] * euler_torque[2]
+
+
+@compiled
+def coupled_acceleration_into(
+    rigid_mass_matrix: np.ndarray,
+    bias: np.ndarray,
+    jacobian: np.ndarray,
+    jacobian_rate_term: np.ndarray,
+    cable_speed: np.ndarray,
+    applied_torque: np.ndarray,
+    drum_radius: np.ndarray,
+    rotor_inertia: np.ndarray,
+    viscous_friction: np.ndarray,
+    disturbance_acceleration: np.ndarray,
+    coupled_mass_matrix: np.ndarray,
+    reflected_mass: np.ndarray,
+    drum_load: np.ndarray,
+    acceleration: np.ndarray,
+) -> bool:
+    """Solve the coupled platform + drum equations for Ẍ given the motor torques (MODEL.md §1.5).
+
+    With the drum equation of `motors.cable_tension`, T = τ/r + (J/r²)(S_jẌ + Ṡ_jẊ) + (c/r²) q̇, Eq. 1 becomes
+
+        M Ẍ = −S_jᵀ[τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇] − (c + g) + M d_a,   M = D + S_jᵀ diag(J/r²) S_j,
+
+    where d_a (6,) is an external acceleration disturbance applied as the generalised force M d_a, so that it
+    adds exactly d_a to the closed-loop acceleration. Per-motor r, J, c are (6,) arrays.
+
+    Parameters
+    ----------
+    rigid_mass_matrix, bias : D (6×6) and c + g (6,) from `rigid_body_terms_into` with the TRUE mass.
+    jacobian, jacobian_rate_term : S_j (6×6) and Ṡ_jẊ (6,) [m/s²].
+    cable_speed : (6,) q̇ = S_j Ẋ [m/s].
+    applied_torque : (6,) τ = τ_c + d acting on each drum [N·m].
+    coupled_mass_matrix : (6×6) output: the Cholesky factor of M (lower triangle).
+    reflected_mass, drum_load : (6,) outputs: J/r² [kg] and the drum load τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇ [N].
+    acceleration : (6,) output Ẍ.
+
+    Returns False when M is not numerically positive definite (it always is for a physical robot).
+    """
+    # Per-cable drum terms, shared by every row.
+    for cable in range(6):
+        radius_squared = drum_radius[cable] * drum_radius[cable]
+        reflected_mass[cable] = rotor_inertia[cable] / radius_squared
+        drum_load[cable] = (
+            applied_torque[cable] / drum_radius[cable]
+            + reflected_mass[cable] * jacobian_rate_term[cable]
+            + viscous_friction[cable] / radius_squared * cable_speed[cable]
+        )
+    for i in range(6):
+        for j in range(i, 6):
+            reflected = 0.0
+            for cable in range(6):
+                reflected += jacobian[cable, i] * reflected_mass[cable] * jacobian[cable, j]
+            coupled_mass_matrix[i, j] = rigid_mass_matrix[i, j] + reflected
+            coupled_mass_matrix[j, i] = coupled_mass_matrix[i, j]
+    for i in range(6):
+        generalised_force = -bias[i]
+        for cable in range(6):
+            generalised_force -= jacobian[cable, i] * drum_load[cable]
+        for j in range(6):
+            generalised_force += coupled_mass_matrix[i, j] * disturbance_acceleration[j]
+        acceleration[i] = generalised_force
+    if not cholesky_factor_in_place(coupled_mass_matrix):
+        return False
+    cholesky_solve_in_place(coupled_mass_matrix, acceleration)
+    return True

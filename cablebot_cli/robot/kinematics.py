@@ -1,0 +1,186 @@
+"""Platform orientation and cable kinematics (MODEL.md §1.1 and §1.3).
+
+Frame F: origin at the base centroid, z DOWN (along gravity) [R1]. Pose X = (x, y, z, ψ, θ, φ): CoM position
+in F [m] and roll–pitch–yaw angles [rad], rotation body→F R = Rz(φ)·Ry(θ)·Rx(ψ).
+
+The `*_into` functions are the single implementation used by the compiled closed loop; they fill caller-owned
+buffers so that the hot loop allocates nothing. `cable_kinematics` wraps them for tests and notebooks.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from cablebot_cli.jit import compiled, compiled_inline
+
+
+@compiled
+def rotation_matrix_into(roll: float, pitch: float, yaw: float, rotation: np.ndarray) -> None:
+    """Fill `rotation` (3×3) with R = Rz(yaw)·Ry(pitch)·Rx(roll), body frame → F."""
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    rotation[0, 0] = cy * cp
+    rotation[0, 1] = cy * sp * sr - sy * cr
+    rotation[0, 2] = cy * sp * cr + sy * sr
+    rotation[1, 0] = sy * cp
+    rotation[1, 1] = sy * sp * sr + cy * cr
+    rotation[1, 2] = sy * sp * cr - cy * sr
+    rotation[2, 0] = -sp
+    rotation[2, 1] = cp * sr
+    rotation[2, 2] = cp * cr
+
+
+@compiled
+def euler_rate_matrices_into(
+    roll: float, pitch: float, roll_rate: float, pitch_rate: float, rate_matrix: np.ndarray, rate_matrix_dot: np.ndarray
+) -> None:
+    """Fill P (3×3), with body angular velocity ω_b = P Θ̇, and its time derivative Ṗ (MODEL.md §1.1).
+
+    det P = cos(pitch): the coordinates are singular at pitch = ±90°.
+    """
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    rate_matrix[0, 0] = 1.0
+    rate_matrix[0, 1] = 0.0
+    rate_matrix[0, 2] = -sp
+    rate_matrix[1, 0] = 0.0
+    rate_matrix[1, 1] = cr
+    rate_matrix[1, 2] = sr * cp
+    rate_matrix[2, 0] = 0.0
+    rate_matrix[2, 1] = -sr
+    rate_matrix[2, 2] = cr * cp
+    rate_matrix_dot[0, 0] = 0.0
+    rate_matrix_dot[0, 1] = 0.0
+    rate_matrix_dot[0, 2] = -cp * pitch_rate
+    rate_matrix_dot[1, 0] = 0.0
+    rate_matrix_dot[1, 1] = -sr * roll_rate
+    rate_matrix_dot[1, 2] = cr * cp * roll_rate - sr * sp * pitch_rate
+    rate_matrix_dot[2, 0] = 0.0
+    rate_matrix_dot[2, 1] = -cr * roll_rate
+    rate_matrix_dot[2, 2] = -sr * cp * roll_rate - cr * sp * pitch_rate
+
+
+@compiled
+def cable_kinematics_into(
+    pose: np.ndarray,
+    velocity: np.ndarray,
+    base_points: np.ndarray,
+    platform_points: np.ndarray,
+    rotation: np.ndarray,
+    rate_matrix: np.ndarray,
+    rate_matrix_dot: np.ndarray,
+    lengths: np.ndarray,
+    jacobian: np.ndarray,
+    jacobian_rate_term: np.ndarray,
+) -> None:
+    """Cable lengths q, Jacobian S_j = ∂q/∂X and the rate term Ṡ_j Ẋ at one state (MODEL.md §1.3).
+
+    Parameters
+    ----------
+    pose, velocity : (6,) X and Ẋ in F [m, rad; m/s, rad/s].
+    base_points : (6,3) cable exit points A_i in F [m].
+    platform_points : (6,3) attachment points b_i in the body frame, relative to the CoM [m].
+    rotation, rate_matrix, rate_matrix_dot : (3,3) outputs R, P, Ṗ (filled here, reused by the dynamics).
+    lengths : (6,) output q_i = ‖A_i − p − R b_i‖ [m].
+    jacobian : (6,6) output; row i is [−u_iᵀ, −((R b_i) × u_i)ᵀ R P], u_i the unit vector platform → anchor.
+    jacobian_rate_term : (6,) output (Ṡ_j Ẋ)_i = u_i·l̈⁰_i + (‖l̇_i‖² − (u_i·l̇_i)²)/q_i [m/s²], i.e. q̈ at Ẍ = 0.
+    """
+    rotation_matrix_into(pose[3], pose[4], pose[5], rotation)
+    euler_rate_matrices_into(pose[3], pose[4], velocity[3], velocity[4], rate_matrix, rate_matrix_dot)
+
+    # 3-vectors are tuples so that the hot loop never touches the heap.
+    euler_rates = (velocity[3], velocity[4], velocity[5])
+    omega = _matrix_times(rotation, _matrix_times(rate_matrix, euler_rates))
+    # Velocity-only part of the world angular acceleration, ω̇⁰ = R Ṗ Θ̇ (the part that survives at Ẍ = 0).
+    omega_dot = _matrix_times(rotation, _matrix_times(rate_matrix_dot, euler_rates))
+    linear_velocity = (velocity[0], velocity[1], velocity[2])
+
+    for cable in range(6):
+        attachment = _matrix_times(rotation, (platform_points[cable, 0], platform_points[cable, 1], platform_points[cable, 2]))
+        cable_vector = (
+            base_points[cable, 0] - pose[0] - attachment[0],
+            base_points[cable, 1] - pose[1] - attachment[1],
+            base_points[cable, 2] - pose[2] - attachment[2],
+        )
+        length = np.sqrt(_dot(cable_vector, cable_vector))
+        unit = (cable_vector[0] / length, cable_vector[1] / length, cable_vector[2] / length)
+        lengths[cable] = length
+
+        moment_arm = _cross(attachment, unit)
+        for i in range(3):
+            jacobian[cable, i] = -unit[i]
+            # −(moment_arm)ᵀ R P, column i
+            jacobian[cable, 3 + i] = -(
+                moment_arm[0] * (rotation[0, 0] * rate_matrix[0, i] + rotation[0, 1] * rate_matrix[1, i] + rotation[0, 2] * rate_matrix[2, i])
+                + moment_arm[1] * (rotation[1, 0] * rate_matrix[0, i] + rotation[1, 1] * rate_matrix[1, i] + rotation[1, 2] * rate_matrix[2, i])
+                + moment_arm[2] * (rotation[2, 0] * rate_matrix[0, i] + rotation[2, 1] * rate_matrix[1, i] + rotation[2, 2] * rate_matrix[2, i])
+            )
+
+        attachment_velocity = _cross(omega, attachment)
+        cable_rate = (
+            -(linear_velocity[0] + attachment_velocity[0]),
+            -(linear_velocity[1] + attachment_velocity[1]),
+            -(linear_velocity[2] + attachment_velocity[2]),
+        )
+        tangential = _cross(omega_dot, attachment)
+        centripetal = _cross(omega, attachment_velocity)
+        cable_acceleration = (
+            -(tangential[0] + centripetal[0]),
+            -(tangential[1] + centripetal[1]),
+            -(tangential[2] + centripetal[2]),
+        )
+        along_rate = _dot(unit, cable_rate)
+        jacobian_rate_term[cable] = _dot(unit, cable_acceleration) + (_dot(cable_rate, cable_rate) - along_rate**2) / length
+
+
+@compiled_inline
+def _dot(a: tuple, b: tuple) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@compiled_inline
+def _cross(a: tuple, b: tuple) -> tuple:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+@compiled_inline
+def _matrix_times(matrix: np.ndarray, vector: tuple) -> tuple:
+    return (
+        matrix[0, 0] * vector[0] + matrix[0, 1] * vector[1] + matrix[0, 2] * vector[2],
+        matrix[1, 0] * vector[0] + matrix[1, 1] * vector[1] + matrix[1, 2] * vector[2],
+        matrix[2, 0] * vector[0] + matrix[2, 1] * vector[1] + matrix[2, 2] * vector[2],
+    )
+
+
+class CableKinematics(NamedTuple):
+    """Result of `cable_kinematics` (frame F, SI units)."""
+
+    rotation: np.ndarray  # (3,3) R, body → F
+    rate_matrix: np.ndarray  # (3,3) P
+    rate_matrix_dot: np.ndarray  # (3,3) Ṗ
+    lengths: np.ndarray  # (6,) q [m]
+    jacobian: np.ndarray  # (6,6) S_j
+    jacobian_rate_term: np.ndarray  # (6,) Ṡ_j Ẋ [m/s²]
+
+
+def cable_kinematics(
+    pose: np.ndarray, velocity: np.ndarray, base_points: np.ndarray, platform_points: np.ndarray
+) -> CableKinematics:
+    """Allocating wrapper of `cable_kinematics_into` for one state (see there for shapes and units)."""
+    outputs = CableKinematics(
+        rotation=np.empty((3, 3)),
+        rate_matrix=np.empty((3, 3)),
+        rate_matrix_dot=np.empty((3, 3)),
+        lengths=np.empty(6),
+        jacobian=np.empty((6, 6)),
+        jacobian_rate_term=np.empty(6),
+    )
+    cable_kinematics_into(
+        np.ascontiguousarray(pose, dtype=np.float64),
+        np.ascontiguousarray(velocity, dtype=np.float64),
+        np.ascontiguousarray(base_points, dtype=np.float64),
+        np.ascontiguousarray(platform_points, dtype=np.float64),
+        *outputs,
+    )
+    return outputs

@@ -1,0 +1,322 @@
+"""Closed-loop simulation of a scenario: from the validated `Scenario` to `Run` results (DESIGN.md §2).
+
+`prepare` turns a scenario into the compiled kernel's inputs once (robot arrays, gains, limits, and the
+reference and disturbance sampled on the half-step grid); `run_payloads` integrates any batch of payloads with
+it in one kernel call. `simulate` is the one-payload convenience used by `cablebot simulate`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from cablebot_cli.closed_loop import (
+    TRACE_CONDITION,
+    TRACE_LENGTH,
+    TRACE_LOWER,
+    TRACE_POSE,
+    TRACE_SPEED,
+    TRACE_SURFACE,
+    TRACE_TENSION,
+    TRACE_TORQUE,
+    TRACE_UPPER,
+    TRACE_VELOCITY,
+    BatchOutput,
+    ControllerArrays,
+    Excitation,
+    LimitArrays,
+    RobotArrays,
+    allocate_output,
+    integrate_batch,
+    trace_channel,
+)
+from cablebot_cli.controllers.design import design_gains
+from cablebot_cli.controllers.lqr import GainSet
+from cablebot_cli.controllers.smc import CONTROL_LAWS, SWITCHING_MODES
+from cablebot_cli.errors import InputError
+from cablebot_cli.outcome import STATUS_CODES, Monitors, Recording, Run
+from cablebot_cli.robot.kinematics import cable_kinematics
+from cablebot_cli.scenario import Scenario, as_six
+from cablebot_cli.trajectories import ReferenceSamples, circle_reference, set_point_reference, waypoint_reference
+
+
+@dataclass(frozen=True)
+class PreparedSimulation:
+    """Everything the kernel needs for one scenario, built once and reused for every payload batch."""
+
+    scenario: Scenario
+    gains: GainSet
+    robot: RobotArrays
+    controller: ControllerArrays
+    limits: LimitArrays
+    excitation: Excitation
+    n_steps: int
+    initial_state: np.ndarray  # (12,) [X(0), Ẋ(0)]
+    platform_mass: float  # kg
+    platform_inertia: np.ndarray  # (3,) kg·m²
+
+    @property
+    def time_step(self) -> float:
+        return self.excitation.time_step
+
+
+def prepare(scenario: Scenario, *, stop_on_violation: bool = False) -> PreparedSimulation:
+    """Build the kernel inputs of `scenario`. Raises InputError when the scenario cannot run (see `_check_start`)."""
+    time_step = scenario.simulation.time_step
+    n_steps = _step_count(scenario.duration, time_step)
+    grid_times = np.arange(2 * n_steps + 1) * (0.5 * time_step)
+    reference = reference_samples(scenario, grid_times)
+    disturbance_torque, disturbance_acceleration = disturbance_samples(scenario, grid_times)
+    robot = robot_arrays(scenario)
+    initial_pose = start_pose(scenario, reference)
+    initial_state = np.concatenate([initial_pose, np.array(scenario.simulation.initial_velocity, dtype=float)])
+    _check_start(scenario, robot, initial_pose)
+    gains = design_gains(scenario.controller)
+    return PreparedSimulation(
+        scenario=scenario,
+        gains=gains,
+        robot=robot,
+        controller=_controller_arrays(scenario, gains),
+        limits=_limit_arrays(scenario, time_step, stop_on_violation),
+        excitation=Excitation(
+            time_step,
+            np.ascontiguousarray(reference.pose),
+            np.ascontiguousarray(reference.velocity),
+            np.ascontiguousarray(reference.acceleration),
+            disturbance_torque,
+            disturbance_acceleration,
+        ),
+        n_steps=n_steps,
+        initial_state=initial_state,
+        platform_mass=scenario.robot.platform.mass,
+        platform_inertia=np.array(scenario.robot.platform.inertia, dtype=float),
+    )
+
+
+def simulate(scenario: Scenario, *, record: bool = True) -> Run:
+    """One closed-loop run of `scenario` with its own payload (`payload.mass`)."""
+    return run_payloads(prepare(scenario), [scenario.payload.mass], record=record)[0]
+
+
+def run_payloads(prepared: PreparedSimulation, payload_masses: Sequence[float], *, record: bool) -> list[Run]:
+    """Integrate one closed loop per payload mass [kg] in a single batched kernel call.
+
+    The plant carries platform + payload (a point mass at the CoM, or with the inertia scaled by (m+m_p)/m when
+    `payload.inertia_scaling`); the controller's model carries the platform alone (`model_mass: nominal`) or
+    the same as the plant (`known_payload`).
+    """
+    payloads = np.asarray(payload_masses, dtype=float)
+    batch_size = payloads.size
+    plant_mass = prepared.platform_mass + payloads
+    inertia_factor = plant_mass / prepared.platform_mass if prepared.scenario.payload.inertia_scaling else np.ones(batch_size)
+    plant_inertia = prepared.platform_inertia[None, :] * inertia_factor[:, None]
+    if prepared.scenario.controller.model_mass == "known_payload":
+        model_mass, model_inertia = plant_mass.copy(), plant_inertia.copy()
+    else:
+        model_mass = np.full(batch_size, prepared.platform_mass)
+        model_inertia = np.tile(prepared.platform_inertia, (batch_size, 1))
+    record_every = prepared.scenario.simulation.record_every
+    output = allocate_output(batch_size, prepared.n_steps, record_every if record else None)
+    integrate_batch(
+        np.tile(prepared.initial_state, (batch_size, 1)),
+        prepared.n_steps,
+        prepared.robot,
+        prepared.controller,
+        prepared.limits,
+        prepared.excitation,
+        plant_mass,
+        plant_inertia,
+        model_mass,
+        model_inertia,
+        record_every,
+        output,
+    )
+    return [
+        Run(
+            payload_mass=float(payloads[element]),
+            monitors=_monitors(output, element, prepared.time_step),
+            recording=_recording(output, element, prepared, record_every) if record else None,
+        )
+        for element in range(batch_size)
+    ]
+
+
+def reference_samples(scenario: Scenario, times: np.ndarray) -> ReferenceSamples:
+    """X_d, Ẋ_d, Ẍ_d of the scenario's trajectory at `times` (n,), each (n, 6), frame F (MODEL.md §5)."""
+    trajectory = scenario.trajectory
+    if trajectory.kind == "circle":
+        return circle_reference(times, trajectory.center, trajectory.radius, trajectory.duration)
+    if trajectory.kind == "set_point":
+        return set_point_reference(times, trajectory.target)
+    waypoint_times = [waypoint.time for waypoint in trajectory.waypoints]
+    waypoint_poses = [waypoint.pose for waypoint in trajectory.waypoints]
+    return waypoint_reference(times, waypoint_times, waypoint_poses)
+
+
+def start_pose(scenario: Scenario, reference: ReferenceSamples) -> np.ndarray:
+    """X(0) (6,): `simulation.initial_pose`, else a set point's `start`, else the reference at t = 0."""
+    if scenario.simulation.initial_pose is not None:
+        return np.array(scenario.simulation.initial_pose, dtype=float)
+    if scenario.trajectory.kind == "set_point":
+        return np.array(scenario.trajectory.start, dtype=float)
+    return np.array(reference.pose[0], dtype=float)
+
+
+def disturbance_samples(scenario: Scenario, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Motor-torque [N·m] and acceleration [m/s², rad/s²] disturbances at `times` (n,), each (n, 6) (Eq. 23)."""
+    torque = np.zeros((times.size, 6))
+    acceleration = np.zeros((times.size, 6))
+    disturbance = scenario.disturbance
+    if disturbance.kind == "none":
+        return torque, acceleration
+    sinusoid = np.array(as_six(disturbance.amplitude)) * np.sin(
+        np.outer(times, as_six(disturbance.frequency)) + np.array(as_six(disturbance.phase))
+    )
+    if disturbance.kind == "motor_torque":
+        return sinusoid, acceleration
+    return torque, sinusoid
+
+
+def robot_arrays(scenario: Scenario) -> RobotArrays:
+    """The scenario's robot as kernel arrays (SI, frame F)."""
+    robot = scenario.robot
+    motors = robot.motors if isinstance(robot.motors, (list, tuple)) else [robot.motors] * 6
+
+    def per_motor(field: str) -> np.ndarray:
+        return np.array([getattr(motor, field) for motor in motors], dtype=float)
+
+    cap_flags = {motor.cap_at_stall for motor in motors}
+    if len(cap_flags) > 1:
+        raise InputError("robot.motors: cap_at_stall must be the same for all six motors.")
+    return RobotArrays(
+        base_points=np.array([cable.base_point for cable in robot.cables], dtype=float),
+        platform_points=np.array([cable.platform_point for cable in robot.cables], dtype=float),
+        gravity=float(robot.gravity),
+        frame_height=float(robot.frame_height),
+        drum_radius=per_motor("drum_radius"),
+        rotor_inertia=per_motor("rotor_inertia"),
+        viscous_friction=per_motor("viscous_friction"),
+        stall_torque=per_motor("stall_torque"),
+        no_load_speed=per_motor("no_load_speed"),
+        cap_at_stall=cap_flags.pop(),
+    )
+
+
+def _controller_arrays(scenario: Scenario, gains: GainSet) -> ControllerArrays:
+    controller = scenario.controller
+    return ControllerArrays(
+        law=CONTROL_LAWS[controller.law],
+        switching_mode=SWITCHING_MODES[controller.switching],
+        boundary_layer=float(controller.boundary_layer),
+        sliding_slope=np.ascontiguousarray(gains.sliding_slope, dtype=float),
+        switching_gain=np.ascontiguousarray(gains.switching_gain, dtype=float),
+        stiffness=np.ascontiguousarray(gains.stiffness, dtype=float),
+        damping=np.ascontiguousarray(gains.damping, dtype=float),
+    )
+
+
+def _limit_arrays(scenario: Scenario, time_step: float, stop_on_violation: bool) -> LimitArrays:
+    limits = scenario.limits
+    return LimitArrays(
+        position_error_bound=math.inf if limits.position_error is None else float(limits.position_error),
+        dof_error_bound=np.full(6, math.inf) if limits.dof_error is None else np.array(as_six(limits.dof_error)),
+        error_window_final=limits.error_window == "final",
+        error_window_start_step=int(math.ceil(limits.error_window_start / time_step - 1e-9)),
+        min_tension=-math.inf if limits.min_tension is None else float(limits.min_tension),
+        max_condition=float(limits.max_condition),
+        max_pitch=float(limits.max_pitch),
+        stop_on_violation=stop_on_violation,
+    )
+
+
+def _step_count(duration: float, time_step: float) -> int:
+    steps = duration / time_step
+    n_steps = int(round(steps))
+    if n_steps < 1 or abs(steps - n_steps) > 1e-6 * max(1.0, steps):
+        raise InputError(
+            f"simulation.time_step: the duration {duration:g} s must be a whole number of time steps "
+            f"(time_step = {time_step:g} s gives {steps:.6g})."
+        )
+    return n_steps
+
+
+def _check_start(scenario: Scenario, robot: RobotArrays, initial_pose: np.ndarray) -> None:
+    """Refuse a start the model cannot integrate: a singular or ill-conditioned Jacobian at X(0)."""
+    kinematics = cable_kinematics(initial_pose, np.zeros(6), robot.base_points, robot.platform_points)
+    condition = np.linalg.cond(kinematics.jacobian.T, 1)
+    if not np.isfinite(condition) or condition > scenario.limits.max_condition:
+        raise InputError(
+            f"robot.cables: the cable Jacobian S_j is singular or ill-conditioned at the start pose "
+            f"{np.array2string(initial_pose, precision=4)} (cond = {condition:.3g} > limits.max_condition = "
+            f"{scenario.limits.max_condition:.3g}); the geometry is degenerate or the start pose is outside the "
+            "workspace the cables can control."
+        )
+
+
+def _event_time(step: int, time_step: float) -> float:
+    return float("nan") if step < 0 else step * time_step
+
+
+def _monitors(output: BatchOutput, element: int, time_step: float) -> Monitors:
+    end_step = int(output.end_step[element])
+    return Monitors(
+        status=STATUS_CODES[int(output.status[element])],
+        stopped=bool(output.stopped[element]),
+        event_time=_event_time(int(output.event_step[element]), time_step),
+        event_index=int(output.event_index[element]),
+        event_value=float(output.event_value[element]),
+        end_time=end_step * time_step,
+        max_torque_ratio=output.max_torque_ratio[element].copy(),
+        max_torque_ratio_time=output.max_torque_ratio_step[element] * time_step,
+        min_torque_margin=output.min_torque_margin[element].copy(),
+        max_position_error=float(output.max_position_error[element]),
+        max_position_error_time=_event_time(int(output.max_position_error_step[element]), time_step),
+        final_position_error=float(output.final_position_error[element]),
+        max_orientation_error=float(output.max_orientation_error[element]),
+        rms_position_error=float(np.sqrt(output.sum_squared_position_error[element] / (end_step + 1))),
+        max_dof_error=output.max_dof_error[element].copy(),
+        min_tension=output.min_tension[element].copy(),
+        max_tension=output.max_tension[element].copy(),
+        slack=bool(output.first_slack_step[element] >= 0),
+        first_slack_time=_event_time(int(output.first_slack_step[element]), time_step),
+        max_condition=float(output.max_condition[element]),
+    )
+
+
+def _recorded_steps(end_step: int, record_every: int, n_samples: int) -> np.ndarray:
+    """Step index of each recorded sample: every `record_every`-th step, then the step where the run ended."""
+    steps = np.arange(n_samples) * record_every
+    steps[-1] = end_step
+    return steps
+
+
+def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, record_every: int) -> Recording:
+    n_samples = int(output.trace_length[element])
+    trace = output.trace[element, :n_samples]
+    steps = _recorded_steps(int(output.end_step[element]), record_every, n_samples)
+    grid_rows = 2 * steps
+    excitation = prepared.excitation
+    pose = trace_channel(trace, TRACE_POSE).copy()
+    velocity = trace_channel(trace, TRACE_VELOCITY).copy()
+    torque = trace_channel(trace, TRACE_TORQUE).copy()
+    return Recording(
+        time=steps * prepared.time_step,
+        pose=pose,
+        velocity=velocity,
+        reference_pose=excitation.reference_pose[grid_rows],
+        reference_velocity=excitation.reference_velocity[grid_rows],
+        reference_acceleration=excitation.reference_acceleration[grid_rows],
+        error=pose - excitation.reference_pose[grid_rows],
+        sliding_surface=trace_channel(trace, TRACE_SURFACE).copy(),
+        motor_torque=torque,
+        motor_torque_applied=torque + excitation.disturbance_torque[grid_rows],
+        motor_speed=trace_channel(trace, TRACE_SPEED).copy(),
+        torque_upper=trace_channel(trace, TRACE_UPPER).copy(),
+        torque_lower=trace_channel(trace, TRACE_LOWER).copy(),
+        cable_tension=trace_channel(trace, TRACE_TENSION).copy(),
+        cable_length=trace_channel(trace, TRACE_LENGTH).copy(),
+        jacobian_condition=trace[:, TRACE_CONDITION].copy(),
+    )

@@ -1,0 +1,261 @@
+"""The CLI's input-error contract (DESIGN.md §3.1–3.2): exit code 2 and one short message that names the file,
+the line or `--set` override, the field path and what was expected; no traceback. Also the other exit codes,
+the `validate` and `schema` commands, and the lazy imports."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+import cablebot_cli.scenario
+from cablebot_cli.cli import app
+from cablebot_cli.presets import ROBOT_PRESETS
+
+runner = CliRunner()
+
+
+def line_of(text: str, fragment: str) -> int:
+    """1-based number of the first line of `text` containing `fragment`."""
+    return next(number for number, line in enumerate(text.splitlines(), start=1) if fragment in line)
+
+
+def with_explicit_robot(scenario_yaml: str, edit_robot) -> str:
+    """`scenario_yaml` with its preset robot written out explicitly, after `edit_robot(robot)` has changed it."""
+    robot = yaml.safe_load(yaml.safe_dump(ROBOT_PRESETS["icasbot"]))
+    edit_robot(robot)
+    return scenario_yaml.replace("robot: icasbot\n", yaml.safe_dump({"robot": robot}, sort_keys=False))
+
+
+def keep_five_cables(robot):
+    del robot["cables"][5]
+
+
+def put_base_points_on_a_line(robot):
+    for index, cable in enumerate(robot["cables"]):
+        cable["base_point"] = [0.1 * index, 0.0, 0.0]
+
+
+def assert_input_error(result, *fragments):
+    """Exit code 2, nothing on stdout, one `error:` line on stderr containing every fragment, no traceback."""
+    assert result.exit_code == 2, result.output
+    assert result.stdout == ""
+    assert result.stderr.startswith("error: ")
+    assert result.stderr.count("\n") == 1
+    assert "Traceback" not in result.output
+    for fragment in fragments:
+        assert fragment in result.stderr
+
+
+# (case, what to append to the minimal scenario or how to rewrite it, line marker, field path, expected words)
+BAD_FILE_CASES = [
+    ("wrong type", lambda text: text + "payload:\n  mass: heavy\n", "mass: heavy", "payload.mass",
+     "expected a valid number, found 'heavy' (a string)"),
+    ("unknown key", lambda text: text + "payload:\n  mas: 1.0\n", "mas: 1.0", "payload.mas",
+     "unknown key 'mas'; did you mean 'mass'?"),
+    ("negative mass", lambda text: text + "payload:\n  mass: -1\n", "mass: -1", "payload.mass",
+     "expected a number greater than or equal to 0, found -1"),
+    ("NaN", lambda text: text + "limits:\n  position_error: .nan\n", "position_error", "limits.position_error",
+     "expected a finite number, found nan"),
+    ("five cables", lambda text: with_explicit_robot(text, keep_five_cables), "cables:", "robot.cables",
+     "expected exactly 6 cables, got 5"),
+    ("collinear anchors", lambda text: with_explicit_robot(text, put_base_points_on_a_line), "cables:",
+     "robot.cables", "degenerate geometry: expected the six base_point entries to span a plane"),
+    ("start outside the workspace",
+     lambda text: text.replace("kind: circle", "kind: set_point\n  start: [0, 0, 1.5, 0, 0, 0]\n"
+                               "  target: [0, 0, 0.1, 0, 0, 0]\n  duration: 15"),
+     "start:", "trajectory.start", "z = 1.5 m is outside the workspace (0 < z < 1.2 m)"),
+    ("inverted DLCC range", lambda text: text + "dlcc:\n  payload_min: 5\n  payload_max: 2\n", "payload_max",
+     "dlcc.payload_max", "expected payload_max greater than payload_min = 5.0 kg, found 2.0 kg"),
+    ("zero tolerance", lambda text: text + "dlcc:\n  tolerance: 0\n", "tolerance", "dlcc.tolerance",
+     "expected a number greater than 0, found 0"),
+    ("zero error bound", lambda text: text + "limits:\n  position_error: 0\n", "position_error",
+     "limits.position_error",
+     "expected an error bound greater than 0 m, found 0; omit position_error (or set it to null) for no error "
+     "constraint"),
+    ("wrong length", lambda text: text.replace("sliding_slope: 20.0", "sliding_slope: [1, 2, 3]"),
+     "sliding_slope", "controller.gains.sliding_slope", "expected exactly 6 values (one per DOF"),
+    ("bad list item", lambda text: text.replace("sliding_slope: 20.0", "sliding_slope: [1, 2, -3, 4, 5, 6]"),
+     "sliding_slope", "controller.gains.sliding_slope[2]", "expected a number greater than 0, found -3"),
+    ("unknown kind", lambda text: text.replace("kind: circle", "kind: spiral"), "kind: spiral", "trajectory.kind",
+     "expected one of 'circle', 'set_point', 'waypoints', found 'spiral'"),
+    ("unknown preset", lambda text: text.replace("robot: icasbot", "robot: icasbott"), "robot:", "robot",
+     "unknown robot preset 'icasbott'; expected a mapping or one of: icasbot"),
+]
+
+
+@pytest.mark.parametrize(
+    ("rewrite", "line_marker", "field", "expected"),
+    [case[1:] for case in BAD_FILE_CASES],
+    ids=[case[0] for case in BAD_FILE_CASES],
+)
+def test_a_bad_scenario_file_is_an_input_error(
+    write_scenario, minimal_scenario_yaml, rewrite, line_marker, field, expected
+):
+    text = rewrite(minimal_scenario_yaml)
+    path = write_scenario(text)
+
+    result = runner.invoke(app, ["validate", str(path)])
+
+    assert_input_error(result, f"error: {path}:{line_of(text, line_marker)}: {field}: {expected}")
+
+
+def test_a_missing_field_names_its_section(write_scenario, minimal_scenario_yaml):
+    text = minimal_scenario_yaml.replace("    sliding_slope: 20.0\n", "")
+    path = write_scenario(text)
+
+    result = runner.invoke(app, ["validate", str(path)])
+
+    assert_input_error(result, f"{path}:{line_of(text, 'gains:')}: controller.gains.sliding_slope: required field")
+
+
+def test_a_missing_file(tmp_path):
+    path = tmp_path / "absent.yaml"
+
+    assert_input_error(runner.invoke(app, ["validate", str(path)]), f"error: {path}: no such file")
+
+
+def test_a_directory(tmp_path):
+    assert_input_error(runner.invoke(app, ["validate", str(tmp_path)]), f"error: {tmp_path}: is a directory")
+
+
+def test_invalid_yaml_gives_the_line_of_the_problem(write_scenario):
+    path = write_scenario("name: test\nrobot: icasbot\ncontroller: {gains: [1, 2}\n")
+
+    assert_input_error(runner.invoke(app, ["validate", str(path)]), f"error: {path}:3: invalid YAML:")
+
+
+def test_the_top_level_must_be_a_mapping(write_scenario):
+    path = write_scenario("- name\n- robot\n")
+
+    result = runner.invoke(app, ["validate", str(path)])
+
+    assert_input_error(result, f"error: {path}: expected a mapping of sections", "found a list of 2 items")
+
+
+def test_a_schema_violation_from_an_override_names_the_override(write_scenario, minimal_scenario_yaml):
+    path = write_scenario(minimal_scenario_yaml)
+
+    result = runner.invoke(app, ["validate", str(path), "--set", "payload.mass=-1"])
+
+    assert_input_error(result, f"error: {path} (--set payload.mass=-1): payload.mass: expected a number greater")
+
+
+@pytest.mark.parametrize(
+    ("override", "expected"),
+    [
+        ("payload.mass", "expected PATH=VALUE"),
+        ("payload.mass.grams=1", "cannot set 'grams' inside payload.mass"),
+        ("robot.cables.x=1", "expected an index 0..5 into robot.cables"),
+    ],
+)
+def test_a_malformed_override_is_an_input_error(write_scenario, minimal_scenario_yaml, override, expected):
+    path = write_scenario(minimal_scenario_yaml)
+
+    result = runner.invoke(app, ["validate", str(path), "--set", "payload.mass=2", "--set", override])
+
+    assert_input_error(result, f"--set {override}: {expected}")
+
+
+def test_several_problems_are_reported_briefly(write_scenario, minimal_scenario_yaml):
+    text = minimal_scenario_yaml + "payload:\n  mass: -1\nsimulation:\n  time_step: 0\n  record_every: 0\n"
+    path = write_scenario(text)
+
+    result = runner.invoke(app, ["validate", str(path)])
+
+    assert_input_error(result, "payload.mass: expected", "; also ", "simulation.time_step: expected", "(and 1 more)")
+
+
+def test_validate_prints_a_summary(example_scenario_path):
+    result = runner.invoke(app, ["validate", str(example_scenario_path), "--set", "dlcc.method=exact"])
+
+    assert result.exit_code == 0, result.output
+    assert result.stdout == (
+        f"ok: {example_scenario_path} (scenario 'icasbot_circle', circle, smc/sat, 8.0 s, DLCC search: exact)\n"
+    )
+
+
+def test_a_usage_error_keeps_exit_code_2():
+    result = runner.invoke(app, ["validate", "--no-such-option"])
+
+    assert result.exit_code == 2
+    assert "No such option" in result.output
+
+
+def test_an_internal_error_is_exit_code_1_without_traceback(monkeypatch, example_scenario_path):
+    def fail(*_):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(cablebot_cli.scenario, "load_scenario", fail)
+
+    result = runner.invoke(app, ["validate", str(example_scenario_path)])
+
+    assert result.exit_code == 1
+    assert result.stderr.startswith("internal error: RuntimeError: boom")
+    assert "Traceback" not in result.output
+
+
+def test_debug_reraises_an_internal_error(monkeypatch, example_scenario_path):
+    def fail(*_):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(cablebot_cli.scenario, "load_scenario", fail)
+
+    result = runner.invoke(app, ["--debug", "validate", str(example_scenario_path)])
+
+    assert result.exit_code == 1
+    assert isinstance(result.exception, RuntimeError)
+    assert str(result.exception) == "boom"
+
+
+def test_schema_goes_to_stdout():
+    result = runner.invoke(app, ["schema"])
+
+    assert result.exit_code == 0
+    schema = json.loads(result.stdout)
+    assert schema["title"] == "Scenario"
+    assert "controller" in schema["required"]
+
+
+def test_schema_never_overwrites_without_force(tmp_path):
+    output = tmp_path / "scenario.schema.json"
+    output.write_text("keep me", encoding="utf-8")
+
+    refused = runner.invoke(app, ["schema", "-o", str(output)])
+
+    assert_input_error(refused, f"error: {output}: already exists; pass --force to overwrite it")
+    assert output.read_text(encoding="utf-8") == "keep me"
+    forced = runner.invoke(app, ["schema", "-o", str(output), "--force"])
+    assert forced.exit_code == 0
+    assert json.loads(output.read_text(encoding="utf-8"))["title"] == "Scenario"
+
+
+def test_schema_refuses_a_directory(tmp_path):
+    assert_input_error(runner.invoke(app, ["schema", "-o", str(tmp_path), "--force"]), "is a directory")
+
+
+HEAVY_MODULES = ("numba", "scipy", "h5py", "control")
+
+IMPORTED_HEAVY_MODULES = f"""
+import sys
+from cablebot_cli.cli import main
+sys.argv = ["cablebot", *sys.argv[1:]]
+try:
+    main()
+except SystemExit as exit:
+    assert exit.code == 0, exit.code
+print(sorted(name for name in {HEAVY_MODULES!r} if name in sys.modules))
+"""
+
+
+@pytest.mark.parametrize("arguments", [["--help"], ["validate", "{example}"]], ids=["help", "validate"])
+def test_help_and_validate_import_no_heavy_module(example_scenario_path, arguments):
+    arguments = [argument.format(example=example_scenario_path) for argument in arguments]
+
+    completed = subprocess.run(
+        [sys.executable, "-c", IMPORTED_HEAVY_MODULES, *arguments], capture_output=True, text=True, check=True
+    )
+
+    assert completed.stdout.splitlines()[-1] == "[]"

@@ -1,0 +1,139 @@
+"""The closed loop against MODEL.md §7 checks 9, 14 (errors), 15 and 16, and the simulator's contracts.
+
+All runs go through `simulator.simulate`/`run_payloads`, the functions `cablebot simulate` uses.
+"""
+
+import numpy as np
+import pytest
+
+from cablebot_cli.scenario import load_scenario
+from cablebot_cli.simulator import prepare, run_payloads, simulate
+
+CIRCLE = "scenarios/icasbot_circle.yaml"
+DISTURBED = "scenarios/icasbot_circle_disturbed.yaml"
+P2P = "scenarios/icasbot_p2p.yaml"
+TABLE3_GAINS = [
+    "controller.gains.position_weight=[1.0, 1.0, 10.0, 1.0, 1.0, 1.0]",
+    "controller.gains.velocity_weight=[1.0, 1.0, 10.0, 1.0, 1.0, 1.0]",
+    "controller.gains.input_weight=[1.0, 1.0, 0.1, 1.0, 1.0, 1.0]",
+]
+
+
+def test_zero_error_tracking_of_the_circle_with_positive_tensions():
+    """Check 9 (RK4, dt = 2e-3): with m̂ = m and d = 0 the closed loop is Ẍ = a, so e ≡ 0 up to integration
+    error: max‖e‖ < 1e-6 m; T ∈ [2.718, 3.479] N and τ ∈ [0.0408, 0.0522] N·m (prototype, printed to 4 digits,
+    so ±1e-3 N and ±1e-4 N·m)."""
+    run = simulate(load_scenario(CIRCLE, ["simulation.time_step=0.002"]))
+    monitors, recording = run.monitors, run.recording
+    assert monitors.status == "completed" and not monitors.slack
+    assert monitors.max_position_error < 1e-6
+    assert recording.cable_tension.min() == pytest.approx(2.718, abs=1e-3)
+    assert recording.cable_tension.max() == pytest.approx(3.479, abs=1e-3)
+    assert recording.motor_torque.min() == pytest.approx(0.0408, abs=1e-4)
+    assert recording.motor_torque.max() == pytest.approx(0.0522, abs=1e-4)
+    np.testing.assert_allclose(monitors.min_tension, recording.cable_tension.min(axis=0))
+
+
+@pytest.mark.parametrize("payload, expected_error", [(1.0, 0.0225), (2.0, 0.0474), (4.7, 0.1230)])
+def test_nominal_model_error_grows_with_the_unknown_payload(payload, expected_error):
+    """Check 14: controller model without the payload, Table 2 gains, sat Φ = 10: max‖e_pos‖ (prototype, ±5e-4 m)."""
+    scenario = load_scenario(CIRCLE, ["controller.model_mass=nominal", "limits.position_error=1.0"])
+    (run,) = run_payloads(prepare(scenario), [payload], record=False)
+    assert run.monitors.max_position_error == pytest.approx(expected_error, abs=5e-4)
+
+
+def _settling_time(time, error_norm, fraction=0.02):
+    outside = np.nonzero(error_norm > fraction * error_norm[0])[0]
+    return time[outside[-1] + 1]
+
+
+def _decoupled_error(time, initial_error, stiffness, damping):
+    """Closed form of ë + k_d ė + k_p e = 0, e(0) = e₀, ė(0) = 0, per DOF (shape (n, 3))."""
+    roots = np.stack([np.roots([1.0, d, k]) for k, d in zip(stiffness, damping)]).astype(complex)
+    first, second = roots[:, 0], roots[:, 1]
+    coefficient_first = -second * initial_error / (first - second)
+    coefficient_second = first * initial_error / (first - second)
+    return np.real(coefficient_first * np.exp(np.outer(time, first)) + coefficient_second * np.exp(np.outer(time, second)))
+
+
+@pytest.mark.parametrize(
+    "overrides, stiffness, damping, expected_settling",
+    [
+        ([], [10, 10, 83.666003], [10.954451, 22.803509, 71.884157], 3.3),
+        (TABLE3_GAINS, [1, 1, 10], [np.sqrt(3), np.sqrt(3), np.sqrt(120)], 3.95),
+    ],
+    ids=["eq24", "table3"],
+)
+def test_point_to_point_settles_like_the_decoupled_error_system(overrides, stiffness, damping, expected_settling):
+    """Check 15: known payload ⇒ Ẍ = a, so each DOF follows ë + k_d ė + k_p e = 0 exactly (closed form, 1e-6 m
+    for RK4 at dt = 1 ms); 2%-settling 3.3 s (Eq. 24) and 3.9–4.0 s (Table 3), ±0.1 s; final error 0."""
+    run = simulate(load_scenario(P2P, ["payload.mass=0.0", *overrides]))
+    recording = run.recording
+    initial_error = recording.error[0, :3]
+    np.testing.assert_allclose(
+        recording.error[:, :3], _decoupled_error(recording.time, initial_error, stiffness, damping), atol=1e-6
+    )
+    error_norm = np.linalg.norm(recording.error[:, :3], axis=1)
+    assert _settling_time(recording.time, error_norm) == pytest.approx(expected_settling, abs=0.1)
+    assert run.monitors.final_position_error < 1e-6
+
+
+def test_torque_disturbance_with_the_default_boundary_layer_diverges_and_says_when_and_why():
+    """Check 16: Eq. 23 with Φ = 10 diverges (the platform tumbles out of the workspace the coordinates cover);
+    the run stops, and records the reason, the time and the offending value."""
+    run = simulate(load_scenario(DISTURBED, ["controller.boundary_layer=10.0"]))
+    monitors = run.monitors
+    assert monitors.stopped
+    assert monitors.status in {"left_workspace", "orientation_singular", "ill_conditioned", "non_finite"}
+    assert 0.0 < monitors.event_time < 8.0
+    assert monitors.end_time == pytest.approx(monitors.event_time)
+    assert run.recording.time[-1] == pytest.approx(monitors.event_time)
+
+
+def test_torque_disturbance_with_a_thin_boundary_layer_is_rejected():
+    """Check 16: Φ = 1: ‖e_pos‖ ≤ 0.026 m and every tension stays positive."""
+    monitors = simulate(load_scenario(DISTURBED)).monitors
+    assert monitors.status == "completed"
+    assert monitors.max_position_error <= 0.026
+    assert not monitors.slack and monitors.min_tension.min() > 0
+
+
+def test_acceleration_disturbance_gives_the_linear_steady_state_amplitude():
+    """Check 16, acceleration reading: in the band each DOF is ë + k_d ė + k_p e = d(t), so the steady error
+    amplitude is A/|k_p − ω² + j k_d ω| = 0.5/|375 + 200j| = 1.18 mm per DOF, √3× that for the three in-phase
+    translations: 2.04 mm (MODEL.md rounds to "≤ 2 mm"). The start transient may add a little: 5%."""
+    monitors = simulate(load_scenario(DISTURBED, ["disturbance.kind=acceleration", "controller.boundary_layer=10.0"])).monitors
+    steady_amplitude = np.sqrt(3) * 0.5 / abs(400 - 25 + 1j * 40 * 5)
+    assert monitors.max_position_error == pytest.approx(steady_amplitude, rel=0.05)
+
+
+def test_a_batch_of_payloads_gives_the_same_numbers_as_separate_runs():
+    """The batch axis is independent per element: bitwise the same monitors as one-payload calls."""
+    prepared = prepare(load_scenario(CIRCLE, ["controller.model_mass=nominal", "limits.position_error=1.0"]))
+    payloads = [0.0, 1.5, 3.0]
+    batch = run_payloads(prepared, payloads, record=False)
+    for payload, batched in zip(payloads, batch):
+        (single,) = run_payloads(prepared, [payload], record=False)
+        assert batched.monitors.max_position_error == single.monitors.max_position_error
+        np.testing.assert_array_equal(batched.monitors.max_torque_ratio, single.monitors.max_torque_ratio)
+
+
+def test_recording_and_monitors_agree():
+    run = simulate(load_scenario(CIRCLE, ["controller.model_mass=nominal", "payload.mass=2.0", "limits.position_error=1.0"]))
+    recording, monitors = run.recording, run.monitors
+    error_norm = np.linalg.norm(recording.error[:, :3], axis=1)
+    assert monitors.max_position_error == pytest.approx(error_norm.max(), rel=1e-12)
+    usage = np.where(recording.motor_torque >= 0, recording.motor_torque / recording.torque_upper,
+                     recording.motor_torque / recording.torque_lower)
+    np.testing.assert_allclose(monitors.max_torque_ratio, usage.max(axis=0), rtol=1e-12)
+    # β̇ = −q̇/r [R3]: central differences of the recorded cable lengths (O(dt²) ≈ 1e-6 relative).
+    speed_from_lengths = -(recording.cable_length[2:] - recording.cable_length[:-2]) / (2e-3 * 0.015)
+    np.testing.assert_allclose(recording.motor_speed[1:-1], speed_from_lengths, atol=2e-3)
+
+
+def test_a_torque_violation_is_reported_without_stopping_a_simulation():
+    """Check 12's case as a plain simulation: 4 kg with the Eq. 24 gains exceeds the envelope at t = 0."""
+    monitors = simulate(load_scenario(P2P)).monitors
+    assert monitors.status == "torque_limit"
+    assert not monitors.stopped and monitors.end_time == pytest.approx(15.0)
+    assert monitors.event_time == 0.0 and monitors.event_value > 1.0
