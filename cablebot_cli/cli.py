@@ -14,6 +14,9 @@ load numba, scipy, h5py or python-control.
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -150,6 +153,95 @@ def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) ->
     typer.echo(_gain_table(design_gains(scenario.controller), scenario))
 
 
+EXIT_REGRESSION = 3
+
+
+@app.command()
+def dlcc(
+    scenario_file: ScenarioArgument,
+    output: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Result file (default: results/<scenario name>.dlcc.h5).", show_default=False),
+    ] = None,
+    force: ForceOption = False,
+    overrides: OverridesOption = None,
+    quiet: QuietOption = False,
+) -> None:
+    """Search the Dynamic Load Carrying Capacity of a scenario (its `dlcc` section) and write the result."""
+    from cablebot_cli.jobs import dlcc_to_file
+    from cablebot_cli.results import format_table
+    from cablebot_cli.scenario import load_scenario
+
+    scenario = load_scenario(scenario_file, overrides or ())
+    _announce_compile(quiet)
+    with _progress_bar(quiet) as progress:
+        job = dlcc_to_file(scenario, output, force=force, progress=progress)
+    if not quiet:
+        typer.echo(format_table(job.summary))
+        typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+
+
+@app.command()
+def check(
+    scenario_files: Annotated[
+        list[Path] | None,
+        typer.Argument(metavar="[SCENARIO]...", help="Scenario YAML files (default: every scenarios/*.yaml).",
+                       show_default=False),
+    ] = None,
+    baseline: Annotated[Path, typer.Option("--baseline", help="Directory of the baseline files.")] = Path(
+        "results/reference"
+    ),
+    update: Annotated[
+        bool, typer.Option("--update", help="Rewrite the baselines with the figures now, keeping their tolerances.")
+    ] = False,
+    jobs: Annotated[
+        int | None,
+        typer.Option("--jobs", "-j", min=1, help="Scenarios run in parallel (default: the number of cores).",
+                     show_default=False),
+    ] = None,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress lines on stderr.")] = False,
+) -> None:
+    """Re-run scenarios and check their summary figures against the baselines; exit 3 when any moved."""
+    from cablebot_cli import regression
+
+    paths = scenario_files or regression.shipped_scenarios()
+    options = {
+        "jobs": jobs or regression.default_jobs(),
+        "every_scenario": not scenario_files,
+        "on_progress": None if quiet else lambda *progress: typer.echo(regression.format_progress(*progress), err=True),
+    }
+    _announce_compile(quiet)
+    if update:
+        typer.echo(regression.format_update_report(regression.update_baselines(paths, baseline, **options)))
+        return
+    report = regression.check_scenarios(paths, baseline, **options)
+    typer.echo(regression.format_check_report(report))
+    if not report.passed:
+        raise typer.Exit(EXIT_REGRESSION)
+
+
+@app.command()
+def plot(
+    result_file: Annotated[
+        Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
+    ],
+    output_dir: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Directory for the figures (default: <stem>_plots/ beside the file).",
+                     show_default=False),
+    ] = None,
+    fmt: Annotated[str, typer.Option("--format", help="Figure format: png, svg or pdf.")] = "png",
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing figures.")] = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Draw the figures of a result file, one file per view (path, errors, torques, ...; a DLCC search's history)."""
+    from cablebot_cli.plots import plot_result
+
+    paths = plot_result(result_file, output_dir, fmt=fmt, force=force)
+    if not quiet:
+        typer.echo("wrote " + ", ".join(str(path) for path in paths))
+
+
 def main() -> None:
     """Entry point of the `cablebot` console script and of `python -m cablebot_cli`."""
     app(prog_name="cablebot")
@@ -221,3 +313,22 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
         lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
     lines.append("Rotational DOFs: k in rad/s^2.")
     return "\n".join(lines)
+
+
+@contextmanager
+def _progress_bar(quiet: bool) -> Iterator[Callable[[int, int, str], None] | None]:
+    """A rich progress bar on stderr while a search runs, when stderr is a terminal and not `--quiet`."""
+    if quiet or not sys.stderr.isatty():
+        yield None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"), TimeElapsedColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task("DLCC search", total=None)
+
+        def advance(completed: int, expected: int, description: str) -> None:
+            bar.update(task, completed=completed, total=expected, description=description)
+
+        yield advance

@@ -6,7 +6,9 @@ from other files, so an edit to, say, `robot/linalg.py` would leave a stale `clo
 therefore lives in a directory named after a hash of every compiled module's source: any edit starts a fresh one.
 
 `error_model="numpy"` lets a division by zero give inf/NaN (which the monitors catch and report as a non-finite
-state) instead of raising, and removes a branch from every division in the hot loop.
+state) instead of raising, and removes a branch from every division in the hot loop. `fastmath={"contract"}`
+allows fused multiply-adds (one rounding instead of two; about 10% faster) and nothing else: no reassociation, and
+NaN and inf keep their meaning, which the divergence monitors rely on.
 """
 
 import hashlib
@@ -57,13 +59,15 @@ def _cache_directory() -> Path:
 KERNEL_CACHE_DIRECTORY = _cache_directory()
 numba.config.CACHE_DIR = str(KERNEL_CACHE_DIRECTORY)
 
-compiled = partial(njit, cache=True, error_model="numpy")
+_FUSED_MULTIPLY_ADD = {"contract"}
+
+compiled = partial(njit, cache=True, error_model="numpy", fastmath=_FUSED_MULTIPLY_ADD)
 """Decorator for a compiled function."""
 
-compiled_inline = partial(njit, cache=True, error_model="numpy", inline="always")
+compiled_inline = partial(njit, cache=True, error_model="numpy", inline="always", fastmath=_FUSED_MULTIPLY_ADD)
 """Decorator for a small compiled helper that is inlined into its callers."""
 
-compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True)
+compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True, fastmath=_FUSED_MULTIPLY_ADD)
 """Decorator for the batch driver, which releases the GIL so that threads can run slices of a batch at once.
 (numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
 

@@ -10,13 +10,24 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from cablebot_cli.outcome import Run
+from cablebot_cli.controllers.design import design_gains
+from cablebot_cli.dlcc import ProgressCallback, find_dlcc
+from cablebot_cli.outcome import DlccResult, Run
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import SummaryRow, refuse_overwrite, simulation_summary, summary_table_paths, write_simulation
+from cablebot_cli.results import (
+    SummaryRow,
+    dlcc_summary,
+    refuse_overwrite,
+    simulation_summary,
+    summary_table_paths,
+    write_dlcc,
+    write_simulation,
+)
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.simulator import prepare, run_payloads
 
 DEFAULT_RESULTS_DIRECTORY = Path("results")
+DLCC_SUFFIX = ".dlcc.h5"
 
 
 @dataclass(frozen=True)
@@ -31,6 +42,12 @@ class SimulationJob:
 
 def default_output_path(scenario: Scenario, suffix: str = ".h5") -> Path:
     return DEFAULT_RESULTS_DIRECTORY / f"{scenario.name}{suffix}"
+
+
+def simulation_figures(scenario: Scenario) -> list[SummaryRow]:
+    """The summary figures of `cablebot simulate` for `scenario`, computed without writing any file."""
+    (run,) = run_payloads(prepare(scenario), [scenario.payload.mass], record=False)
+    return simulation_summary(run, position_error_bound=scenario.limits.position_error)
 
 
 def simulate_to_file(scenario: Scenario, output: Path | None = None, *, force: bool = False) -> SimulationJob:
@@ -57,3 +74,44 @@ def simulate_to_file(scenario: Scenario, output: Path | None = None, *, force: b
         force=force,
     )
     return SimulationJob(run=run, summary=summary, result_path=result_path, table_paths=table_paths)
+
+
+@dataclass(frozen=True)
+class DlccJob:
+    """What `dlcc_to_file` produced."""
+
+    result: DlccResult
+    summary: list[SummaryRow]
+    result_path: Path
+    table_paths: tuple[Path, Path]
+
+
+def dlcc_figures(scenario: Scenario) -> list[SummaryRow]:
+    """The summary figures of `cablebot dlcc` for `scenario`, computed without writing any file."""
+    return dlcc_summary(find_dlcc(scenario), position_error_bound=scenario.limits.position_error)
+
+
+def dlcc_to_file(
+    scenario: Scenario, output: Path | None = None, *, force: bool = False, progress: ProgressCallback | None = None
+) -> DlccJob:
+    """Run `cablebot dlcc`: the DLCC search of the scenario's `dlcc` section, written as DESIGN.md §3.3–3.4.
+
+    Refuses (InputError) before any computation when an output exists and `force` is False.
+    """
+    result_path = Path(output) if output is not None else default_output_path(scenario, DLCC_SUFFIX)
+    table_paths = summary_table_paths(result_path)
+    refuse_overwrite([result_path, *table_paths], force=force)
+    result = find_dlcc(scenario, progress=progress)
+    summary = dlcc_summary(result, position_error_bound=scenario.limits.position_error)
+    write_dlcc(
+        result_path,
+        result,
+        scenario_name=scenario.name,
+        scenario_yaml=scenario.to_yaml(),
+        scenario_sha256=scenario.sha256(),
+        gains=design_gains(scenario.controller),
+        summary_rows=summary,
+        extra_root_attrs=software_versions(),
+        force=force,
+    )
+    return DlccJob(result=result, summary=summary, result_path=result_path, table_paths=table_paths)

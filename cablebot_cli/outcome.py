@@ -101,3 +101,51 @@ class Run:
     payload_mass: float  # kg
     monitors: Monitors
     recording: Recording | None
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One payload tried by a DLCC search (MODEL.md §6 `check`), reduced to what the search history keeps."""
+
+    payload_mass: float  # kg
+    feasible: bool
+    constraint: str  # "none" when feasible, else the status that made it infeasible (a STATUS_CODES value)
+    index: int  # motor (torque, tension) or DOF (error) of the violation, 0-based; −1 when none
+    time: float  # s, when the violation happened; NaN when feasible
+    torque_ratio: float  # max over motors and t of the envelope usage (> 1 = outside), up to where the run stopped
+    error_ratio: float  # max over the error window of ‖e_xyz‖ / E (> 1 = outside); NaN without an error bound
+    torque_margin: float  # N·m, min over motors and t of min(τ_u − τ_c, τ_c − τ_l)
+    error_margin: float  # m, E − max ‖e_xyz‖; NaN without an error bound
+    search_round: int  # 0-based round (grid/bisect) or increment number (linear) in which it was tried
+
+
+@dataclass(frozen=True)
+class CapacityProfile:
+    """The paper's "DLCC at each time" (MODEL.md §6 variant 3): the payload each instant alone would allow."""
+
+    time: np.ndarray  # (N,) s
+    capacity: np.ndarray  # (N,) kg; +inf where no motor constrains the payload at that instant
+    binding_motor: np.ndarray  # (N,) int, 0-based motor that sets the capacity at that instant, −1 when none
+
+
+@dataclass(frozen=True)
+class DlccResult:
+    """The answer of a DLCC search, with what it cost and the runs either side of the capacity."""
+
+    method: str  # grid | linear | bisect | exact
+    outcome: str  # "found" | "feasible_over_range" | "infeasible_at_minimum"
+    capacity: float  # kg: the heaviest feasible payload found (within `tolerance`); payload_max when never
+    #                  infeasible; NaN when even payload_min is infeasible
+    tolerance: float  # kg
+    payload_min: float  # kg
+    payload_max: float  # kg
+    binding: Trial | None  # the first infeasible trial just above the capacity (None when never infeasible)
+    monotone: bool  # False when a heavier payload than an infeasible one was found feasible again
+    warnings: tuple[str, ...]
+    trials: tuple[Trial, ...]  # the search history, in the order tried
+    runs: int  # closed-loop trajectories integrated
+    simulated_seconds: float  # s of simulated time integrated in all
+    wall_seconds: float  # s
+    last_feasible: Run | None  # recorded run at the capacity
+    first_infeasible: Run | None  # recorded run at the binding payload
+    profile: CapacityProfile | None  # `exact` only

@@ -48,7 +48,7 @@ import numpy as np
 
 from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
-from cablebot_cli.outcome import DOF_NAMES, STATUS_COMPLETED, Monitors, Recording, Run
+from cablebot_cli.outcome import DOF_NAMES, STATUS_COMPLETED, DlccResult, Monitors, Recording, Run, Trial
 
 LAYOUT_VERSION = 1
 """Version of the HDF5 layout this module writes and reads; bumped on any incompatible change."""
@@ -658,6 +658,154 @@ def write_simulation(
             extra_root_attrs=extra_root_attrs,
         )
         write_run_group(file, run)
+        write_gains_group(file, gains)
+        write_summary_group(file, summary_rows)
+    write_summary_tables(target, summary_rows, force=force)
+    return target
+
+
+# ---------------------------------------------------------------------------------------------------
+# DLCC result (DESIGN.md §3.3 `dlcc/`, §3.4)
+# ---------------------------------------------------------------------------------------------------
+
+DLCC_LAST_FEASIBLE = "dlcc/last_feasible"
+DLCC_FIRST_INFEASIBLE = "dlcc/first_infeasible"
+
+_TRIAL_SPECS: tuple[tuple[str, str, str], ...] = (
+    ("payload_mass", "kg", "payload mass tried"),
+    ("feasible", _NOT_A_QUANTITY, "whether every constraint held along the whole trajectory"),
+    ("constraint", _NOT_A_QUANTITY, "what made the trial infeasible ('none' when feasible): a run status"),
+    ("index", _NOT_A_QUANTITY, "0-based motor (torque_limit, min_tension) or DOF (error_bound) of the violation, -1 if none"),
+    ("time", "s", "time of the first violation, NaN when feasible"),
+    ("torque_ratio", _DIMENSIONLESS, "peak commanded torque / torque-speed envelope over motors and time (> 1 = outside)"),
+    ("error_ratio", _DIMENSIONLESS, "max position error over the window / error bound E (> 1 = outside); NaN without E"),
+    ("torque_margin", _TORQUE_UNITS, "min over motors and time of the distance to the envelope (< 0 = outside)"),
+    ("error_margin", "m", "E minus the max position error over the window; NaN without E"),
+    ("search_round", _NOT_A_QUANTITY, "0-based round (grid, bisect) or increment (linear) of the search"),
+)
+
+
+def describe_trial(trial: Trial) -> str:
+    """"torque_limit on motor 2 at t = 1.903 s" for an infeasible trial, "feasible" otherwise."""
+    if trial.feasible:
+        return "feasible"
+    target = _event_target(trial.constraint, trial.index)
+    where = f" on {target}" if target else ""
+    when = f" at t = {trial.time:.6g} s" if math.isfinite(trial.time) else ""
+    return f"{trial.constraint}{where}{when}"
+
+
+def dlcc_summary(result: DlccResult, *, position_error_bound: float | None) -> list[SummaryRow]:
+    """The summary table of a DLCC search (DESIGN.md §3.4): capacity, binding constraint, the margins of every
+    constraint at the capacity (from the run there), and the search cost."""
+    rows = [
+        SummaryRow("DLCC", float(result.capacity), "kg"),
+        SummaryRow("outcome", result.outcome, ""),
+        SummaryRow("method", result.method, ""),
+        SummaryRow("tolerance", float(result.tolerance), "kg"),
+        SummaryRow("payload range searched", f"{result.payload_min:g} to {result.payload_max:g}", "kg"),
+    ]
+    if result.binding is not None:
+        rows += [
+            SummaryRow("binding constraint", describe_trial(result.binding), ""),
+            SummaryRow("binding payload", float(result.binding.payload_mass), "kg"),
+        ]
+    rows.append(SummaryRow("feasibility monotone in payload", bool(result.monotone), ""))
+    if result.last_feasible is not None:
+        monitors = result.last_feasible.monitors
+        rows += [
+            SummaryRow(f"at capacity: motor {motor + 1} peak torque / envelope", float(ratio), "")
+            for motor, ratio in enumerate(monitors.max_torque_ratio)
+        ]
+        rows.append(SummaryRow("at capacity: min torque margin", float(np.min(monitors.min_torque_margin)), _TORQUE_UNITS))
+        rows.append(SummaryRow("at capacity: max position error", float(monitors.max_position_error), "m"))
+        if position_error_bound is not None:
+            rows.append(SummaryRow("position error bound", float(position_error_bound), "m"))
+            rows.append(SummaryRow("at capacity: error margin", float(position_error_bound - monitors.max_position_error), "m"))
+        rows.append(SummaryRow("at capacity: min tension", float(np.min(monitors.min_tension)), "N"))
+    rows += [
+        SummaryRow("runs", float(result.runs), ""),
+        SummaryRow("simulated time", float(result.simulated_seconds), "s"),
+        SummaryRow("wall time", float(result.wall_seconds), "s"),
+    ]
+    rows += [SummaryRow(f"warning {number + 1}", text, "") for number, text in enumerate(result.warnings)]
+    return rows
+
+
+def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
+    """`dlcc/` with the answer as attributes, `dlcc/history/*` (one row per trial), the runs either side of
+    the capacity, and `dlcc/profile/*` when the search computed one."""
+    group = file.create_group("dlcc", track_order=True)
+    binding = result.binding
+    answer = {
+        "method": result.method,
+        "outcome": result.outcome,
+        "capacity": float(result.capacity),
+        "capacity.unit": "kg",
+        "tolerance": float(result.tolerance),
+        "payload_min": float(result.payload_min),
+        "payload_max": float(result.payload_max),
+        "binding_constraint": binding.constraint if binding else "none",
+        "binding_index": int(binding.index) if binding else -1,
+        "binding_time": float(binding.time) if binding else float("nan"),
+        "binding_payload": float(binding.payload_mass) if binding else float("nan"),
+        "monotone": bool(result.monotone),
+        "warnings": "\n".join(result.warnings),
+        "runs": int(result.runs),
+        "simulated_seconds": float(result.simulated_seconds),
+        "wall_seconds": float(result.wall_seconds),
+    }
+    for name, value in answer.items():
+        group.attrs[name] = value
+    for field, units, description in _TRIAL_SPECS:
+        values = [getattr(trial, field) for trial in result.trials]
+        if field == "constraint":
+            data = np.array(values, dtype=h5py.string_dtype("utf-8"))
+        else:
+            data = np.array(values)
+        dataset = group.create_dataset(f"history/{field}", data=data)
+        _describe(dataset, units=units, description=description, columns=None)
+    for path, run in ((DLCC_LAST_FEASIBLE, result.last_feasible), (DLCC_FIRST_INFEASIBLE, result.first_infeasible)):
+        if run is not None:
+            write_run_group(file.create_group(path, track_order=True), run)
+    if result.profile is not None:
+        profile = result.profile
+        for name, values, units, description in (
+            ("time", profile.time, "s", "sample times of the capacity profile"),
+            ("capacity", profile.capacity, "kg", "payload each instant alone allows (inf where no motor limits it)"),
+            ("binding_motor", profile.binding_motor, _NOT_A_QUANTITY, "0-based motor setting the capacity, -1 if none"),
+        ):
+            dataset = _write_array(group, f"profile/{name}", np.asarray(values), compress=True)
+            _describe(dataset, units=units, description=description, columns=None)
+
+
+def write_dlcc(
+    path: StrPath,
+    result: DlccResult,
+    *,
+    scenario_name: str,
+    scenario_yaml: str,
+    scenario_sha256: str,
+    gains: GainsLike,
+    summary_rows: Sequence[SummaryRow],
+    extra_root_attrs: Mapping[str, str | float | int] | None = None,
+    force: bool = False,
+) -> Path:
+    """Write the result of `cablebot dlcc` (kind "dlcc", root status = the search outcome) and its summary
+    tables, atomically, with the same refusal rules as `write_simulation`. Returns the HDF5 path."""
+    target = Path(path)
+    refuse_overwrite([target, *summary_table_paths(target)], force=force)
+    with atomic_h5_file(target, force=force) as file:
+        write_root_attributes(
+            file,
+            kind="dlcc",
+            scenario_name=scenario_name,
+            scenario_yaml=scenario_yaml,
+            scenario_sha256=scenario_sha256,
+            status=result.outcome,
+            extra_root_attrs=extra_root_attrs,
+        )
+        _write_dlcc_group(file, result)
         write_gains_group(file, gains)
         write_summary_group(file, summary_rows)
     write_summary_tables(target, summary_rows, force=force)

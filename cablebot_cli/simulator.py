@@ -63,7 +63,7 @@ class PreparedSimulation:
         return self.excitation.time_step
 
 
-def prepare(scenario: Scenario, *, stop_on_violation: bool = False) -> PreparedSimulation:
+def prepare(scenario: Scenario) -> PreparedSimulation:
     """Build the kernel inputs of `scenario`. Raises InputError when the scenario cannot run (see `_check_start`)."""
     time_step = scenario.simulation.time_step
     n_steps = _step_count(scenario.duration, time_step)
@@ -80,7 +80,7 @@ def prepare(scenario: Scenario, *, stop_on_violation: bool = False) -> PreparedS
         gains=gains,
         robot=robot,
         controller=_controller_arrays(scenario, gains),
-        limits=_limit_arrays(scenario, time_step, stop_on_violation),
+        limits=_limit_arrays(scenario, time_step),
         excitation=Excitation(
             time_step,
             np.ascontiguousarray(reference.pose),
@@ -101,8 +101,13 @@ def simulate(scenario: Scenario, *, record: bool = True) -> Run:
     return run_payloads(prepare(scenario), [scenario.payload.mass], record=record)[0]
 
 
-def run_payloads(prepared: PreparedSimulation, payload_masses: Sequence[float], *, record: bool) -> list[Run]:
+def run_payloads(
+    prepared: PreparedSimulation, payload_masses: Sequence[float], *, record: bool, stop_on_violation: bool = False
+) -> list[Run]:
     """Integrate one closed loop per payload mass [kg] in a single batched kernel call.
+
+    `stop_on_violation` ends each run at its first constraint violation, as a DLCC trial does (divergence
+    always ends a run); otherwise violations are reported and the run goes on.
 
     The plant carries platform + payload (a point mass at the CoM, or with the inertia scaled by (m+m_p)/m when
     `payload.inertia_scaling`); the controller's model carries the platform alone (`model_mass: nominal`) or
@@ -125,7 +130,7 @@ def run_payloads(prepared: PreparedSimulation, payload_masses: Sequence[float], 
         prepared.n_steps,
         prepared.robot,
         prepared.controller,
-        prepared.limits,
+        prepared.limits._replace(stop_on_violation=stop_on_violation),
         prepared.excitation,
         plant_mass,
         plant_inertia,
@@ -218,7 +223,7 @@ def _controller_arrays(scenario: Scenario, gains: GainSet) -> ControllerArrays:
     )
 
 
-def _limit_arrays(scenario: Scenario, time_step: float, stop_on_violation: bool) -> LimitArrays:
+def _limit_arrays(scenario: Scenario, time_step: float) -> LimitArrays:
     limits = scenario.limits
     return LimitArrays(
         position_error_bound=math.inf if limits.position_error is None else float(limits.position_error),
@@ -228,7 +233,7 @@ def _limit_arrays(scenario: Scenario, time_step: float, stop_on_violation: bool)
         min_tension=-math.inf if limits.min_tension is None else float(limits.min_tension),
         max_condition=float(limits.max_condition),
         max_pitch=float(limits.max_pitch),
-        stop_on_violation=stop_on_violation,
+        stop_on_violation=False,
     )
 
 

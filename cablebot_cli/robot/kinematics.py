@@ -15,8 +15,21 @@ from cablebot_cli.jit import compiled, compiled_inline
 
 
 @compiled
-def rotation_matrix_into(roll: float, pitch: float, yaw: float, rotation: np.ndarray) -> None:
-    """Fill `rotation` (3×3) with R = Rz(yaw)·Ry(pitch)·Rx(roll), body frame → F."""
+def orientation_matrices_into(
+    roll: float,
+    pitch: float,
+    yaw: float,
+    roll_rate: float,
+    pitch_rate: float,
+    rotation: np.ndarray,
+    rate_matrix: np.ndarray,
+    rate_matrix_dot: np.ndarray,
+) -> None:
+    """Fill R = Rz(yaw)·Ry(pitch)·Rx(roll) (body → F), P with ω_b = P Θ̇, and Ṗ, each 3×3 (MODEL.md §1.1).
+
+    One function for the three so that the six sines and cosines are computed once per evaluation.
+    det P = cos(pitch): the coordinates are singular at pitch = ±90°.
+    """
     cr, sr = np.cos(roll), np.sin(roll)
     cp, sp = np.cos(pitch), np.sin(pitch)
     cy, sy = np.cos(yaw), np.sin(yaw)
@@ -29,18 +42,6 @@ def rotation_matrix_into(roll: float, pitch: float, yaw: float, rotation: np.nda
     rotation[2, 0] = -sp
     rotation[2, 1] = cp * sr
     rotation[2, 2] = cp * cr
-
-
-@compiled
-def euler_rate_matrices_into(
-    roll: float, pitch: float, roll_rate: float, pitch_rate: float, rate_matrix: np.ndarray, rate_matrix_dot: np.ndarray
-) -> None:
-    """Fill P (3×3), with body angular velocity ω_b = P Θ̇, and its time derivative Ṗ (MODEL.md §1.1).
-
-    det P = cos(pitch): the coordinates are singular at pitch = ±90°.
-    """
-    cr, sr = np.cos(roll), np.sin(roll)
-    cp, sp = np.cos(pitch), np.sin(pitch)
     rate_matrix[0, 0] = 1.0
     rate_matrix[0, 1] = 0.0
     rate_matrix[0, 2] = -sp
@@ -86,8 +87,7 @@ def cable_kinematics_into(
     jacobian : (6,6) output; row i is [−u_iᵀ, −((R b_i) × u_i)ᵀ R P], u_i the unit vector platform → anchor.
     jacobian_rate_term : (6,) output (Ṡ_j Ẋ)_i = u_i·l̈⁰_i + (‖l̇_i‖² − (u_i·l̇_i)²)/q_i [m/s²], i.e. q̈ at Ẍ = 0.
     """
-    rotation_matrix_into(pose[3], pose[4], pose[5], rotation)
-    euler_rate_matrices_into(pose[3], pose[4], velocity[3], velocity[4], rate_matrix, rate_matrix_dot)
+    orientation_matrices_into(pose[3], pose[4], pose[5], velocity[3], velocity[4], rotation, rate_matrix, rate_matrix_dot)
 
     # 3-vectors are tuples so that the hot loop never touches the heap.
     euler_rates = (velocity[3], velocity[4], velocity[5])
@@ -95,6 +95,12 @@ def cable_kinematics_into(
     # Velocity-only part of the world angular acceleration, ω̇⁰ = R Ṗ Θ̇ (the part that survives at Ẍ = 0).
     omega_dot = _matrix_times(rotation, _matrix_times(rate_matrix_dot, euler_rates))
     linear_velocity = (velocity[0], velocity[1], velocity[2])
+    # Rows of R P, shared by every cable's angular Jacobian entries −(R b_i × u_i)ᵀ R P.
+    rotation_times_rate = (
+        _row_times(rotation, 0, rate_matrix),
+        _row_times(rotation, 1, rate_matrix),
+        _row_times(rotation, 2, rate_matrix),
+    )
 
     for cable in range(6):
         attachment = _matrix_times(rotation, (platform_points[cable, 0], platform_points[cable, 1], platform_points[cable, 2]))
@@ -110,11 +116,10 @@ def cable_kinematics_into(
         moment_arm = _cross(attachment, unit)
         for i in range(3):
             jacobian[cable, i] = -unit[i]
-            # −(moment_arm)ᵀ R P, column i
             jacobian[cable, 3 + i] = -(
-                moment_arm[0] * (rotation[0, 0] * rate_matrix[0, i] + rotation[0, 1] * rate_matrix[1, i] + rotation[0, 2] * rate_matrix[2, i])
-                + moment_arm[1] * (rotation[1, 0] * rate_matrix[0, i] + rotation[1, 1] * rate_matrix[1, i] + rotation[1, 2] * rate_matrix[2, i])
-                + moment_arm[2] * (rotation[2, 0] * rate_matrix[0, i] + rotation[2, 1] * rate_matrix[1, i] + rotation[2, 2] * rate_matrix[2, i])
+                moment_arm[0] * rotation_times_rate[0][i]
+                + moment_arm[1] * rotation_times_rate[1][i]
+                + moment_arm[2] * rotation_times_rate[2][i]
             )
 
         attachment_velocity = _cross(omega, attachment)
@@ -142,6 +147,16 @@ def _dot(a: tuple, b: tuple) -> float:
 @compiled_inline
 def _cross(a: tuple, b: tuple) -> tuple:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+@compiled_inline
+def _row_times(left: np.ndarray, row: int, right: np.ndarray) -> tuple:
+    """Row `row` of the 3×3 product left @ right."""
+    return (
+        left[row, 0] * right[0, 0] + left[row, 1] * right[1, 0] + left[row, 2] * right[2, 0],
+        left[row, 0] * right[0, 1] + left[row, 1] * right[1, 1] + left[row, 2] * right[2, 1],
+        left[row, 0] * right[0, 2] + left[row, 1] * right[1, 2] + left[row, 2] * right[2, 2],
+    )
 
 
 @compiled_inline
