@@ -5,6 +5,7 @@ applied once, for every command, by `_ExitCodeGroup`:
 
 * 0 — success (a run that violates a constraint or diverges is a result, not an error);
 * 2 — invalid input: an `InputError` (printed as `error: <message>`) or a usage error;
+* 3 — `cablebot check`: a figure moved beyond its baseline tolerance;
 * 1 — an unexpected internal failure (printed as `internal error: <type>: <message>`; `--debug` re-raises
   it to show the traceback).
 
@@ -26,10 +27,12 @@ from typer.core import TyperGroup
 from cablebot_cli.errors import InputError
 
 if TYPE_CHECKING:
+    from cablebot_cli.jobs import DlccJob, SimulationJob
     from cablebot_cli.scenario import Scenario
 
 EXIT_INTERNAL_ERROR = 1
 EXIT_INPUT_ERROR = 2
+EXIT_REGRESSION = 3
 
 
 class _ExitCodeGroup(TyperGroup):
@@ -79,6 +82,9 @@ OutputOption = Annotated[
     typer.Option("--output", "-o", help="Result file (default: results/<scenario name>.h5).", show_default=False),
 ]
 QuietOption = Annotated[bool, typer.Option("--quiet", "-q", help="Print nothing but errors.")]
+PlotOption = Annotated[
+    bool, typer.Option("--plot", help="Also write the figures beside the result (<stem>_plots/, needs matplotlib).")
+]
 
 
 @app.callback()
@@ -87,7 +93,7 @@ def _global_options(
 ) -> None:
     """Closed-loop sliding-mode simulation and Dynamic Load Carrying Capacity of cable-suspended robots.
 
-    Exit codes: 0 success, 2 invalid input, 1 internal error.
+    Exit codes: 0 success, 2 invalid input, 3 regression (check), 1 internal error.
     """
     # `debug` is read from the context by _ExitCodeGroup when a command fails.
 
@@ -129,18 +135,15 @@ def simulate(
     force: ForceOption = False,
     overrides: OverridesOption = None,
     quiet: QuietOption = False,
+    plot: PlotOption = False,
 ) -> None:
     """Run the closed loop of a scenario and write the HDF5 result and its summary tables."""
     from cablebot_cli.jobs import simulate_to_file
-    from cablebot_cli.results import format_table
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
     _announce_compile(quiet)
-    job = simulate_to_file(scenario, output, force=force)
-    if not quiet:
-        typer.echo(format_table(job.summary))
-        typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+    _report_job(simulate_to_file(scenario, output, force=force), quiet, plot, force)
 
 
 @app.command()
@@ -153,9 +156,6 @@ def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) ->
     typer.echo(_gain_table(design_gains(scenario.controller), scenario))
 
 
-EXIT_REGRESSION = 3
-
-
 @app.command()
 def dlcc(
     scenario_file: ScenarioArgument,
@@ -166,26 +166,24 @@ def dlcc(
     force: ForceOption = False,
     overrides: OverridesOption = None,
     quiet: QuietOption = False,
+    plot: PlotOption = False,
 ) -> None:
     """Search the Dynamic Load Carrying Capacity of a scenario (its `dlcc` section) and write the result."""
     from cablebot_cli.jobs import dlcc_to_file
-    from cablebot_cli.results import format_table
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
     _announce_compile(quiet)
     with _progress_bar(quiet) as progress:
         job = dlcc_to_file(scenario, output, force=force, progress=progress)
-    if not quiet:
-        typer.echo(format_table(job.summary))
-        typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+    _report_job(job, quiet, plot, force)
 
 
 @app.command()
 def check(
     scenario_files: Annotated[
         list[Path] | None,
-        typer.Argument(metavar="[SCENARIO]...", help="Scenario YAML files (default: every scenarios/*.yaml).",
+        typer.Argument(metavar="SCENARIO", help="Scenario YAML files (default: every scenarios/*.yaml).",
                        show_default=False),
     ] = None,
     baseline: Annotated[Path, typer.Option("--baseline", help="Directory of the baseline files.")] = Path(
@@ -272,6 +270,21 @@ def _write_text(path: Path, text: str, force: bool) -> None:
         path.write_text(text, encoding="utf-8")
     except OSError as error:
         raise InputError(f"{path}: cannot write the file: {error.strerror}") from None
+
+
+def _report_job(job: SimulationJob | DlccJob, quiet: bool, plot: bool, force: bool) -> None:
+    """Print a job's summary table and the files it wrote; draw its figures when asked."""
+    from cablebot_cli.results import format_table
+
+    if not quiet:
+        typer.echo(format_table(job.summary))
+        typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+    if plot:
+        from cablebot_cli.plots import plot_result
+
+        figures = plot_result(job.result_path, force=force)
+        if not quiet:
+            typer.echo(f"wrote {len(figures)} figures in {figures[0].parent}" if figures else "no figures to draw")
 
 
 def _announce_compile(quiet: bool) -> None:

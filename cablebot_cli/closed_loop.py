@@ -270,8 +270,10 @@ def _evaluate_stage(
     if plant_mass == model_mass and plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
             and plant_inertia[2] == model_inertia[2]:
         # A controller that knows the payload has the plant's own rigid-body terms.
-        work.plant_mass_matrix[:, :] = work.model_mass_matrix
-        work.plant_bias[:] = work.model_bias
+        for i in range(6):
+            work.plant_bias[i] = work.model_bias[i]
+            for j in range(6):
+                work.plant_mass_matrix[i, j] = work.model_mass_matrix[i, j]
     else:
         rigid_body_terms_into(
             plant_mass,
@@ -514,12 +516,14 @@ def _integrate_one(
             state[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         step += 1
 
-    out.max_torque_ratio[element] = max_ratio
-    out.max_torque_ratio_step[element] = max_ratio_step
-    out.min_torque_margin[element] = min_margin
-    out.max_dof_error[element] = max_dof_error
-    out.min_tension[element] = min_tension
-    out.max_tension[element] = max_tension
+    # Element-wise copies: a slice assignment would compile a shape-mismatch error path (seconds of compile).
+    for motor in range(6):
+        out.max_torque_ratio[element, motor] = max_ratio[motor]
+        out.max_torque_ratio_step[element, motor] = max_ratio_step[motor]
+        out.min_torque_margin[element, motor] = min_margin[motor]
+        out.max_dof_error[element, motor] = max_dof_error[motor]
+        out.min_tension[element, motor] = min_tension[motor]
+        out.max_tension[element, motor] = max_tension[motor]
     out.status[element] = status
     out.stopped[element] = stopped
     out.event_step[element] = event_step

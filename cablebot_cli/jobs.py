@@ -40,6 +40,16 @@ class SimulationJob:
     table_paths: tuple[Path, Path]
 
 
+def _provenance(scenario: Scenario) -> dict:
+    """What every result file records of where it came from: the resolved scenario and the software versions."""
+    return {
+        "scenario_name": scenario.name,
+        "scenario_yaml": scenario.to_yaml(),
+        "scenario_sha256": scenario.sha256(),
+        "extra_root_attrs": software_versions(),
+    }
+
+
 def default_output_path(scenario: Scenario, suffix: str = ".h5") -> Path:
     return DEFAULT_RESULTS_DIRECTORY / f"{scenario.name}{suffix}"
 
@@ -64,14 +74,11 @@ def simulate_to_file(scenario: Scenario, output: Path | None = None, *, force: b
     write_simulation(
         result_path,
         run,
-        scenario_name=scenario.name,
-        scenario_yaml=scenario.to_yaml(),
-        scenario_sha256=scenario.sha256(),
         gains=prepared.gains,
         summary_rows=summary,
         status=run.monitors.status,
-        extra_root_attrs=software_versions(),
         force=force,
+        **_provenance(scenario),
     )
     return SimulationJob(run=run, summary=summary, result_path=result_path, table_paths=table_paths)
 
@@ -106,12 +113,9 @@ def dlcc_to_file(
     write_dlcc(
         result_path,
         result,
-        scenario_name=scenario.name,
-        scenario_yaml=scenario.to_yaml(),
-        scenario_sha256=scenario.sha256(),
         gains=design_gains(scenario.controller),
         summary_rows=summary,
-        extra_root_attrs=software_versions(),
         force=force,
+        **_provenance(scenario),
     )
     return DlccJob(result=result, summary=summary, result_path=result_path, table_paths=table_paths)

@@ -48,6 +48,7 @@ import numpy as np
 
 from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
+from cablebot_cli.files import atomic_write_text, temporary_path
 from cablebot_cli.outcome import DOF_NAMES, STATUS_COMPLETED, DlccResult, Monitors, Recording, Run, Trial
 
 LAYOUT_VERSION = 1
@@ -283,8 +284,8 @@ def write_summary_tables(
     csv_path, markdown_path = summary_table_paths(h5_path)
     refuse_overwrite([csv_path, markdown_path], force=force)
     title = f"cablebot summary: {Path(h5_path).name}"
-    _atomic_write_text(csv_path, _summary_csv_text(rows))
-    _atomic_write_text(markdown_path, _summary_markdown_text(title, rows))
+    atomic_write_text(csv_path, _summary_csv_text(rows))
+    atomic_write_text(markdown_path, _summary_markdown_text(title, rows))
     return csv_path, markdown_path
 
 
@@ -312,23 +313,6 @@ def refuse_overwrite(paths: Sequence[Path], *, force: bool) -> None:
         )
 
 
-def _temporary_path(target: Path) -> Path:
-    """A hidden temporary file beside `target` (same directory, so the final rename is atomic)."""
-    return target.with_name(f".{target.name}.tmp-{os.getpid()}")
-
-
-def _atomic_write_text(target: Path, text: str) -> None:
-    """Write UTF-8 text to `target` through a temporary file and a rename; no temporary file survives."""
-    target.parent.mkdir(parents=True, exist_ok=True)
-    temporary = _temporary_path(target)
-    try:
-        temporary.write_text(text, encoding="utf-8", newline="")
-        os.replace(temporary, target)
-    except BaseException:
-        temporary.unlink(missing_ok=True)
-        raise
-
-
 @contextmanager
 def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
     """Yield a new, writable HDF5 file that appears at `path` only when the `with` block succeeds.
@@ -342,7 +326,7 @@ def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
     target = Path(path)
     refuse_overwrite([target], force=force)
     target.parent.mkdir(parents=True, exist_ok=True)
-    temporary = _temporary_path(target)
+    temporary = temporary_path(target)
     try:
         with h5py.File(temporary, "w", track_order=True) as file:
             yield file
@@ -645,19 +629,49 @@ def write_simulation(
     Every file is written to a temporary file and renamed; on failure no temporary file is left.
     Returns the HDF5 path.
     """
-    target = Path(path)
+    return _write_result_file(
+        Path(path),
+        kind="simulation",
+        status=status,
+        write_body=lambda file: write_run_group(file, run),
+        scenario_name=scenario_name,
+        scenario_yaml=scenario_yaml,
+        scenario_sha256=scenario_sha256,
+        gains=gains,
+        summary_rows=summary_rows,
+        extra_root_attrs=extra_root_attrs,
+        force=force,
+    )
+
+
+def _write_result_file(
+    target: Path,
+    *,
+    kind: str,
+    status: str,
+    write_body: Callable[[h5py.File], None],
+    scenario_name: str,
+    scenario_yaml: str,
+    scenario_sha256: str,
+    gains: GainsLike,
+    summary_rows: Sequence[SummaryRow],
+    extra_root_attrs: Mapping[str, str | float | int] | None,
+    force: bool,
+) -> Path:
+    """The part every result file shares: refuse to overwrite, then atomically the root attributes, the
+    kind-specific body, the gains and the summary, then the summary tables beside it."""
     refuse_overwrite([target, *summary_table_paths(target)], force=force)
     with atomic_h5_file(target, force=force) as file:
         write_root_attributes(
             file,
-            kind="simulation",
+            kind=kind,
             scenario_name=scenario_name,
             scenario_yaml=scenario_yaml,
             scenario_sha256=scenario_sha256,
             status=status,
             extra_root_attrs=extra_root_attrs,
         )
-        write_run_group(file, run)
+        write_body(file)
         write_gains_group(file, gains)
         write_summary_group(file, summary_rows)
     write_summary_tables(target, summary_rows, force=force)
@@ -793,23 +807,19 @@ def write_dlcc(
 ) -> Path:
     """Write the result of `cablebot dlcc` (kind "dlcc", root status = the search outcome) and its summary
     tables, atomically, with the same refusal rules as `write_simulation`. Returns the HDF5 path."""
-    target = Path(path)
-    refuse_overwrite([target, *summary_table_paths(target)], force=force)
-    with atomic_h5_file(target, force=force) as file:
-        write_root_attributes(
-            file,
-            kind="dlcc",
-            scenario_name=scenario_name,
-            scenario_yaml=scenario_yaml,
-            scenario_sha256=scenario_sha256,
-            status=result.outcome,
-            extra_root_attrs=extra_root_attrs,
-        )
-        _write_dlcc_group(file, result)
-        write_gains_group(file, gains)
-        write_summary_group(file, summary_rows)
-    write_summary_tables(target, summary_rows, force=force)
-    return target
+    return _write_result_file(
+        Path(path),
+        kind="dlcc",
+        status=result.outcome,
+        write_body=lambda file: _write_dlcc_group(file, result),
+        scenario_name=scenario_name,
+        scenario_yaml=scenario_yaml,
+        scenario_sha256=scenario_sha256,
+        gains=gains,
+        summary_rows=summary_rows,
+        extra_root_attrs=extra_root_attrs,
+        force=force,
+    )
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -20,7 +20,6 @@ import difflib
 import hashlib
 import math
 import os
-import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +44,7 @@ from pydantic import (
 )
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.presets import ROBOT_PRESETS
 
 CABLE_COUNT = 6
@@ -667,18 +667,6 @@ def load_scenario(path: str | os.PathLike, overrides: Sequence[str] = ()) -> Sce
     return _scenario_from_text(_read_text(source), str(source), overrides)
 
 
-class _ScenarioLoader(yaml.SafeLoader):
-    """SafeLoader that also reads exponent floats without a dot (`1e-3`) as floats, as YAML 1.2 does;
-    plain YAML 1.1 would read them as strings, which strict typing would then reject."""
-
-
-_ScenarioLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
-    list("-+.0123456789"),
-)
-
-
 def _read_text(path: Path) -> str:
     try:
         return path.read_text(encoding="utf-8")
@@ -715,7 +703,7 @@ _DataPath = tuple[Union[str, int], ...]
 
 def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
     """The data of a YAML document, and the 1-based line of every mapping key and sequence item in it."""
-    loader = _ScenarioLoader(text)
+    loader = NumberFriendlyYamlLoader(text)
     try:
         root = loader.get_single_node()
         key_lines = _key_lines(root, source) if root is not None else {}
@@ -824,7 +812,7 @@ def _parse_override(override: str, source: str) -> tuple[list[str], Any]:
             f"{source}: --set {override}: expected PATH=VALUE with a dotted PATH, e.g. payload.mass=2.0"
         )
     try:
-        return keys, yaml.load(value_text, Loader=_ScenarioLoader)
+        return keys, yaml.load(value_text, Loader=NumberFriendlyYamlLoader)
     except yaml.YAMLError as error:
         problem = getattr(error, "problem", None) or error
         raise ScenarioError(f"{source}: --set {override}: expected a YAML value after '=': {problem}") from None

@@ -6,7 +6,8 @@
 # which the optimal SMC equals in every band (§4.2); the controller knows the payload, so the regulation path is
 # the LQR-optimal response of the error double integrators (§8 item 1) and settles in 3.3 s (§7 check 15).
 # With 4 kg the motors leave their torque envelope at the start (the p2p DLCC with these gains is 2.918 kg,
-# §7 check 12): the run reports it and goes on. z is down from the base [R1], so z = 0.1 is near the base plane
+# §7 check 12) and again for the whole final hold at z = 0.1 m, from t ≈ 3.2 s on (4 kg is above the static
+# limit there, 3.636 kg, check 10): the run reports the first violation and goes on. z is down from the base [R1], so z = 0.1 is near the base plane
 # where the cables are nearly horizontal. The error bound applies to the final pose only.
 name: icasbot_p2p
 description: Point-to-point (0.05, 0, 0.45) → (0, 0, 0.1), Eq. 24 LQR gains, 4 kg known payload.
