@@ -541,9 +541,9 @@ def _integrate_one(
 
 
 @compiled_nogil
-def _integrate_slice(
+def _integrate_share(
     first: int,
-    stop: int,
+    stride: int,
     initial_state: np.ndarray,
     n_steps: int,
     robot: RobotArrays,
@@ -557,7 +557,8 @@ def _integrate_slice(
     record_every: int,
     out: BatchOutput,
 ) -> None:
-    for element in range(first, stop):
+    """Integrate elements first, first + stride, … of the batch (one thread's share)."""
+    for element in range(first, initial_state.shape[0], stride):
         _integrate_one(element, initial_state[element], n_steps, robot, controller, limits, excitation,
                        plant_mass[element], plant_inertia[element], model_mass[element], model_inertia[element],
                        record_every, out)
@@ -579,7 +580,10 @@ def integrate_batch(
     threads: int | None = None,
 ) -> None:
     """Integrate B closed loops, filling `out` (allocate it with `allocate_output`), on `threads` threads
-    (default: one per core), each running a contiguous slice of the batch in compiled code without the GIL.
+    (default: one per core), each running its share of the batch in compiled code without the GIL.
+
+    Thread k takes elements k, k + threads, …: in a DLCC grid the light (feasible, full-length) and heavy
+    (infeasible, stopped early) payloads sit at opposite ends of the batch, and interleaving balances them.
 
     Parameters
     ----------
@@ -593,13 +597,12 @@ def integrate_batch(
     threads = min(batch_size, threads or os.cpu_count() or 1)
     arguments = (initial_state, n_steps, robot, controller, limits, excitation, plant_mass, plant_inertia,
                  model_mass, model_inertia, record_every, out)
-    bounds = np.linspace(0, batch_size, threads + 1).astype(int)
     if threads == 1:
-        _integrate_slice(0, batch_size, *arguments)
+        _integrate_share(0, 1, *arguments)
         return
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        slices = [pool.submit(_integrate_slice, first, stop, *arguments) for first, stop in zip(bounds[:-1], bounds[1:])]
-        for finished in slices:
+        shares = [pool.submit(_integrate_share, first, threads, *arguments) for first in range(threads)]
+        for finished in shares:
             finished.result()
 
 

@@ -74,4 +74,4 @@ compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True, fast
 
 def kernel_cache_is_warm() -> bool:
     """Whether the compiled closed loop for these exact sources is already on disk."""
-    return any(KERNEL_CACHE_DIRECTORY.rglob("closed_loop._integrate_slice-*.nbi"))
+    return any(KERNEL_CACHE_DIRECTORY.rglob("closed_loop._integrate_share-*.nbi"))

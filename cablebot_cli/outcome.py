@@ -116,7 +116,7 @@ class Trial:
     error_ratio: float  # max over the error window of ‖e_xyz‖ / E (> 1 = outside); NaN without an error bound
     torque_margin: float  # N·m, min over motors and t of min(τ_u − τ_c, τ_c − τ_l)
     error_margin: float  # m, E − max ‖e_xyz‖; NaN without an error bound
-    search_round: int  # 0-based round (grid/bisect) or increment number (linear) in which it was tried
+    search_round: int  # 0-based round (grid, bisect, exact) or batch of increments (linear) that tried it
 
 
 @dataclass(frozen=True)

@@ -695,7 +695,7 @@ _TRIAL_SPECS: tuple[tuple[str, str, str], ...] = (
     ("error_ratio", _DIMENSIONLESS, "max position error over the window / error bound E (> 1 = outside); NaN without E"),
     ("torque_margin", _TORQUE_UNITS, "min over motors and time of the distance to the envelope (< 0 = outside)"),
     ("error_margin", "m", "E minus the max position error over the window; NaN without E"),
-    ("search_round", _NOT_A_QUANTITY, "0-based round (grid, bisect) or increment (linear) of the search"),
+    ("search_round", _NOT_A_QUANTITY, "0-based round (grid, bisect, exact) or batch of increments (linear) of the search"),
 )
 
 

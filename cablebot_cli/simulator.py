@@ -299,14 +299,15 @@ def _recorded_steps(end_step: int, record_every: int, n_samples: int) -> np.ndar
 
 
 def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, record_every: int) -> Recording:
+    """The element's time series: views into the kernel's trace (no copies), plus what follows from them."""
     n_samples = int(output.trace_length[element])
     trace = output.trace[element, :n_samples]
     steps = _recorded_steps(int(output.end_step[element]), record_every, n_samples)
     grid_rows = 2 * steps
     excitation = prepared.excitation
-    pose = trace_channel(trace, TRACE_POSE).copy()
-    velocity = trace_channel(trace, TRACE_VELOCITY).copy()
-    torque = trace_channel(trace, TRACE_TORQUE).copy()
+    pose = trace_channel(trace, TRACE_POSE)
+    velocity = trace_channel(trace, TRACE_VELOCITY)
+    torque = trace_channel(trace, TRACE_TORQUE)
     return Recording(
         time=steps * prepared.time_step,
         pose=pose,
@@ -315,13 +316,13 @@ def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, 
         reference_velocity=excitation.reference_velocity[grid_rows],
         reference_acceleration=excitation.reference_acceleration[grid_rows],
         error=pose - excitation.reference_pose[grid_rows],
-        sliding_surface=trace_channel(trace, TRACE_SURFACE).copy(),
+        sliding_surface=trace_channel(trace, TRACE_SURFACE),
         motor_torque=torque,
         motor_torque_applied=torque + excitation.disturbance_torque[grid_rows],
-        motor_speed=trace_channel(trace, TRACE_SPEED).copy(),
-        torque_upper=trace_channel(trace, TRACE_UPPER).copy(),
-        torque_lower=trace_channel(trace, TRACE_LOWER).copy(),
-        cable_tension=trace_channel(trace, TRACE_TENSION).copy(),
-        cable_length=trace_channel(trace, TRACE_LENGTH).copy(),
-        jacobian_condition=trace[:, TRACE_CONDITION].copy(),
+        motor_speed=trace_channel(trace, TRACE_SPEED),
+        torque_upper=trace_channel(trace, TRACE_UPPER),
+        torque_lower=trace_channel(trace, TRACE_LOWER),
+        cable_tension=trace_channel(trace, TRACE_TENSION),
+        cable_length=trace_channel(trace, TRACE_LENGTH),
+        jacobian_condition=trace[:, TRACE_CONDITION],
     )

@@ -259,3 +259,30 @@ def test_help_and_validate_import_no_heavy_module(example_scenario_path, argumen
     )
 
     assert completed.stdout.splitlines()[-1] == "[]"
+
+
+@pytest.mark.parametrize(
+    "rewrite",
+    [case[1] for case in BAD_FILE_CASES],
+    ids=[case[0] for case in BAD_FILE_CASES],
+)
+def test_simulate_refuses_bad_input_and_writes_nothing(tmp_path, write_scenario, minimal_scenario_yaml, rewrite):
+    """The same bad files through `simulate`: exit 2, one message, and no result file or table anywhere."""
+    path = write_scenario(rewrite(minimal_scenario_yaml))
+    output_directory = tmp_path / "results"
+
+    result = runner.invoke(app, ["simulate", str(path), "-o", str(output_directory / "run.h5")])
+
+    assert_input_error(result, f"error: {path}:")
+    assert not output_directory.exists()
+
+
+def test_simulate_refuses_a_start_pose_the_cables_cannot_control(tmp_path, example_scenario_path):
+    """Inside 0 < z < H but 1 mm below the base plane the cables are horizontal: S_j is ill-conditioned at X(0)."""
+    output = tmp_path / "run.h5"
+    start_at_the_base = ["--set", "simulation.initial_pose=[0, 0, 0.000001, 0, 0, 0]"]
+
+    result = runner.invoke(app, ["simulate", str(example_scenario_path), "-o", str(output), *start_at_the_base])
+
+    assert_input_error(result, "ill-conditioned at the start pose")
+    assert not output.exists()
