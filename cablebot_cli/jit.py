@@ -13,6 +13,7 @@ NaN and inf keep their meaning, which the divergence monitors rely on.
 
 import hashlib
 import os
+import shutil
 import tempfile
 from functools import partial
 from pathlib import Path
@@ -56,7 +57,16 @@ def _cache_directory() -> Path:
     return user_cache / name if os.access(user_cache.parent, os.W_OK) else Path(tempfile.gettempdir()) / "cablebot" / name
 
 
+def _remove_stale_caches(current: Path) -> None:
+    """Delete the caches of earlier sources beside the current one: nothing can load them any more."""
+    if current.exists():
+        return
+    for stale in current.parent.glob("numba-*"):
+        shutil.rmtree(stale, ignore_errors=True)
+
+
 KERNEL_CACHE_DIRECTORY = _cache_directory()
+_remove_stale_caches(KERNEL_CACHE_DIRECTORY)
 numba.config.CACHE_DIR = str(KERNEL_CACHE_DIRECTORY)
 
 _FUSED_MULTIPLY_ADD = {"contract"}

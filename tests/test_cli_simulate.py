@@ -1,0 +1,50 @@
+"""`cablebot simulate` and `cablebot gains` end to end, as a user runs them (DESIGN.md §3.1, §3.3)."""
+
+import numpy as np
+from typer.testing import CliRunner
+
+from cablebot_cli.cli import app
+from cablebot_cli.results import read_result
+
+SHORT_CIRCLE = ["scenarios/icasbot_circle.yaml", "--set", "trajectory.duration=1.0", "--set", "simulation.time_step=0.002"]
+
+
+def test_a_second_simulate_refuses_and_force_gives_identical_datasets(tmp_path):
+    output = tmp_path / "circle.h5"
+    first = CliRunner().invoke(app, ["simulate", *SHORT_CIRCLE, "-o", str(output)])
+    assert first.exit_code == 0, first.output
+    assert "max position error" in first.output
+    before = read_result(output)
+
+    refused = CliRunner().invoke(app, ["simulate", *SHORT_CIRCLE, "-o", str(output)])
+    assert refused.exit_code == 2 and "--force" in refused.output
+    assert read_result(output).attrs["created_utc"] == before.attrs["created_utc"]
+
+    forced = CliRunner().invoke(app, ["simulate", *SHORT_CIRCLE, "-o", str(output), "--force", "-q"])
+    assert forced.exit_code == 0 and forced.output == ""
+    after = read_result(output)
+    assert after.datasets.keys() == before.datasets.keys()
+    for path, values in before.datasets.items():
+        np.testing.assert_array_equal(after.datasets[path], values, err_msg=path)
+
+
+def test_the_result_echoes_every_resolved_choice_and_the_software_versions(tmp_path):
+    output = tmp_path / "circle.h5"
+    assert CliRunner().invoke(app, ["simulate", *SHORT_CIRCLE, "-o", str(output), "-q"]).exit_code == 0
+    attributes = read_result(output).attrs
+    for choice in ("viscous_friction", "cap_at_stall", "boundary_layer", "switching", "model_mass", "frame_height"):
+        assert choice in attributes["scenario_yaml"]
+    assert attributes["frame"] == "F: z down from the base plane"
+    for package in ("python", "numpy", "scipy", "control", "numba"):
+        assert attributes[f"version_{package}"]
+
+
+def test_gains_prints_the_eq24_design_and_refuses_a_complex_mapping():
+    """MODEL.md §7 check 3 through the CLI (k_d of z = 71.8842), and check 2: Table 3's x weights (Q = R = 1) have
+    no real Eq. 20 roots, an input error for the smc law."""
+    printed = CliRunner().invoke(app, ["gains", "scenarios/icasbot_p2p.yaml"])
+    assert printed.exit_code == 0 and "71.8842" in printed.output and "83.666" in printed.output
+    complex_roots = CliRunner().invoke(
+        app, ["gains", "scenarios/icasbot_p2p_table3_dlcc.yaml", "--set", "controller.law=smc"]
+    )
+    assert complex_roots.exit_code == 2 and "x" in complex_roots.output
