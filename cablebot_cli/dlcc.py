@@ -94,6 +94,9 @@ def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None) -
 
 @dataclass
 class _SearchOutcome:
+    """What one search method found: the answer, the runs either side of it, and the runs it cost beyond the
+    logged trials (the recordings)."""
+
     outcome: str
     capacity: float
     binding: Trial | None

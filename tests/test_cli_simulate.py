@@ -48,3 +48,17 @@ def test_gains_prints_the_eq24_design_and_refuses_a_complex_mapping():
         app, ["gains", "scenarios/icasbot_p2p_table3_dlcc.yaml", "--set", "controller.law=smc"]
     )
     assert complex_roots.exit_code == 2 and "x" in complex_roots.output
+
+
+def test_the_package_exposes_its_api_lazily():
+    """DESIGN.md §2: load_scenario, simulate, find_dlcc, design_gains from the package, without importing numba
+    until one of them is used."""
+    import subprocess
+    import sys
+
+    probe = (
+        "import sys, cablebot_cli as api; heavy = 'numba' in sys.modules; "
+        "from cablebot_cli import dlcc, simulator; "
+        "assert api.find_dlcc is dlcc.find_dlcc and api.simulate is simulator.simulate; print(heavy)"
+    )
+    assert subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout.strip() == "False"
