@@ -9,6 +9,7 @@ import numpy as np
 
 from cablebot_cli.jit import compiled
 from cablebot_cli.robot.linalg import cholesky_factor_in_place, cholesky_solve_in_place
+from cablebot_cli.robot.motors import cable_tension
 
 
 @compiled
@@ -102,7 +103,8 @@ def coupled_acceleration_into(
     cable_speed : (6,) q̇ = S_j Ẋ [m/s].
     applied_torque : (6,) τ = τ_c + d acting on each drum [N·m].
     coupled_mass_matrix : (6×6) output: the Cholesky factor of M (lower triangle).
-    reflected_mass, drum_load : (6,) outputs: J/r² [kg] and the drum load τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇ [N].
+    reflected_mass, drum_load : (6,) outputs: J/r² [kg] and the drum load τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇ [N],
+        the tension the drum equation gives at Ẍ = 0.
     acceleration : (6,) output Ẍ.
 
     Returns False when M is not numerically positive definite (it always is for a physical robot).
@@ -111,10 +113,14 @@ def coupled_acceleration_into(
     for cable in range(6):
         radius_squared = drum_radius[cable] * drum_radius[cable]
         reflected_mass[cable] = rotor_inertia[cable] / radius_squared
-        drum_load[cable] = (
-            applied_torque[cable] / drum_radius[cable]
-            + reflected_mass[cable] * jacobian_rate_term[cable]
-            + viscous_friction[cable] / radius_squared * cable_speed[cable]
+        # The tension at Ẍ = 0 (q̈ = Ṡ_jẊ); the rest, (J/r²) S_jẌ, moves to the left-hand side as reflected mass.
+        drum_load[cable] = cable_tension(
+            applied_torque[cable],
+            jacobian_rate_term[cable],
+            cable_speed[cable],
+            drum_radius[cable],
+            rotor_inertia[cable],
+            viscous_friction[cable],
         )
     for i in range(6):
         for j in range(i, 6):

@@ -110,7 +110,8 @@ def cable_kinematics_into(
             base_points[cable, 2] - pose[2] - attachment[2],
         )
         length = np.sqrt(_dot(cable_vector, cable_vector))
-        unit = (cable_vector[0] / length, cable_vector[1] / length, cable_vector[2] / length)
+        inverse_length = 1.0 / length
+        unit = (cable_vector[0] * inverse_length, cable_vector[1] * inverse_length, cable_vector[2] * inverse_length)
         lengths[cable] = length
 
         moment_arm = _cross(attachment, unit)
@@ -136,7 +137,7 @@ def cable_kinematics_into(
             -(tangential[2] + centripetal[2]),
         )
         along_rate = _dot(unit, cable_rate)
-        jacobian_rate_term[cable] = _dot(unit, cable_acceleration) + (_dot(cable_rate, cable_rate) - along_rate**2) / length
+        jacobian_rate_term[cable] = _dot(unit, cable_acceleration) + (_dot(cable_rate, cable_rate) - along_rate**2) * inverse_length
 
 
 @compiled_inline

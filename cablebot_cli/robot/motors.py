@@ -23,7 +23,7 @@ def cable_tension(
     `torque` τ [N·m] is what acts on the drum (commanded plus disturbance); q̈ [m/s²], q̇ [m/s].
     A negative result is a slack cable; it is reported by the monitors, never clipped.
     """
-    return (torque + rotor_inertia / drum_radius * cable_acceleration + viscous_friction / drum_radius * cable_speed) / drum_radius
+    return (torque + (rotor_inertia * cable_acceleration + viscous_friction * cable_speed) / drum_radius) / drum_radius
 
 
 @compiled_inline
@@ -31,7 +31,7 @@ def torque_for_tension(
     tension: float, cable_acceleration: float, cable_speed: float, drum_radius: float, rotor_inertia: float, viscous_friction: float
 ) -> float:
     """Motor torque τ = r T + J β̈ + c β̇ that produces tension T at the given q̈, q̇: the inverse of `cable_tension`."""
-    return drum_radius * tension - rotor_inertia / drum_radius * cable_acceleration - viscous_friction / drum_radius * cable_speed
+    return drum_radius * tension - (rotor_inertia * cable_acceleration + viscous_friction * cable_speed) / drum_radius
 
 
 @compiled_inline

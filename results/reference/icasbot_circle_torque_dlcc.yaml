@@ -7,46 +7,46 @@ simulate:
   end time: {value: 8.0, unit: s, rel: 1.0e-06, abs: 1.0e-08}
   max position error: {value: 1.2038863132574348e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   time of max position error: {value: 4.05, unit: s, rel: 1.0e-06, abs: 1.0e-08}
-  final position error: {value: 8.345904961561769e-14, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  max orientation error: {value: 5.714171352147322e-17, unit: rad, rel: 1.0e-06, abs: 1.0e-09}
-  RMS position error: {value: 1.2934907121025459e-08, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  motor 1 peak torque / envelope: {value: 0.06822631886433404, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  final position error: {value: 8.345914389560317e-14, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  max orientation error: {value: 7.176111370414219e-17, unit: rad, rel: 1.0e-06, abs: 1.0e-09}
+  RMS position error: {value: 1.2934907121060347e-08, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  motor 1 peak torque / envelope: {value: 0.06822631886433397, unit: '', rel: 1.0e-06, abs: 1.0e-08}
   motor 2 peak torque / envelope: {value: 0.06999072142462301, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 3 peak torque / envelope: {value: 0.0683127779356028, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 4 peak torque / envelope: {value: 0.06984350353120984, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 5 peak torque / envelope: {value: 0.06951204509532541, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 6 peak torque / envelope: {value: 0.06983398654863084, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  cable 1 min tension: {value: 2.7321246754928015, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 1 max tension: {value: 3.441526581198939, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 2 min tension: {value: 2.760116748536496, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 2 max tension: {value: 3.47316122449862, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 3 min tension: {value: 2.7392289011504483, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 3 max tension: {value: 3.4549683416096277, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 4 min tension: {value: 2.718336088623217, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 4 max tension: {value: 3.4368688031679877, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 5 min tension: {value: 2.7729591173146018, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 5 max tension: {value: 3.4792126465534756, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  motor 3 peak torque / envelope: {value: 0.06831277793560277, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 4 peak torque / envelope: {value: 0.06984350353120987, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 5 peak torque / envelope: {value: 0.0695120450953254, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 6 peak torque / envelope: {value: 0.06983398654863089, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  cable 1 min tension: {value: 2.732124675492803, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 1 max tension: {value: 3.4415265811989397, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 2 min tension: {value: 2.76011674853649, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 2 max tension: {value: 3.4731612244986216, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 3 min tension: {value: 2.739228901150453, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 3 max tension: {value: 3.454968341609628, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 4 min tension: {value: 2.7183360886232153, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 4 max tension: {value: 3.4368688031679864, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 5 min tension: {value: 2.772959117314604, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 5 max tension: {value: 3.479212646553476, unit: N, rel: 1.0e-06, abs: 1.0e-06}
   cable 6 min tension: {value: 2.7525697756955996, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 6 max tension: {value: 3.460359971424754, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 6 max tension: {value: 3.460359971424753, unit: N, rel: 1.0e-06, abs: 1.0e-06}
   slack (any tension < 0): {value: false, unit: ''}
-  max cond(S_j): {value: 48.517850944911395, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  max cond(S_j): {value: 48.51785094491141, unit: '', rel: 1.0e-06, abs: 1.0e-08}
 dlcc:
-  DLCC: {value: 14.655474320161833, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  DLCC: {value: 14.655474320161854, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   outcome: {value: found, unit: ''}
   method: {value: exact, unit: ''}
   tolerance: {value: 0.01, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   payload range searched: {value: 0 to 30, unit: kg}
   binding constraint: {value: torque_limit on motor 2 at t = 1.904 s, unit: ''}
-  binding payload: {value: 14.655474320161833, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  binding payload: {value: 14.655474320161854, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   feasibility monotone in payload: {value: true, unit: ''}
-  'at capacity: motor 1 peak torque / envelope': {value: 0.9794342499427373, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 2 peak torque / envelope': {value: 0.9996827091192825, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 3 peak torque / envelope': {value: 0.9818161609037755, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 4 peak torque / envelope': {value: 0.9947602144946333, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 5 peak torque / envelope': {value: 0.995290988141844, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 6 peak torque / envelope': {value: 0.9967720876446816, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: min torque margin': {value: 0.00023680174832052536, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 1 peak torque / envelope': {value: 0.9794342499427384, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 2 peak torque / envelope': {value: 0.9996827091192848, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 3 peak torque / envelope': {value: 0.9818161609037764, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 4 peak torque / envelope': {value: 0.9947602144946337, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 5 peak torque / envelope': {value: 0.9952909881418459, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 6 peak torque / envelope': {value: 0.9967720876446826, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: min torque margin': {value: 0.000236801748318749, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
   'at capacity: max position error': {value: 1.2038863132574348e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: min tension': {value: 38.92280250675376, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  'at capacity: min tension': {value: 38.92280250675377, unit: N, rel: 1.0e-06, abs: 1.0e-06}
   runs: {value: 4.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
   simulated time: {value: 32.0, unit: s, rel: 1.0e-06, abs: 1.0e-08}

@@ -5,32 +5,32 @@ simulate:
   status: {value: completed, unit: ''}
   stopped before end time: {value: false, unit: ''}
   end time: {value: 15.0, unit: s, rel: 1.0e-06, abs: 1.0e-08}
-  max position error: {value: 2.505489232624383e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  max position error: {value: 2.505489232386923e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   time of max position error: {value: 15.0, unit: s, rel: 1.0e-06, abs: 1.0e-08}
-  final position error: {value: 2.505489232624383e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  max orientation error: {value: 3.8167424263025996e-15, unit: rad, rel: 1.0e-06, abs: 1.0e-09}
+  final position error: {value: 2.505489232386923e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  max orientation error: {value: 5.3512554662951204e-15, unit: rad, rel: 1.0e-06, abs: 1.0e-09}
   RMS position error: {value: 0.07100777280342252, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   position error bound: {value: 0.01, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  motor 1 peak torque / envelope: {value: 0.23225002600364567, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 2 peak torque / envelope: {value: 0.23225017942954923, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 3 peak torque / envelope: {value: 0.23225008737097588, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 4 peak torque / envelope: {value: 0.23225001065798404, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 5 peak torque / envelope: {value: 0.2322501947750688, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  motor 6 peak torque / envelope: {value: 0.2322501180621553, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  cable 1 min tension: {value: 3.135325185728014, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 1 max tension: {value: 11.612501157984033, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 2 min tension: {value: 3.6334154108354446, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 2 max tension: {value: 11.612509006078382, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 3 min tension: {value: 3.243493307615369, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 3 max tension: {value: 11.612503789552644, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 4 min tension: {value: 2.9779683641120207, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 4 max tension: {value: 11.612499865503693, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 5 min tension: {value: 3.7311128950075103, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 5 max tension: {value: 11.61251029855237, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 6 min tension: {value: 3.499556473416648, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  cable 6 max tension: {value: 11.612506374506875, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  motor 1 peak torque / envelope: {value: 0.23225002600364372, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 2 peak torque / envelope: {value: 0.23225017942955117, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 3 peak torque / envelope: {value: 0.23225008737097644, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 4 peak torque / envelope: {value: 0.23225001065798392, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 5 peak torque / envelope: {value: 0.23225019477506958, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  motor 6 peak torque / envelope: {value: 0.23225011806215418, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  cable 1 min tension: {value: 3.1353251857280076, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 1 max tension: {value: 11.612501157983935, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 2 min tension: {value: 3.6334154108354366, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 2 max tension: {value: 11.612509006078481, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 3 min tension: {value: 3.2434933076153705, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 3 max tension: {value: 11.61250378955267, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 4 min tension: {value: 2.9779683641120216, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 4 max tension: {value: 11.61249986550369, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 5 min tension: {value: 3.7311128950075116, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 5 max tension: {value: 11.61251029855241, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 6 min tension: {value: 3.499556473416651, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  cable 6 max tension: {value: 11.612506374506818, unit: N, rel: 1.0e-06, abs: 1.0e-06}
   slack (any tension < 0): {value: false, unit: ''}
-  max cond(S_j): {value: 155.17429418949595, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  max cond(S_j): {value: 155.17429418949592, unit: '', rel: 1.0e-06, abs: 1.0e-08}
 dlcc:
   DLCC: {value: 3.635524798154556, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   outcome: {value: found, unit: ''}
@@ -40,16 +40,16 @@ dlcc:
   binding constraint: {value: torque_limit on motor 4 at t = 9.146 s, unit: ''}
   binding payload: {value: 3.637831603229527, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   feasibility monotone in payload: {value: true, unit: ''}
-  'at capacity: motor 1 peak torque / envelope': {value: 0.999841596441402, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 2 peak torque / envelope': {value: 0.9998422585618335, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 3 peak torque / envelope': {value: 0.999841856630564, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 4 peak torque / envelope': {value: 0.9998415255701766, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 5 peak torque / envelope': {value: 0.9998423294324265, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 6 peak torque / envelope': {value: 0.9998419983724134, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: min torque margin': {value: 0.00011825293059053443, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: max position error': {value: 2.505489232889077e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: motor 1 peak torque / envelope': {value: 0.9998415964413603, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 2 peak torque / envelope': {value: 0.9998422585618711, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 3 peak torque / envelope': {value: 0.9998418566305716, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 4 peak torque / envelope': {value: 0.99984152557018, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 5 peak torque / envelope': {value: 0.9998423294324521, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 6 peak torque / envelope': {value: 0.9998419983723817, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: min torque margin': {value: 0.00011825293057132757, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: max position error': {value: 2.505489232510388e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   position error bound: {value: 0.01, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: error margin': {value: 0.009999749451076711, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: min tension': {value: 12.820220942156563, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  'at capacity: error margin': {value: 0.00999974945107675, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: min tension': {value: 12.820220942156585, unit: N, rel: 1.0e-06, abs: 1.0e-06}
   runs: {value: 50.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
   simulated time: {value: 500.253, unit: s, rel: 1.0e-06, abs: 1.0e-08}
