@@ -233,15 +233,19 @@ def _grid_refinement(prepared: PreparedSimulation, log: _SearchLog, report: Prog
         report(min(search_round, expected), expected, "grid refinement")
         first_bad = next((number for number, trial in enumerate(trials) if not trial.feasible), None)
         if first_bad is None:
+            # Every point of this round holds: the crossing lies between its heaviest point and the infeasible
+            # bound of the bracket (none in the first round: then the whole range is feasible).
             feasible = trials[-1]
-            break
-        if any(trial.feasible for trial in trials[first_bad + 1 :]):
-            monotone = False
-        infeasible = trials[first_bad]
-        if first_bad > 0:
-            feasible = trials[first_bad - 1]
-        if feasible is None:
-            break  # the lightest payload of the range is infeasible
+            if infeasible is None:
+                break
+        else:
+            if any(trial.feasible for trial in trials[first_bad + 1 :]):
+                monotone = False
+            infeasible = trials[first_bad]
+            if first_bad > 0:
+                feasible = trials[first_bad - 1]
+            if feasible is None:
+                break  # the lightest payload of the range is infeasible
         if infeasible.payload_mass - feasible.payload_mass <= settings.tolerance:
             break
         grid = np.linspace(feasible.payload_mass, infeasible.payload_mass, batch + 2)[1:-1]

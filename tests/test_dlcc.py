@@ -85,6 +85,15 @@ def test_circle_dlcc_with_an_error_bound(error_bound, expected):
     assert result.monotone
 
 
+@pytest.mark.parametrize("batch_size", [3, 4, 7])
+def test_grid_refinement_finds_the_same_capacity_with_small_batches(batch_size):
+    """With few points per round a refinement round can be feasible throughout; the crossing is then between its
+    heaviest point and the bracket's infeasible end, and the search must go on there (check 14, E = 0.1 m)."""
+    result = find_dlcc(load_scenario(CIRCLE, [f"dlcc.batch_size={batch_size}"]))
+    assert result.capacity == pytest.approx(3.905, abs=CAPACITY_TOLERANCE)
+    assert result.binding.payload_mass - result.capacity <= 0.01
+
+
 def test_linear_bisect_and_grid_agree_on_a_monotone_case():
     """The three bracketing searches find the same first crossing, to the tolerance, where feasibility is monotone."""
     window = ["limits.position_error=0.05", "dlcc.payload_min=1.6", "dlcc.payload_max=2.6", "dlcc.tolerance=0.05"]
