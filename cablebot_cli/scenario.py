@@ -545,7 +545,10 @@ class Dlcc(_Section):
     payload_max: PositiveFloat = Field(20.0, description="Upper end of the payload range searched, kg.")
     tolerance: PositiveFloat = Field(0.01, description="Width of the final payload bracket, kg.")
     batch_size: Annotated[int, Strict(), Field(ge=3)] = Field(
-        16, description="Payloads integrated at once per grid round (count, at least 3)."
+        8,
+        description="Payloads integrated at once per grid round (count, at least 3). More points find the first "
+        "crossing and non-monotone feasibility on a finer first grid; fewer cost less wall time per round "
+        "(8 on two cores: 0.35 s for the circle DLCC against 0.73 s with 16).",
     )
     step: PositiveFloat | None = Field(
         None, description="Payload increment of the linear search, kg; null = the tolerance."

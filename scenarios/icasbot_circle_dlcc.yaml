@@ -7,7 +7,7 @@
 # Spec choices: Table 2 gains λ = 20, k = 200 with `sat` switching, Φ = 10 [R8]; the error bound is on the
 # Euclidean norm of the translational error over the whole run (window `all`); the torque envelope is the
 # linear DC-motor line [R6]; geometry and parameters as icasbot_circle.yaml ([R1], [R4], [A1], [R5], [A2]).
-# Search: batched grid refinement (16 payloads per integration) over 0–20 kg to 0.01 kg.
+# Search: batched grid refinement (8 payloads per integration) over 0–20 kg to 0.01 kg.
 name: icasbot_circle_dlcc
 description: Circle DLCC, nominal controller model, E = 0.1 m, grid search.
 robot: icasbot
@@ -35,4 +35,4 @@ dlcc:
   payload_min: 0.0
   payload_max: 20.0
   tolerance: 0.01
-  batch_size: 16
+  batch_size: 8

@@ -34,4 +34,4 @@ dlcc:
   payload_min: 0.0
   payload_max: 10.0
   tolerance: 0.01
-  batch_size: 16
+  batch_size: 8

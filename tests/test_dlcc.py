@@ -116,7 +116,7 @@ def test_paper_switching_makes_feasibility_non_monotone_and_says_so():
     """MODEL.md §6 case (b): the discontinuous Eq. 19 chatters; with dt = 2 ms a payload above the first
     infeasible one is feasible again. The grid keeps the first crossing and warns."""
     chattering = ["controller.switching=paper", "simulation.time_step=0.002", "limits.position_error=null",
-                  "dlcc.payload_min=5.0", "dlcc.payload_max=6.5"]
+                  "dlcc.payload_min=5.0", "dlcc.payload_max=6.5", "dlcc.batch_size=16"]
     result = find_dlcc(load_scenario(CIRCLE, chattering))
     assert not result.monotone
     assert NON_MONOTONE_WARNING in result.warnings

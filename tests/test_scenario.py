@@ -214,7 +214,7 @@ def test_defaults(minimal_path):
     assert scenario.dlcc is None
     dlcc = Dlcc()
     assert (dlcc.method, dlcc.payload_min, dlcc.payload_max, dlcc.tolerance, dlcc.batch_size) == (
-        "grid", 0.0, 20.0, 0.01, 16
+        "grid", 0.0, 20.0, 0.01, 8
     )
 
 

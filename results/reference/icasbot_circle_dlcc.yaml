@@ -32,24 +32,24 @@ simulate:
   slack (any tension < 0): {value: false, unit: ''}
   max cond(S_j): {value: 48.51785094491141, unit: '', rel: 1.0e-06, abs: 1.0e-08}
 dlcc:
-  DLCC: {value: 3.9077277970011535, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  DLCC: {value: 3.9075053889868703, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   outcome: {value: found, unit: ''}
   method: {value: grid, unit: ''}
   tolerance: {value: 0.01, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   payload range searched: {value: 0 to 20, unit: kg}
-  binding constraint: {value: error_bound on DOF z at t = 0.367 s, unit: ''}
-  binding payload: {value: 3.912341407151096, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  binding constraint: {value: error_bound on DOF z at t = 0.369 s, unit: ''}
+  binding payload: {value: 3.9114246521653926, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   feasibility monotone in payload: {value: true, unit: ''}
-  'at capacity: motor 1 peak torque / envelope': {value: 0.28329585036438776, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 2 peak torque / envelope': {value: 0.33022960089671416, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 3 peak torque / envelope': {value: 0.28779064648098895, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 4 peak torque / envelope': {value: 0.2848549008984509, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 5 peak torque / envelope': {value: 0.3410939054671754, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 6 peak torque / envelope': {value: 0.3173966707665253, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: min torque margin': {value: 0.5060162318286117, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: max position error': {value: 0.0999195271806024, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: motor 1 peak torque / envelope': {value: 0.2832835872689699, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 2 peak torque / envelope': {value: 0.33021534578533934, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 3 peak torque / envelope': {value: 0.2877783724647957, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 4 peak torque / envelope': {value: 0.28484372111377143, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 5 peak torque / envelope': {value: 0.3410790704620935, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 6 peak torque / envelope': {value: 0.3173828924653673, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: min torque margin': {value: 0.5060273031375702, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: max position error': {value: 0.09991312547333446, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   position error bound: {value: 0.1, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: error margin': {value: 8.047281939760342e-05, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: min tension': {value: 2.7801561558365386, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  runs: {value: 50.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  simulated time: {value: 275.529, unit: s, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: error margin': {value: 8.687452666554518e-05, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: min tension': {value: 2.78015537145453, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  runs: {value: 34.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  simulated time: {value: 132.66699999999997, unit: s, rel: 1.0e-06, abs: 1.0e-08}

@@ -32,24 +32,24 @@ simulate:
   slack (any tension < 0): {value: false, unit: ''}
   max cond(S_j): {value: 155.17443017708922, unit: '', rel: 1.0e-06, abs: 1.0e-08}
 dlcc:
-  DLCC: {value: 2.915801614763552, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  DLCC: {value: 2.9159318048206937, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   outcome: {value: found, unit: ''}
   method: {value: grid, unit: ''}
   tolerance: {value: 0.01, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   payload range searched: {value: 0 to 10, unit: kg}
   binding constraint: {value: torque_limit on motor 5 at t = 0 s, unit: ''}
-  binding payload: {value: 2.9181084198385236, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  binding payload: {value: 2.917891436409955, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   feasibility monotone in payload: {value: true, unit: ''}
-  'at capacity: motor 1 peak torque / envelope': {value: 0.8522139460402375, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 2 peak torque / envelope': {value: 0.9760431161342007, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 3 peak torque / envelope': {value: 0.8803401155170573, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 4 peak torque / envelope': {value: 0.8478829618404297, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 5 peak torque / envelope': {value: 0.9994868232440667, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 6 peak torque / envelope': {value: 0.9417386437895766, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: min torque margin': {value: 0.00038488256695001777, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: max position error': {value: 1.7229824633713162e-08, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: motor 1 peak torque / envelope': {value: 0.8522414139851012, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 2 peak torque / envelope': {value: 0.9760745973522159, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 3 peak torque / envelope': {value: 0.8803684980031865, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 4 peak torque / envelope': {value: 0.8479104497349552, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 5 peak torque / envelope': {value: 0.999519060515464, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 6 peak torque / envelope': {value: 0.9417690096141125, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: min torque margin': {value: 0.00036070461340198534, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: max position error': {value: 1.7229824628891225e-08, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   position error bound: {value: 0.01, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: error margin': {value: 0.009999982770175367, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: min tension': {value: 10.369810014866495, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  runs: {value: 50.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  simulated time: {value: 285.0, unit: s, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: error margin': {value: 0.00999998277017537, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: min tension': {value: 10.370146198345633, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  runs: {value: 34.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  simulated time: {value: 165.0, unit: s, rel: 1.0e-06, abs: 1.0e-08}

@@ -32,24 +32,24 @@ simulate:
   slack (any tension < 0): {value: false, unit: ''}
   max cond(S_j): {value: 155.17429418949592, unit: '', rel: 1.0e-06, abs: 1.0e-08}
 dlcc:
-  DLCC: {value: 3.635524798154556, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  DLCC: {value: 3.635116598079561, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   outcome: {value: found, unit: ''}
   method: {value: grid, unit: ''}
   tolerance: {value: 0.01, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   payload range searched: {value: 0 to 10, unit: kg}
-  binding constraint: {value: torque_limit on motor 4 at t = 9.146 s, unit: ''}
-  binding payload: {value: 3.637831603229527, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
+  binding constraint: {value: torque_limit on motor 4 at t = 9.826 s, unit: ''}
+  binding payload: {value: 3.637076229668822, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
   feasibility monotone in payload: {value: true, unit: ''}
-  'at capacity: motor 1 peak torque / envelope': {value: 0.9998415964413603, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 2 peak torque / envelope': {value: 0.9998422585618711, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 3 peak torque / envelope': {value: 0.9998418566305716, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 4 peak torque / envelope': {value: 0.99984152557018, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 5 peak torque / envelope': {value: 0.9998423294324521, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: motor 6 peak torque / envelope': {value: 0.9998419983723817, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: min torque margin': {value: 0.00011825293057132757, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
-  'at capacity: max position error': {value: 2.505489232510388e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: motor 1 peak torque / envelope': {value: 0.9997554105523931, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 2 peak torque / envelope': {value: 0.9997560726157784, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 3 peak torque / envelope': {value: 0.9997556707193003, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 4 peak torque / envelope': {value: 0.9997553396874105, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 5 peak torque / envelope': {value: 0.9997561434801137, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: motor 6 peak torque / envelope': {value: 0.9997558124486233, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: min torque margin': {value: 0.0001828923975092378, unit: N m, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: max position error': {value: 2.505489232566962e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
   position error bound: {value: 0.01, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: error margin': {value: 0.00999974945107675, unit: m, rel: 1.0e-06, abs: 1.0e-09}
-  'at capacity: min tension': {value: 12.820220942156585, unit: N, rel: 1.0e-06, abs: 1.0e-06}
-  runs: {value: 50.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
-  simulated time: {value: 500.253, unit: s, rel: 1.0e-06, abs: 1.0e-08}
+  'at capacity: error margin': {value: 0.009999749451076744, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+  'at capacity: min tension': {value: 12.819115844966065, unit: N, rel: 1.0e-06, abs: 1.0e-06}
+  runs: {value: 34.0, unit: '', rel: 1.0e-06, abs: 1.0e-08}
+  simulated time: {value: 353.82, unit: s, rel: 1.0e-06, abs: 1.0e-08}
