@@ -274,7 +274,7 @@ def _write_text(path: Path, text: str, force: bool) -> None:
 
 def _report_job(job: SimulationJob | DlccJob, quiet: bool, plot: bool, force: bool) -> None:
     """Print a job's summary table and the files it wrote; draw its figures when asked."""
-    from cablebot_cli.results import format_table
+    from cablebot_cli.summary import format_table
 
     if not quiet:
         typer.echo(format_table(job.summary))

@@ -1,12 +1,18 @@
-"""Small file helpers shared by the scenario, result and baseline modules: YAML reading and atomic text writes."""
+"""Small file helpers shared by the scenario, result and baseline modules: YAML reading, refusing to overwrite,
+and atomic text writes."""
 
 from __future__ import annotations
 
 import os
 import re
+from collections.abc import Sequence
 from pathlib import Path
 
 import yaml
+
+from cablebot_cli.errors import InputError
+
+StrPath = str | os.PathLike[str]
 
 
 class NumberFriendlyYamlLoader(yaml.SafeLoader):
@@ -36,3 +42,13 @@ def atomic_write_text(target: Path, text: str) -> None:
     except BaseException:
         temporary.unlink(missing_ok=True)
         raise
+
+
+def refuse_overwrite(paths: Sequence[Path], *, force: bool) -> None:
+    """Raise InputError naming every path of `paths` that already exists, unless `force` is True."""
+    existing = [str(path) for path in paths if path.exists()]
+    if existing and not force:
+        raise InputError(
+            f"refusing to overwrite existing output: {', '.join(existing)}. "
+            "Choose another output path or pass --force to replace it."
+        )

@@ -14,17 +14,11 @@ from cablebot_cli.controllers.design import design_gains
 from cablebot_cli.dlcc import ProgressCallback, find_dlcc
 from cablebot_cli.outcome import DlccResult, Run
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import (
-    SummaryRow,
-    dlcc_summary,
-    refuse_overwrite,
-    simulation_summary,
-    summary_table_paths,
-    write_dlcc,
-    write_simulation,
-)
+from cablebot_cli.files import refuse_overwrite
+from cablebot_cli.results import write_dlcc, write_simulation
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.simulator import prepare, run_payloads
+from cablebot_cli.summary import SummaryRow, dlcc_summary, simulation_summary, summary_table_paths
 
 DEFAULT_RESULTS_DIRECTORY = Path("results")
 DLCC_SUFFIX = ".dlcc.h5"

@@ -39,7 +39,7 @@ import yaml
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader, atomic_write_text
-from cablebot_cli.results import SummaryRow
+from cablebot_cli.summary import SummaryRow
 from cablebot_cli.scenario import Scenario, load_scenario
 
 DEFAULT_SCENARIO_DIRECTORY = Path("scenarios")

@@ -16,7 +16,8 @@ from typer.testing import CliRunner
 from cablebot_cli import jobs
 from cablebot_cli.cli import app
 from cablebot_cli.regression import BaselineFigure, Tolerance, baseline_path, default_tolerance, read_baseline
-from cablebot_cli.results import SummaryRow, read_result
+from cablebot_cli.results import read_result
+from cablebot_cli.summary import SummaryRow
 from cablebot_cli.scenario import load_scenario
 
 runner = CliRunner()

@@ -27,7 +27,8 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.jobs import simulate_to_file
 from cablebot_cli.outcome import CapacityProfile, DlccResult, Run, Trial
 from cablebot_cli.plots.canvas import save_figure
-from cablebot_cli.results import ResultFile, dlcc_summary, read_result, write_dlcc
+from cablebot_cli.results import ResultFile, read_result, write_dlcc
+from cablebot_cli.summary import dlcc_summary
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
 

@@ -15,16 +15,13 @@ import pytest
 from cablebot_cli import __version__, results
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Monitors, Recording, Run
-from cablebot_cli.results import (
+from cablebot_cli.results import atomic_h5_file, read_result, write_run_group, write_simulation
+from cablebot_cli.summary import (
     SummaryRow,
-    atomic_h5_file,
     format_table,
-    read_result,
     read_summary_csv,
     simulation_summary,
     summary_table_paths,
-    write_run_group,
-    write_simulation,
     write_summary_tables,
 )
 

@@ -33,14 +33,8 @@ from cablebot_cli.plots.run_figures import (
     figure_torques,
 )
 from cablebot_cli.plots.sources import has_recording
-from cablebot_cli.results import (
-    DLCC_FIRST_INFEASIBLE,
-    DLCC_LAST_FEASIBLE,
-    ResultFile,
-    StrPath,
-    read_result,
-    refuse_overwrite,
-)
+from cablebot_cli.files import StrPath, refuse_overwrite
+from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, read_result
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

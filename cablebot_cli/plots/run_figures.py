@@ -35,7 +35,8 @@ from cablebot_cli.plots.panels import (
     torque_legend_handles,
 )
 from cablebot_cli.plots.sources import error_bound, position_error_norm, recorded_run, run_description
-from cablebot_cli.results import ResultFile, describe_event
+from cablebot_cli.results import ResultFile
+from cablebot_cli.summary import describe_event
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
