@@ -201,10 +201,11 @@ def check(
 ) -> None:
     """Re-run scenarios and check their summary figures against the baselines; exit 3 when any moved."""
     from cablebot_cli import regression
+    from cablebot_cli.jit import available_cores
 
     paths = scenario_files or regression.shipped_scenarios()
     options = {
-        "jobs": jobs or regression.default_jobs(),
+        "jobs": jobs or available_cores(),
         "every_scenario": not scenario_files,
         "on_progress": None if quiet else lambda *progress: typer.echo(regression.format_progress(*progress), err=True),
     }

@@ -10,14 +10,13 @@ Batch axis: element b carries payload b (its own plant mass/inertia and controll
 slices of the batch run in parallel on the cores.
 """
 
-import os
 from concurrent.futures import ThreadPoolExecutor
 from typing import NamedTuple
 
 import numpy as np
 
 from cablebot_cli.controllers.smc import commanded_acceleration_into, motor_torque_command_into
-from cablebot_cli.jit import compiled, compiled_nogil
+from cablebot_cli.jit import available_cores, compiled, compiled_nogil
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics_into
 from cablebot_cli.robot.linalg import one_norm_condition
@@ -594,7 +593,9 @@ def integrate_batch(
     record_every : keep every n-th step in `out.trace` (ignored when the trace has no rows).
     """
     batch_size = initial_state.shape[0]
-    threads = min(batch_size, threads or os.cpu_count() or 1)
+    if batch_size == 0:
+        return
+    threads = min(batch_size, threads or available_cores())
     arguments = (initial_state, n_steps, robot, controller, limits, excitation, plant_mass, plant_inertia,
                  model_mass, model_inertia, record_every, out)
     if threads == 1:

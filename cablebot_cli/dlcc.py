@@ -17,7 +17,6 @@ an ill-conditioned Jacobian, a non-finite state). Four searches over [payload_mi
 from __future__ import annotations
 
 import math
-import os
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -25,6 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.jit import available_cores
 from cablebot_cli.outcome import STATUS_COMPLETED, CapacityProfile, DlccResult, Run, Trial
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.simulator import PreparedSimulation, prepare, run_payloads
@@ -352,7 +352,7 @@ def _capacity_profile(base: Run, probe: Run) -> CapacityProfile:
 
 def _batch_width() -> int:
     """Payloads per kernel call for the sequential searches: one per core."""
-    return max(1, os.cpu_count() or 1)
+    return available_cores()
 
 
 def _trial_runs(prepared: PreparedSimulation, payloads: Sequence[float]) -> list[Run]:

@@ -82,6 +82,13 @@ compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True, fast
 (numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
 
 
+def available_cores() -> int:
+    """Cores this process may run on (its CPU affinity where the OS reports one): the default thread count."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
+
+
 def kernel_cache_is_warm() -> bool:
     """Whether the compiled closed loop for these exact sources is already on disk."""
     return any(KERNEL_CACHE_DIRECTORY.rglob("closed_loop._integrate_share-*.nbi"))

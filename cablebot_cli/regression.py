@@ -26,7 +26,6 @@ Scenarios run in parallel worker processes (`jobs`); reports are always in scena
 from __future__ import annotations
 
 import math
-import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
@@ -291,11 +290,6 @@ def _compute_figures(path: Path, scenario: Scenario) -> ScenarioFigures:
     if scenario.dlcc is not None:
         commands["dlcc"] = jobs.dlcc_figures(scenario)
     return ScenarioFigures(path, commands, time.perf_counter() - start)
-
-
-def default_jobs() -> int:
-    """The number of cores this process may use."""
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
 def compute_figures(
