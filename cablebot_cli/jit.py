@@ -9,6 +9,14 @@ therefore lives in a directory named after a hash of every compiled module's sou
 state) instead of raising, and removes a branch from every division in the hot loop. `fastmath={"contract"}`
 allows fused multiply-adds (one rounding instead of two; about 10% faster) and nothing else: no reassociation, and
 NaN and inf keep their meaning, which the divergence monitors rely on.
+
+Inlining, as measured (benchmarks/simulate.py): every array that crosses a call between compiled functions costs
+atomic reference-count operations, which were a third of the kernel's time. So the functions that take arrays and
+run at every RK4 stage (rigid-body terms, control law, torque command, coupled solve, 6×6 linear algebra) use
+`compiled_inline` and become one function with the stage; one run went from 0.035 s to 0.030 s. The scalar helpers
+(motor equations, dot and cross products) take no arrays and stay plain `compiled`: the compiler inlines them for
+free. The cable kinematics stays a separate function: Python calls it too (the start-pose check, the tests), and
+inlining it would compile it twice, 1.4 s more of one-time compile.
 """
 
 import hashlib

@@ -10,7 +10,7 @@ turned into drum torques with the COMMANDED winding acceleration β̈_cmd = −(
 
 import numpy as np
 
-from cablebot_cli.jit import compiled, compiled_inline
+from cablebot_cli.jit import compiled_inline
 from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 from cablebot_cli.robot.motors import torque_for_tension
 
@@ -49,7 +49,7 @@ def switching_function(surface: float, mode: int, boundary_layer: float) -> floa
     return 0.0
 
 
-@compiled
+@compiled_inline
 def commanded_acceleration_into(
     law: int,
     switching_mode: int,
@@ -82,7 +82,7 @@ def commanded_acceleration_into(
             command[dof] = reference_acceleration[dof] - damping[dof] * error_rate[dof] - stiffness[dof] * error[dof]
 
 
-@compiled
+@compiled_inline
 def motor_torque_command_into(
     model_mass_matrix: np.ndarray,
     model_bias: np.ndarray,

@@ -7,12 +7,12 @@ model (with its model mass) and the plant (with the true mass).
 
 import numpy as np
 
-from cablebot_cli.jit import compiled
+from cablebot_cli.jit import compiled_inline
 from cablebot_cli.robot.linalg import cholesky_factor_in_place, cholesky_solve_in_place
 from cablebot_cli.robot.motors import cable_tension
 
 
-@compiled
+@compiled_inline
 def rigid_body_terms_into(
     mass: float,
     inertia: np.ndarray,
@@ -70,7 +70,7 @@ def rigid_body_terms_into(
         bias[3 + i] = rate_matrix[0, i] * euler_torque[0] + rate_matrix[1, i] * euler_torque[1] + rate_matrix[2, i] * euler_torque[2]
 
 
-@compiled
+@compiled_inline
 def coupled_acceleration_into(
     rigid_mass_matrix: np.ndarray,
     bias: np.ndarray,

@@ -14,7 +14,7 @@ import numpy as np
 from cablebot_cli.jit import compiled, compiled_inline
 
 
-@compiled
+@compiled_inline
 def orientation_matrices_into(
     roll: float,
     pitch: float,
@@ -140,12 +140,12 @@ def cable_kinematics_into(
         jacobian_rate_term[cable] = _dot(unit, cable_acceleration) + (_dot(cable_rate, cable_rate) - along_rate**2) * inverse_length
 
 
-@compiled_inline
+@compiled
 def _dot(a: tuple, b: tuple) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-@compiled_inline
+@compiled
 def _cross(a: tuple, b: tuple) -> tuple:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 

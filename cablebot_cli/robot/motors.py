@@ -5,16 +5,16 @@ drum equation J β̈ = τ − r T − c β̇ is physical (positive reflected ine
 scalar (one motor) so the compiled loop and the Python side share them.
 """
 
-from cablebot_cli.jit import compiled_inline
+from cablebot_cli.jit import compiled
 
 
-@compiled_inline
+@compiled
 def winding_speed(cable_speed: float, drum_radius: float) -> float:
     """Motor shaft speed β̇ = −q̇/r [rad/s], positive while winding in (cable shortening). [R3]"""
     return -cable_speed / drum_radius
 
 
-@compiled_inline
+@compiled
 def cable_tension(
     torque: float, cable_acceleration: float, cable_speed: float, drum_radius: float, rotor_inertia: float, viscous_friction: float
 ) -> float:
@@ -26,7 +26,7 @@ def cable_tension(
     return (torque + (rotor_inertia * cable_acceleration + viscous_friction * cable_speed) / drum_radius) / drum_radius
 
 
-@compiled_inline
+@compiled
 def torque_for_tension(
     tension: float, cable_acceleration: float, cable_speed: float, drum_radius: float, rotor_inertia: float, viscous_friction: float
 ) -> float:
@@ -34,7 +34,7 @@ def torque_for_tension(
     return drum_radius * tension - (rotor_inertia * cable_acceleration + viscous_friction * cable_speed) / drum_radius
 
 
-@compiled_inline
+@compiled
 def torque_envelope(speed: float, stall_torque: float, no_load_speed: float, cap_at_stall: bool) -> tuple:
     """Torque–speed bounds (τ_l, τ_u) [N·m] of Eq. 21–22 at shaft speed β̇ [rad/s], winding positive [R6].
 
@@ -50,7 +50,7 @@ def torque_envelope(speed: float, stall_torque: float, no_load_speed: float, cap
     return lower, upper
 
 
-@compiled_inline
+@compiled
 def envelope_usage(torque: float, lower: float, upper: float) -> float:
     """How much of the envelope a torque uses: τ/τ_u for τ ≥ 0, τ/τ_l for τ < 0 (> 1 means outside).
 
