@@ -159,10 +159,8 @@ def figure_binding_torque(result: ResultFile) -> Figure:
     torque_axes, usage_axes = figure.subplots(2, 1, sharex=True, height_ratios=(3, 2))
     draw_torque_in_envelope(
         torque_axes,
-        binding_recording.time,
-        binding_recording.motor_torque[:, motor],
-        binding_recording.torque_lower[:, motor],
-        binding_recording.torque_upper[:, motor],
+        binding_recording,
+        motor,
         label=f"{MOTOR_LABELS[motor]} τ_c, m_p = {binding_run.payload_mass:.4g} kg (first infeasible)",
         color=color_of(motor),
     )

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from cablebot_cli.outcome import DOF_NAMES
+from cablebot_cli.outcome import DOF_NAMES, Recording
 from cablebot_cli.plots.sources import ErrorBound
 
 if TYPE_CHECKING:
@@ -44,18 +44,13 @@ def color_of(index: int) -> str:
     return _SERIES_COLORS[index]
 
 
-def draw_torque_in_envelope(
-    axes: Axes,
-    time_s: np.ndarray,
-    torque_nm: np.ndarray,
-    lower_nm: np.ndarray,
-    upper_nm: np.ndarray,
-    *,
-    label: str,
-    color: str,
-) -> None:
-    """One motor's commanded torque as a line inside its torque–speed envelope drawn as a band (with thin edges,
-    so that a torque running along a limit is seen to touch it), with the samples outside the band marked."""
+def draw_torque_in_envelope(axes: Axes, recording: Recording, motor: int, *, label: str, color: str) -> None:
+    """Motor `motor`'s (0-based) commanded torque as a line inside its torque–speed envelope drawn as a band (with
+    thin edges, so that a torque running along a limit is seen to touch it), with the samples outside the band
+    marked."""
+    time_s = recording.time
+    torque_nm = recording.motor_torque[:, motor]
+    lower_nm, upper_nm = recording.torque_lower[:, motor], recording.torque_upper[:, motor]
     # Rasterized: as vectors, a band of a 15 000-sample run is megabytes of SVG/PDF polygon that path
     # simplification (which thins lines) does not reduce; a soft fill looks the same as pixels.
     axes.fill_between(time_s, lower_nm, upper_nm, color=color, alpha=_ENVELOPE_ALPHA, linewidth=0,

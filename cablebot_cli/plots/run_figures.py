@@ -170,10 +170,8 @@ def _draw_motor_torque(axes: Axes, recording: Recording, motor: int, peak_usage:
                   linewidth=0.7, label=f"{MOTOR_LABELS[motor]} {APPLIED_TORQUE_LABEL}")
     draw_torque_in_envelope(
         axes,
-        recording.time,
-        recording.motor_torque[:, motor],
-        recording.torque_lower[:, motor],
-        recording.torque_upper[:, motor],
+        recording,
+        motor,
         label=f"{MOTOR_LABELS[motor]} {COMMANDED_TORQUE_LABEL}",
         color=color_of(motor),
     )
