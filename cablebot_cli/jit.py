@@ -34,6 +34,7 @@ COMPILED_MODULES = (
     "jit.py",
     "closed_loop.py",
     "controllers/smc.py",
+    "robot/distribution.py",
     "robot/dynamics.py",
     "robot/kinematics.py",
     "robot/linalg.py",

@@ -1,0 +1,742 @@
+"""Tension distribution for robots with more cables than DOFs (MODEL.md §10 [R11]).
+
+The controller wants a generalized force F (n,) [N, N·m] and needs cable tensions T (m,) [N], m ≥ n, with
+
+    S_jᵀ T = −F,        lo_i ≤ T_i ≤ hi_i,
+
+where S_j (m×n) is the cable Jacobian (row i = ∂q_i/∂X). Bounds may be infinite (lo = −inf, hi = +inf), and
+lo_i > hi_i is allowed (then no tension is feasible). Two methods:
+
+* `quadratic` (default): the unique minimiser of Σ w_i T_i² in the box on the equality (CASPR's standard objective).
+  Solved exactly through its n-dimensional dual (see `_quadratic_into`); where no T in the box satisfies the
+  equality, the tensions in the box that minimise ‖S_jᵀT + F‖₂ (bounded least squares, `_bounded_least_squares_into`).
+* `closed_form` (Pott's closed-form method): T = T_m + (S_jᵀ)⁺(−F − S_jᵀT_m), T_m the middle of the box.
+
+`distribute_tensions_into` is the allocation-free entry point of the compiled kernel (one call per RK4 stage);
+`distribute_tensions` wraps it for tests, notebooks and the statics command.
+
+Infeasibility and the binding cable (0-based) are decided as follows:
+* `quadratic`, some lo_i > hi_i: infeasible; the first such cable binds at its LOWER bound, which it cannot reach.
+  Such a cable is held at hi_i (its physical limit: in the kernel, hi is the motor envelope and lo ≥ T_min) and the
+  others minimise the residual.
+* `quadratic`, otherwise: feasible when the equality holds to FEASIBILITY_TOLERANCE (relative to the size of the
+  terms of S_jᵀT and F). When it cannot, the returned T is the bounded least-squares answer, and the binding cable is
+  the one at a bound with the largest multiplier |s_iᵀ(S_jᵀT + F)|: the rate at which relaxing that bound would
+  reduce ½‖S_jᵀT + F‖², i.e. the bound that stands most in the way. −1 when no bound stands in the way (S_j
+  rank-deficient and F outside the range of S_jᵀ).
+* `closed_form`: feasible when the computed T lies in the box (no tolerance: the formula meets the equality
+  exactly). Otherwise the tensions are returned as computed (NOT clipped, so that the equality still holds) and the
+  binding cable is the one with the largest violation max(lo_i − T_i, T_i − hi_i) [N], at the bound it violates.
+  With S_j rank-deficient the formula is undefined: T = T_m is returned, infeasible, binding −1.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from cablebot_cli.jit import compiled, compiled_inline
+
+DISTRIBUTION_QUADRATIC = 0
+DISTRIBUTION_CLOSED_FORM = 1
+DISTRIBUTION_METHODS = {"quadratic": DISTRIBUTION_QUADRATIC, "closed_form": DISTRIBUTION_CLOSED_FORM}
+"""Scenario name of each method → the code the kernel passes."""
+
+BOUND_LOWER = 0
+BOUND_UPPER = 1
+BOUND_NAMES = {BOUND_LOWER: "lower", BOUND_UPPER: "upper"}
+
+FEASIBILITY_TOLERANCE = 1e-9
+"""Largest |S_jᵀT + F|_j, relative to |F_j| + Σ_i |S_ij T_i| (the size of the terms it sums), counted as equality."""
+NEWTON_TOLERANCE = 1e-13
+"""Relative residual at which the dual Newton iteration stops: a few roundings of the sums it is made of."""
+MAX_NEWTON_STEPS = 50
+"""Cap on dual Newton steps. A feasible problem takes a few (one per change of the active set, typically ≤ 5)."""
+MAX_BACKTRACKS = 40
+"""Cap on step halvings in the dual line search (2⁻⁴⁰ ≈ 1e-12 of a Newton step)."""
+ARMIJO_FRACTION = 1e-4
+"""Fraction of the predicted increase of the dual that a step must deliver (a full Newton step delivers ½)."""
+RANK_DEFICIENT_REGULARISATION = 1e-6
+"""Weight of the full matrix S_jᵀW⁻¹S_j added where the free cables do not span the n DOFs (an ascent direction
+that still points along the free cables)."""
+PIVOT_TOLERANCE = 1e-13
+"""Smallest Cholesky pivot, relative to the largest diagonal entry, taken as positive (below it: rank-deficient)."""
+
+# States of a cable in the bounded least squares.
+_AT_LOWER = 0
+_AT_UPPER = 1
+_FREE = 2
+_PARKED = 3  # both bounds infinite, held at 0 until it enters the free set
+_FIXED = 4  # lo = hi
+
+
+class DistributionWorkspace(NamedTuple):
+    """Scratch arrays for one problem size: n DOFs, m cables. Create with `new_distribution_workspace`."""
+
+    normal_matrix: np.ndarray  # (n, n) S_jᵀW⁻¹S_j restricted to free cables, then its Cholesky factor
+    pivots: np.ndarray  # (n,) int, LU row swaps (m = n)
+    target: np.ndarray  # (n,) b = −F
+    multiplier: np.ndarray  # (n,) y, the dual variable of S_jᵀT = −F
+    trial_multiplier: np.ndarray  # (n,) y + α d during the line search
+    step: np.ndarray  # (n,) Newton direction d, or a least-squares solve
+    residual: np.ndarray  # (n,) −F − S_jᵀT
+    trial_tensions: np.ndarray  # (m,) T(y + α d)
+    lower: np.ndarray  # (m,) bounds of the bounded least squares (crossed bounds collapsed onto hi)
+    upper: np.ndarray  # (m,)
+    candidate: np.ndarray  # (m,) least-squares solution on the free cables
+    cable_state: np.ndarray  # (m,) int, _AT_LOWER … _FIXED
+    free_cables: np.ndarray  # (m,) int, indices of the free cables (first `count` entries)
+    blocked: np.ndarray  # (m,) bool, cables refused entry until the iterate moves
+
+
+@compiled
+def new_distribution_workspace(n_dof: int, n_cables: int) -> DistributionWorkspace:
+    """Allocate the scratch arrays for `distribute_tensions_into` with n_dof DOFs and n_cables ≥ n_dof cables."""
+    return DistributionWorkspace(
+        np.empty((n_dof, n_dof)),
+        np.empty(n_dof, dtype=np.int64),
+        np.empty(n_dof),
+        np.empty(n_dof),
+        np.empty(n_dof),
+        np.empty(n_dof),
+        np.empty(n_dof),
+        np.empty(n_cables),
+        np.empty(n_cables),
+        np.empty(n_cables),
+        np.empty(n_cables),
+        np.empty(n_cables, dtype=np.int64),
+        np.empty(n_cables, dtype=np.int64),
+        np.empty(n_cables, dtype=np.bool_),
+    )
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Small dense linear algebra with the size as an argument (robot/linalg.py is fixed at 6×6).
+
+
+@compiled_inline
+def _cholesky_factor_leading(matrix: np.ndarray, size: int) -> bool:
+    """Overwrite the lower triangle of the leading size×size block of the symmetric `matrix` with L, A = L Lᵀ,
+    the diagonal holding 1/l_ii (as in linalg.cholesky_factor_in_place).
+
+    Returns False when a pivot is at most PIVOT_TOLERANCE times the largest diagonal entry: the matrix is
+    singular to working precision (for a Gram matrix, its vectors do not span).
+    """
+    largest_diagonal = 0.0
+    for k in range(size):
+        largest_diagonal = max(largest_diagonal, matrix[k, k])
+    smallest_pivot = PIVOT_TOLERANCE * largest_diagonal
+    for col in range(size):
+        diagonal = matrix[col, col]
+        for k in range(col):
+            diagonal -= matrix[col, k] * matrix[col, k]
+        if not diagonal > smallest_pivot:
+            return False
+        inverse_diagonal = 1.0 / np.sqrt(diagonal)
+        matrix[col, col] = inverse_diagonal
+        for row in range(col + 1, size):
+            accumulated = matrix[row, col]
+            for k in range(col):
+                accumulated -= matrix[row, k] * matrix[col, k]
+            matrix[row, col] = accumulated * inverse_diagonal
+    return True
+
+
+@compiled_inline
+def _cholesky_solve_leading(factor: np.ndarray, rhs: np.ndarray, size: int) -> None:
+    """Overwrite rhs[:size] with the solution of A x = rhs, given A's factor from `_cholesky_factor_leading`."""
+    for row in range(size):
+        accumulated = rhs[row]
+        for k in range(row):
+            accumulated -= factor[row, k] * rhs[k]
+        rhs[row] = accumulated * factor[row, row]
+    for row in range(size - 1, -1, -1):
+        accumulated = rhs[row]
+        for k in range(row + 1, size):
+            accumulated -= factor[k, row] * rhs[k]
+        rhs[row] = accumulated * factor[row, row]
+
+
+@compiled_inline
+def _solve_transposed_square(jacobian: np.ndarray, rhs: np.ndarray, work: DistributionWorkspace, solution: np.ndarray) -> bool:
+    """solution = S_j⁻ᵀ rhs for square S_j (n×n) by LU with partial pivoting, the same operations in the same order
+    as linalg.lu_factor_in_place / lu_solve_in_place (so m = n reproduces the Part I controller). False if singular.
+    """
+    size = jacobian.shape[1]
+    factors = work.normal_matrix
+    pivots = work.pivots
+    for i in range(size):
+        for j in range(size):
+            factors[i, j] = jacobian[j, i]
+    for col in range(size):
+        best_row = col
+        best_abs = abs(factors[col, col])
+        for row in range(col + 1, size):
+            candidate = abs(factors[row, col])
+            if candidate > best_abs:
+                best_abs = candidate
+                best_row = row
+        pivots[col] = best_row
+        if best_abs == 0.0:
+            return False
+        if best_row != col:
+            for j in range(size):
+                swap = factors[col, j]
+                factors[col, j] = factors[best_row, j]
+                factors[best_row, j] = swap
+        inverse_pivot = 1.0 / factors[col, col]
+        for row in range(col + 1, size):
+            factor = factors[row, col] * inverse_pivot
+            factors[row, col] = factor
+            for j in range(col + 1, size):
+                factors[row, j] -= factor * factors[col, j]
+        factors[col, col] = inverse_pivot
+    for i in range(size):
+        solution[i] = rhs[i]
+    for col in range(size):
+        swap_row = pivots[col]
+        if swap_row != col:
+            swap = solution[col]
+            solution[col] = solution[swap_row]
+            solution[swap_row] = swap
+    for row in range(size):
+        accumulated = solution[row]
+        for j in range(row):
+            accumulated -= factors[row, j] * solution[j]
+        solution[row] = accumulated
+    for row in range(size - 1, -1, -1):
+        accumulated = solution[row]
+        for j in range(row + 1, size):
+            accumulated -= factors[row, j] * solution[j]
+        solution[row] = accumulated * factors[row, row]
+    return True
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Residual of the equality and its scale.
+
+
+@compiled_inline
+def _relative_residual(jacobian: np.ndarray, force: np.ndarray, tensions: np.ndarray, residual: np.ndarray) -> float:
+    """Fill residual = −F − S_jᵀT (n,) and return max_j |residual_j| / (|F_j| + Σ_i |S_ij T_i|) (0 where both are 0)."""
+    n_cables, n_dof = jacobian.shape
+    worst = 0.0
+    for j in range(n_dof):
+        accumulated = -force[j]
+        size = abs(force[j])
+        for i in range(n_cables):
+            term = jacobian[i, j] * tensions[i]
+            accumulated -= term
+            size += abs(term)
+        residual[j] = accumulated
+        if size > 0.0:
+            worst = max(worst, abs(accumulated) / size)
+        elif accumulated != 0.0:
+            worst = np.inf
+    return worst
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Quadratic method: the dual of  min ½ Σ w_i T_i²  s.t.  S_jᵀT = b (= −F),  lo ≤ T ≤ hi.
+#
+# With the multiplier y (n,), the Lagrangian is minimised over the box by T_i(y) = clip(s_iᵀy / w_i, lo_i, hi_i),
+# and the dual φ(y) = bᵀy + Σ_i (½ w_i T_i² − T_i s_iᵀy) is concave with gradient b − S_jᵀT(y), piecewise linear.
+# For linear constraints the dual optimum is attained whenever the primal is feasible, and T(y*) is the answer.
+
+
+@compiled_inline
+def _dual_value_into(
+    jacobian: np.ndarray, target: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    multiplier: np.ndarray, tensions: np.ndarray,
+) -> float:
+    """Fill tensions = T(y) (m,) and return the dual value φ(y)."""
+    n_cables, n_dof = jacobian.shape
+    value = 0.0
+    for j in range(n_dof):
+        value += target[j] * multiplier[j]
+    for i in range(n_cables):
+        projection = 0.0
+        for j in range(n_dof):
+            projection += jacobian[i, j] * multiplier[j]
+        tension = min(upper[i], max(lower[i], projection / weights[i]))
+        tensions[i] = tension
+        value += tension * (0.5 * weights[i] * tension - projection)
+    return value
+
+
+@compiled_inline
+def _proves_infeasible(
+    jacobian: np.ndarray, target: np.ndarray, lower: np.ndarray, upper: np.ndarray, direction: np.ndarray
+) -> bool:
+    """Farkas certificate: bᵀd > max over the box of (S_j d)ᵀT proves that no T in the box has S_jᵀT = b.
+
+    Along an infeasible problem's dual iterates y/‖y‖ tends to such a d, so checking d = y ends the search early.
+    """
+    n_cables, n_dof = jacobian.shape
+    gain = 0.0
+    size = 0.0
+    for j in range(n_dof):
+        gain += target[j] * direction[j]
+        size += abs(target[j] * direction[j])
+    for i in range(n_cables):
+        projection = 0.0
+        for j in range(n_dof):
+            projection += jacobian[i, j] * direction[j]
+        if projection > 0.0:
+            support = upper[i] * projection
+        elif projection < 0.0:
+            support = lower[i] * projection
+        else:
+            support = 0.0
+        gain -= support
+        size += abs(support)
+    return gain > FEASIBILITY_TOLERANCE * size
+
+
+@compiled_inline
+def _weighted_normal_matrix(
+    jacobian: np.ndarray, weights: np.ndarray, free_only: bool, tensions: np.ndarray,
+    lower: np.ndarray, upper: np.ndarray, scale: float, matrix: np.ndarray,
+) -> None:
+    """matrix += scale · Σ s_i s_iᵀ / w_i over all cables, or only over the free ones (lo_i < T_i < hi_i)."""
+    n_cables, n_dof = jacobian.shape
+    for i in range(n_cables):
+        if free_only and not (lower[i] < tensions[i] < upper[i]):
+            continue
+        factor = scale / weights[i]
+        for r in range(n_dof):
+            row_factor = factor * jacobian[i, r]
+            for c in range(r + 1):
+                matrix[r, c] += row_factor * jacobian[i, c]
+
+
+@compiled_inline
+def _zero_matrix(matrix: np.ndarray) -> None:
+    for r in range(matrix.shape[0]):
+        for c in range(matrix.shape[1]):
+            matrix[r, c] = 0.0
+
+
+@compiled_inline
+def _quadratic_dual_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
+) -> bool:
+    """Semismooth Newton ascent on the dual; True when it reached S_jᵀT = −F (T in `tensions`, in the box).
+
+    Start: the unconstrained weighted minimum-norm multiplier y₀ = (S_jᵀW⁻¹S_j)⁻¹b, so with no active bound the
+    answer costs one n×n Cholesky. Step: d = H⁻¹(b − S_jᵀT(y)) with H = Σ_free s_i s_iᵀ/w_i, the dual's generalized
+    Hessian; once the free set is the optimal one the dual is quadratic there and a full step lands on the answer
+    (finite termination). Where the free cables do not span, H gets RANK_DEFICIENT_REGULARISATION·S_jᵀW⁻¹S_j added.
+    An Armijo line search on φ makes every step an ascent. Returns False on a Farkas certificate of infeasibility,
+    a singular S_jᵀW⁻¹S_j, a stalled line search or the step cap, unless the equality holds to tolerance.
+    """
+    n_cables, n_dof = jacobian.shape
+    target = work.target
+    multiplier = work.multiplier
+    trial_multiplier = work.trial_multiplier
+    step = work.step
+    residual = work.residual
+    matrix = work.normal_matrix
+    trial_tensions = work.trial_tensions
+    for j in range(n_dof):
+        target[j] = -force[j]
+        multiplier[j] = -force[j]
+    _zero_matrix(matrix)
+    _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, 1.0, matrix)
+    if not _cholesky_factor_leading(matrix, n_dof):
+        return False
+    _cholesky_solve_leading(matrix, multiplier, n_dof)
+    value = _dual_value_into(jacobian, target, lower, upper, weights, multiplier, tensions)
+    for _ in range(MAX_NEWTON_STEPS):
+        if _relative_residual(jacobian, force, tensions, residual) <= NEWTON_TOLERANCE:
+            return True
+        if _proves_infeasible(jacobian, target, lower, upper, multiplier):
+            return False
+        _zero_matrix(matrix)
+        _weighted_normal_matrix(jacobian, weights, True, tensions, lower, upper, 1.0, matrix)
+        if not _cholesky_factor_leading(matrix, n_dof):
+            _zero_matrix(matrix)
+            _weighted_normal_matrix(jacobian, weights, True, tensions, lower, upper, 1.0, matrix)
+            _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, RANK_DEFICIENT_REGULARISATION, matrix)
+            if not _cholesky_factor_leading(matrix, n_dof):
+                break
+        for j in range(n_dof):
+            step[j] = residual[j]
+        _cholesky_solve_leading(matrix, step, n_dof)
+        slope = 0.0
+        for j in range(n_dof):
+            slope += residual[j] * step[j]
+        accepted = False
+        fraction = 1.0
+        for _ in range(MAX_BACKTRACKS):
+            for j in range(n_dof):
+                trial_multiplier[j] = multiplier[j] + fraction * step[j]
+            trial_value = _dual_value_into(jacobian, target, lower, upper, weights, trial_multiplier, trial_tensions)
+            if trial_value >= value + ARMIJO_FRACTION * fraction * slope:
+                accepted = True
+                break
+            fraction *= 0.5
+        if not accepted:
+            break
+        value = trial_value
+        for j in range(n_dof):
+            multiplier[j] = trial_multiplier[j]
+        for i in range(n_cables):
+            tensions[i] = trial_tensions[i]
+    return _relative_residual(jacobian, force, tensions, residual) <= FEASIBILITY_TOLERANCE
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Bounded least squares: min ‖S_jᵀT + F‖₂ over the box, for the problems with no feasible answer.
+
+
+@compiled
+def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: DistributionWorkspace, tensions: np.ndarray) -> None:
+    """Fill `tensions` with a minimiser of ‖S_jᵀT + F‖₂ over work.lower ≤ T ≤ work.upper (lower ≤ upper).
+
+    Active-set method of Lawson–Hanson / Stark–Parker (BVLS). Every cable starts at a bound (at 0 when it has none);
+    each round frees the cable whose bound most hinders the descent of the residual, solves least squares on the
+    free cables (normal equations, k ≤ n unknowns) and walks toward that solution until a free cable meets a bound,
+    which leaves the free set. A cable enters only with s_iᵀ(residual) ≠ 0, i.e. outside the span of the free
+    cables' rows, so the free set stays linearly independent (k ≤ n). The residual decreases at every round and the
+    number of rounds is capped: it always ends, with T in the box. Not inlined: it runs only when the problem is
+    infeasible, and keeping it out of the kernel's body keeps the kernel's compile short.
+    """
+    n_cables, n_dof = jacobian.shape
+    lower = work.lower
+    upper = work.upper
+    state = work.cable_state
+    free = work.free_cables
+    blocked = work.blocked
+    candidate = work.candidate
+    residual = work.residual
+    reduced_target = work.trial_multiplier
+    rhs = work.step
+    matrix = work.normal_matrix
+    for i in range(n_cables):
+        blocked[i] = False
+        if lower[i] == upper[i]:
+            state[i] = _FIXED
+            tensions[i] = lower[i]
+        elif np.isfinite(lower[i]):
+            state[i] = _AT_LOWER
+            tensions[i] = lower[i]
+        elif np.isfinite(upper[i]):
+            state[i] = _AT_UPPER
+            tensions[i] = upper[i]
+        else:
+            state[i] = _PARKED
+            tensions[i] = 0.0
+    free_count = 0
+    for _ in range(4 * n_cables + 20):
+        if _relative_residual(jacobian, force, tensions, residual) <= NEWTON_TOLERANCE or free_count == n_dof:
+            return
+        entering = -1
+        largest_gradient = 0.0
+        for i in range(n_cables):
+            if blocked[i] or state[i] == _FREE or state[i] == _FIXED:
+                continue
+            gradient = 0.0
+            noise = 0.0
+            for j in range(n_dof):
+                gradient += jacobian[i, j] * residual[j]
+                noise += abs(jacobian[i, j] * residual[j])
+            descends = (
+                (state[i] == _AT_LOWER and gradient > 0.0)
+                or (state[i] == _AT_UPPER and gradient < 0.0)
+                or state[i] == _PARKED
+            )
+            # A gradient within rounding of zero is not a direction: taking it could cycle.
+            if descends and abs(gradient) > NEWTON_TOLERANCE * noise and abs(gradient) > largest_gradient:
+                largest_gradient = abs(gradient)
+                entering = i
+        if entering < 0:
+            return
+        entering_state = state[entering]
+        state[entering] = _FREE
+        free[free_count] = entering
+        free_count += 1
+        for first_pass in range(n_dof + 1):
+            # Least squares on the free cables: min ‖S_Fᵀ z − (b − Σ_bound s_i T_i)‖.
+            for j in range(n_dof):
+                accumulated = -force[j]
+                for i in range(n_cables):
+                    if state[i] != _FREE:
+                        accumulated -= jacobian[i, j] * tensions[i]
+                reduced_target[j] = accumulated
+            for k in range(free_count):
+                row = free[k]
+                projected = 0.0
+                for j in range(n_dof):
+                    projected += jacobian[row, j] * reduced_target[j]
+                rhs[k] = projected
+                for col in range(k + 1):
+                    other = free[col]
+                    product = 0.0
+                    for j in range(n_dof):
+                        product += jacobian[row, j] * jacobian[other, j]
+                    matrix[k, col] = product
+            solved = _cholesky_factor_leading(matrix, free_count)
+            if solved:
+                _cholesky_solve_leading(matrix, rhs, free_count)
+                for k in range(free_count):
+                    candidate[free[k]] = rhs[k]
+            if first_pass == 0:
+                wrong_way = (entering_state == _AT_LOWER and candidate[entering] <= lower[entering]) or (
+                    entering_state == _AT_UPPER and candidate[entering] >= upper[entering]
+                )
+                if not solved or wrong_way:
+                    # Rounding made the entering cable dependent or turned its direction: put it back, try another.
+                    state[entering] = entering_state
+                    free_count -= 1
+                    blocked[entering] = True
+                    break
+            elif not solved:
+                return
+            fraction = 1.0
+            limiting = -1
+            for k in range(free_count):
+                i = free[k]
+                if candidate[i] < lower[i]:
+                    reach = (lower[i] - tensions[i]) / (candidate[i] - tensions[i])
+                elif candidate[i] > upper[i]:
+                    reach = (upper[i] - tensions[i]) / (candidate[i] - tensions[i])
+                else:
+                    continue
+                if reach < fraction:
+                    fraction = reach
+                    limiting = i
+            if limiting < 0:
+                for k in range(free_count):
+                    tensions[free[k]] = candidate[free[k]]
+                for i in range(n_cables):
+                    blocked[i] = False
+                break
+            kept = 0
+            for k in range(free_count):
+                i = free[k]
+                moved = tensions[i] + fraction * (candidate[i] - tensions[i])
+                # The cable that limited the step goes exactly onto its bound, whatever the rounding of `moved`.
+                if moved <= lower[i] or (i == limiting and candidate[i] < lower[i]):
+                    tensions[i] = lower[i]
+                    state[i] = _AT_LOWER
+                elif moved >= upper[i] or i == limiting:
+                    tensions[i] = upper[i]
+                    state[i] = _AT_UPPER
+                else:
+                    tensions[i] = moved
+                    free[kept] = i
+                    kept += 1
+            free_count = kept
+            for i in range(n_cables):
+                blocked[i] = False
+
+
+@compiled
+def _least_squares_fallback(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, crossed_cable: int,
+    work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    """The quadratic method's answer where the dual iteration found no feasible T: bounded least squares, then the
+    verdict (see the module docstring). A cable with crossed bounds (lo > hi) is held at hi."""
+    n_cables, n_dof = jacobian.shape
+    for i in range(n_cables):
+        work.lower[i] = min(lower[i], upper[i])
+        work.upper[i] = upper[i]
+    _bounded_least_squares_into(jacobian, force, work, tensions)
+    if crossed_cable >= 0:
+        return False, crossed_cable, BOUND_LOWER
+    if _relative_residual(jacobian, force, tensions, work.residual) <= FEASIBILITY_TOLERANCE:
+        return True, -1, -1
+    binding_cable = -1
+    binding_bound = -1
+    largest_multiplier = 0.0
+    for i in range(n_cables):
+        # Descent direction of ½‖S_jᵀT + F‖² along T_i: positive wants more tension, negative less.
+        gradient = 0.0
+        for j in range(n_dof):
+            gradient += jacobian[i, j] * work.residual[j]
+        at_lower = tensions[i] == work.lower[i]
+        at_upper = tensions[i] == work.upper[i]
+        if at_upper and gradient > largest_multiplier:
+            largest_multiplier = gradient
+            binding_cable = i
+            binding_bound = BOUND_UPPER
+        elif at_lower and -gradient > largest_multiplier:
+            largest_multiplier = -gradient
+            binding_cable = i
+            binding_bound = BOUND_LOWER
+    return False, binding_cable, binding_bound
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# The methods and the kernel's entry point.
+
+
+@compiled_inline
+def _quadratic_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    n_cables, n_dof = jacobian.shape
+    crossed_cable = -1
+    for i in range(n_cables):
+        if lower[i] > upper[i]:
+            crossed_cable = i
+            break
+    if crossed_cable < 0:
+        if n_cables == n_dof:
+            for j in range(n_dof):
+                work.target[j] = -force[j]
+            if _solve_transposed_square(jacobian, work.target, work, tensions):
+                inside = True
+                for i in range(n_cables):
+                    inside = inside and lower[i] <= tensions[i] <= upper[i]
+                if inside:
+                    return True, -1, -1
+        elif _quadratic_dual_into(jacobian, force, lower, upper, weights, work, tensions):
+            return True, -1, -1
+    return _least_squares_fallback(jacobian, force, lower, upper, crossed_cable, work, tensions)
+
+
+@compiled_inline
+def _closed_form_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    n_cables, n_dof = jacobian.shape
+    for i in range(n_cables):
+        # T_m, the middle of the box; with one bound infinite, the finite one; with neither, 0.
+        lower_finite = np.isfinite(lower[i])
+        upper_finite = np.isfinite(upper[i])
+        if lower_finite and upper_finite:
+            tensions[i] = 0.5 * (lower[i] + upper[i])
+        elif lower_finite:
+            tensions[i] = lower[i]
+        elif upper_finite:
+            tensions[i] = upper[i]
+        else:
+            tensions[i] = 0.0
+    _relative_residual(jacobian, force, tensions, work.residual)
+    matrix = work.normal_matrix
+    for r in range(n_dof):
+        for c in range(r + 1):
+            product = 0.0
+            for i in range(n_cables):
+                product += jacobian[i, r] * jacobian[i, c]
+            matrix[r, c] = product
+    if not _cholesky_factor_leading(matrix, n_dof):
+        return False, -1, -1
+    step = work.step
+    for j in range(n_dof):
+        step[j] = work.residual[j]
+    _cholesky_solve_leading(matrix, step, n_dof)
+    for i in range(n_cables):
+        correction = 0.0
+        for j in range(n_dof):
+            correction += jacobian[i, j] * step[j]
+        tensions[i] += correction
+    binding_cable = -1
+    binding_bound = -1
+    largest_violation = 0.0
+    for i in range(n_cables):
+        if lower[i] - tensions[i] > largest_violation:
+            largest_violation = lower[i] - tensions[i]
+            binding_cable = i
+            binding_bound = BOUND_LOWER
+        if tensions[i] - upper[i] > largest_violation:
+            largest_violation = tensions[i] - upper[i]
+            binding_cable = i
+            binding_bound = BOUND_UPPER
+    return binding_cable < 0, binding_cable, binding_bound
+
+
+@compiled_inline
+def distribute_tensions_into(
+    method: int, jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+    weights: np.ndarray, work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    """Cable tensions T (m,) [N] for the generalized force F, S_jᵀT = −F, into `tensions`; allocation-free.
+
+    method: DISTRIBUTION_QUADRATIC or DISTRIBUTION_CLOSED_FORM (any other code runs the quadratic method).
+    jacobian: (m, n) S_j, m ≥ n. force: (n,) F [N, N·m]. lower, upper: (m,) bounds [N], ±inf allowed.
+    weights: (m,) w_i > 0 of Σ w_i T_i² (quadratic only). work: `new_distribution_workspace(n, m)`.
+    Returns (feasible, binding cable or −1, BOUND_LOWER / BOUND_UPPER or −1); the binding cable is −1 when feasible.
+
+    quadratic, feasible: the unique minimiser of Σ w_i T_i² with S_jᵀT = −F and lo ≤ T ≤ hi (for m = n,
+    T = −S_j⁻ᵀF by LU). Infeasible: tensions in the box minimising ‖S_jᵀT + F‖₂ (held at hi for crossed bounds).
+    closed_form: T = T_m + S_j(S_jᵀS_j)⁻¹(−F − S_jᵀT_m), unclipped, feasible iff it lies in the box.
+    How the verdict and the binding cable are decided: see the module docstring.
+    """
+    if method == DISTRIBUTION_CLOSED_FORM:
+        return _closed_form_into(jacobian, force, lower, upper, work, tensions)
+    return _quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
+
+
+class TensionDistribution(NamedTuple):
+    """Result of `distribute_tensions`."""
+
+    tensions: np.ndarray  # (m,) T [N]
+    feasible: bool  # S_jᵀT = −F inside the box (see the module docstring for the tolerance)
+    binding_cable: int  # 0-based cable whose bound binds when infeasible, else −1
+    binding_bound: str | None  # "lower" or "upper" when infeasible, else None
+
+
+def _bound_vector(bound: object, name: str, n_cables: int) -> np.ndarray:
+    values = np.asarray(bound, dtype=np.float64)
+    if values.ndim == 0:
+        values = np.full(n_cables, float(values))
+    if values.shape != (n_cables,):
+        raise ValueError(f"{name} must be a scalar or have shape ({n_cables},) (one per cable), got {values.shape}")
+    if np.isnan(values).any():
+        raise ValueError(f"{name} contains NaN")
+    return np.ascontiguousarray(values)
+
+
+def distribute_tensions(
+    jacobian: np.ndarray,
+    force: np.ndarray,
+    lower: np.ndarray | float,
+    upper: np.ndarray | float,
+    weights: np.ndarray | None = None,
+    method: str = "quadratic",
+) -> TensionDistribution:
+    """Cable tensions T [N] with S_jᵀT = −F for one pose: the checked, allocating wrapper of
+    `distribute_tensions_into` (see there and the module docstring for what each method returns).
+
+    jacobian: (m, n) S_j with m ≥ n ≥ 1, finite. force: (n,) F [N, N·m], finite. lower, upper: (m,) or scalars [N];
+    lower may be −inf, upper +inf; lower > upper is allowed (infeasible). weights: (m,) positive, default 1.
+    method: "quadratic" or "closed_form". Raises ValueError on anything else.
+    """
+    if method not in DISTRIBUTION_METHODS:
+        raise ValueError(f"unknown distribution method {method!r}; expected one of {sorted(DISTRIBUTION_METHODS)}")
+    jacobian = np.ascontiguousarray(jacobian, dtype=np.float64)
+    if jacobian.ndim != 2 or jacobian.shape[1] < 1:
+        raise ValueError(f"jacobian must be a 2-D array (cables × DOFs), got shape {jacobian.shape}")
+    n_cables, n_dof = jacobian.shape
+    if n_cables < n_dof:
+        raise ValueError(f"need at least as many cables as DOFs: jacobian has {n_cables} rows and {n_dof} columns")
+    if not np.isfinite(jacobian).all():
+        raise ValueError("jacobian contains non-finite values")
+    force = np.ascontiguousarray(force, dtype=np.float64)
+    if force.shape != (n_dof,):
+        raise ValueError(f"force must have shape ({n_dof},) (one per DOF, the jacobian's columns), got {force.shape}")
+    if not np.isfinite(force).all():
+        raise ValueError("force contains non-finite values")
+    lower = _bound_vector(lower, "lower", n_cables)
+    upper = _bound_vector(upper, "upper", n_cables)
+    if (lower == np.inf).any() or (upper == -np.inf).any():
+        raise ValueError("lower may not be +inf and upper may not be -inf")
+    if weights is None:
+        weights = np.ones(n_cables)
+    weights = np.ascontiguousarray(weights, dtype=np.float64)
+    if weights.shape != (n_cables,):
+        raise ValueError(f"weights must have shape ({n_cables},) (one per cable), got {weights.shape}")
+    if not (np.isfinite(weights) & (weights > 0.0)).all():
+        raise ValueError("weights must be positive and finite")
+    tensions = np.empty(n_cables)
+    feasible, binding_cable, binding_bound = distribute_tensions_into(
+        DISTRIBUTION_METHODS[method], jacobian, force, lower, upper, weights,
+        new_distribution_workspace(n_dof, n_cables), tensions,
+    )
+    return TensionDistribution(tensions, bool(feasible), int(binding_cable), BOUND_NAMES.get(int(binding_bound)))
