@@ -46,7 +46,7 @@ BOUND_UPPER = 1
 BOUND_NAMES = {BOUND_LOWER: "lower", BOUND_UPPER: "upper"}
 
 FEASIBILITY_TOLERANCE = 1e-9
-"""Largest |S_jᵀT + F|_j, relative to |F_j| + Σ_i |S_ij T_i| (the size of the terms it sums), counted as equality."""
+"""Largest |S_jᵀT + F|_j, relative to max_j (|F_j| + Σ_i |S_ij T_i|) (the size of the terms), counted as equality."""
 NEWTON_TOLERANCE = 1e-13
 """Relative residual at which the dual Newton iteration stops: a few roundings of the sums it is made of."""
 MAX_NEWTON_STEPS = 50
@@ -217,9 +217,14 @@ def _solve_transposed_square(jacobian: np.ndarray, rhs: np.ndarray, work: Distri
 
 @compiled_inline
 def _relative_residual(jacobian: np.ndarray, force: np.ndarray, tensions: np.ndarray, residual: np.ndarray) -> float:
-    """Fill residual = −F − S_jᵀT (n,) and return max_j |residual_j| / (|F_j| + Σ_i |S_ij T_i|) (0 where both are 0)."""
+    """Fill residual = −F − S_jᵀT (n,) and return max_j |residual_j| / max_j (|F_j| + Σ_i |S_ij T_i|) (0 if both 0).
+
+    The denominator is the size of the terms the residual sums, i.e. what its rounding is relative to; one scale
+    for all DOFs, so that a DOF whose terms are all rounding noise does not count as a large relative error.
+    """
     n_cables, n_dof = jacobian.shape
-    worst = 0.0
+    largest_residual = 0.0
+    largest_size = 0.0
     for j in range(n_dof):
         accumulated = -force[j]
         size = abs(force[j])
@@ -228,11 +233,11 @@ def _relative_residual(jacobian: np.ndarray, force: np.ndarray, tensions: np.nda
             accumulated -= term
             size += abs(term)
         residual[j] = accumulated
-        if size > 0.0:
-            worst = max(worst, abs(accumulated) / size)
-        elif accumulated != 0.0:
-            worst = np.inf
-    return worst
+        largest_residual = max(largest_residual, abs(accumulated))
+        largest_size = max(largest_size, size)
+    if largest_residual == 0.0:
+        return 0.0
+    return largest_residual / largest_size
 
 
 # ---------------------------------------------------------------------------------------------------------------
