@@ -12,6 +12,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import linprog, lsq_linear
 
+from cablebot_cli.jit import compiled
 from cablebot_cli.robot.distribution import (
     BOUND_LOWER,
     BOUND_UPPER,
@@ -21,6 +22,7 @@ from cablebot_cli.robot.distribution import (
     distribute_tensions_into,
     new_distribution_workspace,
 )
+from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 
 GRAVITY = 9.81
 CLASSES = ("spatial", "point_mass", "planar", "planar_point")
@@ -200,6 +202,31 @@ def test_as_many_cables_as_dofs_gives_the_inverse_transpose():
     result = distribute_tensions(jacobian, force, lower, np.inf)
     assert not result.feasible
     assert result.tensions[result.binding_cable] == lower[result.binding_cable]
+
+
+@compiled
+def part_one_tensions(jacobian, force):
+    """T = −S_j⁻ᵀF as the Part I controller solves it (smc.motor_torque_command_into): LU of S_jᵀ from linalg."""
+    factors = np.empty((6, 6))
+    pivots = np.empty(6, dtype=np.int64)
+    tensions = np.empty(6)
+    for i in range(6):
+        tensions[i] = -force[i]
+        for j in range(6):
+            factors[i, j] = jacobian[j, i]
+    lu_factor_in_place(factors, pivots)
+    lu_solve_in_place(factors, pivots, tensions)
+    return tensions
+
+
+def test_six_cables_reproduce_the_part_one_solve_bit_for_bit():
+    """MODEL check 17 for the distribution: with m = n = 6 inside the box, the same bits as Part I's LU solve."""
+    rng = np.random.default_rng(17)
+    for _ in range(50):
+        jacobian = random_jacobian(rng, "spatial", 6)
+        force = rng.normal(0.0, 5.0, 6)
+        expected = part_one_tensions(jacobian, force)
+        np.testing.assert_array_equal(distribute_tensions(jacobian, force, -np.inf, np.inf).tensions, expected)
 
 
 def test_symmetric_four_cable_point_mass_at_rest():

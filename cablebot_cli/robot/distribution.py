@@ -322,18 +322,43 @@ def _zero_matrix(matrix: np.ndarray) -> None:
 
 
 @compiled_inline
-def _quadratic_dual_into(
+def _minimum_norm_start_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
+) -> int:
+    """The dual's starting point, the unconstrained weighted minimum-norm multiplier y₀ = (S_jᵀW⁻¹S_j)⁻¹b, and
+    T(y₀) in `tensions`. Returns 1 when T(y₀) meets the equality (no bound active: the answer, for one n×n
+    Cholesky), 0 when the Newton iteration must go on from y₀, −1 when S_jᵀW⁻¹S_j is singular (S_j rank-deficient).
+    """
+    n_dof = jacobian.shape[1]
+    target = work.target
+    multiplier = work.multiplier
+    matrix = work.normal_matrix
+    for j in range(n_dof):
+        target[j] = -force[j]
+        multiplier[j] = -force[j]
+    _zero_matrix(matrix)
+    _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, 1.0, matrix)
+    if not _cholesky_factor_leading(matrix, n_dof):
+        return -1
+    _cholesky_solve_leading(matrix, multiplier, n_dof)
+    _dual_value_into(jacobian, target, lower, upper, weights, multiplier, tensions)
+    return 1 if _relative_residual(jacobian, force, tensions, work.residual) <= NEWTON_TOLERANCE else 0
+
+
+@compiled
+def _dual_newton_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     work: DistributionWorkspace, tensions: np.ndarray,
 ) -> bool:
-    """Semismooth Newton ascent on the dual; True when it reached S_jᵀT = −F (T in `tensions`, in the box).
+    """Semismooth Newton ascent on the dual from y = work.multiplier, T(y) = `tensions`; True when it reached
+    S_jᵀT = −F (the answer in `tensions`, in the box).
 
-    Start: the unconstrained weighted minimum-norm multiplier y₀ = (S_jᵀW⁻¹S_j)⁻¹b, so with no active bound the
-    answer costs one n×n Cholesky. Step: d = H⁻¹(b − S_jᵀT(y)) with H = Σ_free s_i s_iᵀ/w_i, the dual's generalized
-    Hessian; once the free set is the optimal one the dual is quadratic there and a full step lands on the answer
-    (finite termination). Where the free cables do not span, H gets RANK_DEFICIENT_REGULARISATION·S_jᵀW⁻¹S_j added.
-    An Armijo line search on φ makes every step an ascent. Returns False on a Farkas certificate of infeasibility,
-    a singular S_jᵀW⁻¹S_j, a stalled line search or the step cap, unless the equality holds to tolerance.
+    Step: d = H⁻¹(b − S_jᵀT(y)) with H = Σ_free s_i s_iᵀ/w_i, the dual's generalized Hessian; once the free set is
+    the optimal one the dual is quadratic there and a full step lands on the answer (finite termination). Where the
+    free cables do not span, H gets RANK_DEFICIENT_REGULARISATION·S_jᵀW⁻¹S_j added. An Armijo line search on φ makes
+    every step an ascent. Returns False on a Farkas certificate of infeasibility, a stalled line search or the step
+    cap, unless the equality holds to FEASIBILITY_TOLERANCE. Not inlined: it runs only when a bound is active.
     """
     n_cables, n_dof = jacobian.shape
     target = work.target
@@ -343,28 +368,23 @@ def _quadratic_dual_into(
     residual = work.residual
     matrix = work.normal_matrix
     trial_tensions = work.trial_tensions
-    for j in range(n_dof):
-        target[j] = -force[j]
-        multiplier[j] = -force[j]
-    _zero_matrix(matrix)
-    _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, 1.0, matrix)
-    if not _cholesky_factor_leading(matrix, n_dof):
-        return False
-    _cholesky_solve_leading(matrix, multiplier, n_dof)
     value = _dual_value_into(jacobian, target, lower, upper, weights, multiplier, tensions)
     for _ in range(MAX_NEWTON_STEPS):
         if _relative_residual(jacobian, force, tensions, residual) <= NEWTON_TOLERANCE:
             return True
         if _proves_infeasible(jacobian, target, lower, upper, multiplier):
             return False
-        _zero_matrix(matrix)
-        _weighted_normal_matrix(jacobian, weights, True, tensions, lower, upper, 1.0, matrix)
-        if not _cholesky_factor_leading(matrix, n_dof):
+        factored = False
+        for regularisation in (0.0, RANK_DEFICIENT_REGULARISATION):
             _zero_matrix(matrix)
             _weighted_normal_matrix(jacobian, weights, True, tensions, lower, upper, 1.0, matrix)
-            _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, RANK_DEFICIENT_REGULARISATION, matrix)
-            if not _cholesky_factor_leading(matrix, n_dof):
+            if regularisation > 0.0:
+                _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, regularisation, matrix)
+            if _cholesky_factor_leading(matrix, n_dof):
+                factored = True
                 break
+        if not factored:
+            break
         for j in range(n_dof):
             step[j] = residual[j]
         _cholesky_solve_leading(matrix, step, n_dof)
@@ -599,8 +619,10 @@ def _quadratic_into(
                     inside = inside and lower[i] <= tensions[i] <= upper[i]
                 if inside:
                     return True, -1, -1
-        elif _quadratic_dual_into(jacobian, force, lower, upper, weights, work, tensions):
-            return True, -1, -1
+        else:
+            start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work, tensions)
+            if start == 1 or (start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, work, tensions)):
+                return True, -1, -1
     return _least_squares_fallback(jacobian, force, lower, upper, crossed_cable, work, tensions)
 
 
