@@ -162,6 +162,27 @@ def test_quadratic_matches_quadprog_and_bounded_least_squares_on_random_robots()
     assert min(outcomes.values()) >= 30, outcomes
 
 
+def test_quadratic_matches_quadprog_with_narrow_boxes_and_uneven_weights():
+    """MODEL check 20 where the dual Newton iteration crawls and the primal active-set method finishes: boxes
+    1e-4 N to 10 N wide around a feasible T_ref, so that many cables sit at bounds and the free ones may not span,
+    and weights over six decades. Same T as quadprog to 1e-7 relative."""
+    rng = np.random.default_rng(16)
+    for _ in range(150):
+        robot_class = CLASSES[rng.integers(len(CLASSES))]
+        n_cables = int(rng.integers(N_DOF[robot_class] + 1, 17))
+        jacobian = random_jacobian(rng, robot_class, n_cables)
+        reference = rng.uniform(-5.0, 20.0, n_cables)
+        width = 10.0 ** rng.uniform(-4.0, 1.0, n_cables)
+        lower = reference - width * rng.random(n_cables)
+        upper = lower + width
+        weights = 10.0 ** rng.uniform(-3.0, 3.0, n_cables)
+        force = -jacobian.T @ reference
+        expected = quadprog_tensions(jacobian, force, lower, upper, weights)
+        result = distribute_tensions(jacobian, force, lower, upper, weights)
+        assert result.feasible
+        np.testing.assert_allclose(result.tensions, expected, rtol=0, atol=1e-7 * np.abs(expected).max())
+
+
 def spatial_eight_cable_jacobian() -> np.ndarray:
     """An 8-cable spatial robot: anchors at the corners of a 2 × 2 × 0.4 m frame, attachments at the corners of a
     0.2 × 0.2 × 0.1 m box, crossed in pairs; platform at (0.05, −0.03, 0.45), slightly tilted."""

@@ -49,8 +49,9 @@ FEASIBILITY_TOLERANCE = 1e-9
 """Largest |S_jᵀT + F|_j, relative to max_j (|F_j| + Σ_i |S_ij T_i|) (the size of the terms), counted as equality."""
 NEWTON_TOLERANCE = 1e-13
 """Relative residual at which the dual Newton iteration stops: a few roundings of the sums it is made of."""
-MAX_NEWTON_STEPS = 50
-"""Cap on dual Newton steps. A feasible problem takes a few (one per change of the active set, typically ≤ 5)."""
+MAX_NEWTON_STEPS = 20
+"""Cap on dual Newton steps. Most problems take a few (one per change of the active set); those that take more
+are finished by the bounded least squares and the primal active-set method."""
 MAX_BACKTRACKS = 40
 """Cap on step halvings in the dual line search (2⁻⁴⁰ ≈ 1e-12 of a Newton step)."""
 ARMIJO_FRACTION = 1e-4
@@ -61,7 +62,10 @@ that still points along the free cables)."""
 PIVOT_TOLERANCE = 1e-13
 """Smallest Cholesky pivot, relative to the largest diagonal entry, taken as positive (below it: rank-deficient)."""
 
-# States of a cable in the bounded least squares.
+SPAN_TOLERANCE = 1e-12
+"""A row adds a direction to the free rows' span when more than this fraction of its squared norm is outside it."""
+
+# States of a cable in the bounded least squares and the primal active-set method.
 _AT_LOWER = 0
 _AT_UPPER = 1
 _FREE = 2
@@ -558,12 +562,134 @@ def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: D
 
 
 @compiled
-def _least_squares_fallback(
-    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, crossed_cable: int,
+def _primal_active_set_into(
+    jacobian: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     work: DistributionWorkspace, tensions: np.ndarray,
+) -> None:
+    """From a feasible T (S_jᵀT = −F in the box: the bounded least squares' answer, its cable states in
+    work.cable_state), the minimiser of Σ w_i T_i² on the same set: primal active-set method (Nocedal & Wright,
+    Algorithm 16.3), for the problems where the dual Newton iteration crawls (many cables at bounds, so that the
+    free cables at the answer do not span and the dual has a kink there).
+
+    The working set is the equality plus the bounds of the cables held at a bound; it is kept linearly independent,
+    i.e. the free cables' rows span the n DOFs (the start is completed to a spanning set by Gram–Schmidt). Each
+    step solves the equality-constrained problem on the free cables, T_F* = W_F⁻¹S_F y with S_FᵀT_F* = S_FᵀT_F, and
+    walks toward it until a free cable meets a bound; at T_F* it frees the held cable with the most negative
+    multiplier (w_i lo_i − s_iᵀy at a lower bound, s_iᵀy − w_i hi_i at an upper one) or stops when none is
+    negative. T stays feasible throughout; the number of steps is capped.
+    """
+    n_cables, n_dof = jacobian.shape
+    state = work.cable_state
+    basis = work.normal_matrix  # first the orthonormal basis of the free rows (as its rows), then H's factor
+    projection = work.step
+    multiplier = work.multiplier
+    target = work.target
+    for i in range(n_cables):
+        if state[i] == _PARKED:  # no bound to hold it
+            state[i] = _FREE
+    rank = 0
+    for sweep in range(2):  # the free cables first, then held ones where they add a direction
+        for i in range(n_cables):
+            if rank == n_dof or state[i] == _FIXED or (sweep == 0) != (state[i] == _FREE):
+                continue
+            norm = 0.0
+            for j in range(n_dof):
+                projection[j] = jacobian[i, j]
+                norm += jacobian[i, j] * jacobian[i, j]
+            for k in range(rank):
+                overlap = 0.0
+                for j in range(n_dof):
+                    overlap += basis[k, j] * projection[j]
+                for j in range(n_dof):
+                    projection[j] -= overlap * basis[k, j]
+            remainder = 0.0
+            for j in range(n_dof):
+                remainder += projection[j] * projection[j]
+            if remainder > SPAN_TOLERANCE * norm:
+                scale = 1.0 / np.sqrt(remainder)
+                for j in range(n_dof):
+                    basis[rank, j] = projection[j] * scale
+                rank += 1
+                state[i] = _FREE
+    if rank < n_dof:
+        return
+    at_subproblem_minimum = False
+    for _ in range(4 * n_cables + 20):
+        _zero_matrix(basis)
+        for j in range(n_dof):
+            target[j] = 0.0
+        for i in range(n_cables):
+            if state[i] != _FREE:
+                continue
+            for r in range(n_dof):
+                target[r] += jacobian[i, r] * tensions[i]
+                row_factor = jacobian[i, r] / weights[i]
+                for c in range(r + 1):
+                    basis[r, c] += row_factor * jacobian[i, c]
+        if not _cholesky_factor_leading(basis, n_dof):
+            return
+        for j in range(n_dof):
+            multiplier[j] = target[j]
+        _cholesky_solve_leading(basis, multiplier, n_dof)
+        fraction = 1.0
+        blocking = -1
+        blocking_at_lower = False
+        largest_step = 0.0
+        largest_tension = 0.0
+        for i in range(n_cables):
+            projected = 0.0
+            for j in range(n_dof):
+                projected += jacobian[i, j] * multiplier[j]
+            work.candidate[i] = projected
+            largest_tension = max(largest_tension, abs(tensions[i]))
+            if state[i] != _FREE:
+                continue
+            change = projected / weights[i] - tensions[i]
+            largest_step = max(largest_step, abs(change))
+            if change < 0.0 and lower[i] - tensions[i] > fraction * change:
+                fraction = (lower[i] - tensions[i]) / change
+                blocking = i
+                blocking_at_lower = True
+            elif change > 0.0 and upper[i] - tensions[i] < fraction * change:
+                fraction = (upper[i] - tensions[i]) / change
+                blocking = i
+                blocking_at_lower = False
+        if at_subproblem_minimum or largest_step <= NEWTON_TOLERANCE * largest_tension:
+            releasing = -1
+            most_negative = 0.0
+            for i in range(n_cables):
+                if state[i] == _AT_LOWER:
+                    multiplier_i = weights[i] * lower[i] - work.candidate[i]
+                elif state[i] == _AT_UPPER:
+                    multiplier_i = work.candidate[i] - weights[i] * upper[i]
+                else:
+                    continue
+                size = abs(weights[i] * tensions[i]) + abs(work.candidate[i])
+                if multiplier_i < -NEWTON_TOLERANCE * size and multiplier_i < most_negative:
+                    most_negative = multiplier_i
+                    releasing = i
+            if releasing < 0:
+                return
+            state[releasing] = _FREE
+            at_subproblem_minimum = False
+            continue
+        for i in range(n_cables):
+            if state[i] == _FREE:
+                tensions[i] += fraction * (work.candidate[i] / weights[i] - tensions[i])
+        at_subproblem_minimum = blocking < 0
+        if blocking >= 0:  # exactly onto the bound, whatever the rounding of the step
+            tensions[blocking] = lower[blocking] if blocking_at_lower else upper[blocking]
+            state[blocking] = _AT_LOWER if blocking_at_lower else _AT_UPPER
+
+
+@compiled
+def _least_squares_fallback(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    crossed_cable: int, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
-    """The quadratic method's answer where the dual iteration found no feasible T: bounded least squares, then the
-    verdict (see the module docstring). A cable with crossed bounds (lo > hi) is held at hi."""
+    """The quadratic method's answer where the dual Newton iteration did not reach one: bounded least squares; if
+    that meets the equality, the primal active-set method from there (the exact answer), else the verdict of the
+    module docstring. A cable with crossed bounds (lo > hi) is held at hi."""
     n_cables, n_dof = jacobian.shape
     for i in range(n_cables):
         work.lower[i] = min(lower[i], upper[i])
@@ -572,6 +698,7 @@ def _least_squares_fallback(
     if crossed_cable >= 0:
         return False, crossed_cable, BOUND_LOWER
     if _relative_residual(jacobian, force, tensions, work.residual) <= FEASIBILITY_TOLERANCE:
+        _primal_active_set_into(jacobian, lower, upper, weights, work, tensions)
         return True, -1, -1
     binding_cable = -1
     binding_bound = -1
@@ -623,7 +750,7 @@ def _quadratic_into(
             start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work, tensions)
             if start == 1 or (start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, work, tensions)):
                 return True, -1, -1
-    return _least_squares_fallback(jacobian, force, lower, upper, crossed_cable, work, tensions)
+    return _least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, work, tensions)
 
 
 @compiled_inline
