@@ -8,9 +8,14 @@ where S_j (m×n) is the cable Jacobian (row i = ∂q_i/∂X). Bounds may be infi
 lo_i > hi_i is allowed (then no tension is feasible). Two methods:
 
 * `quadratic` (default): the unique minimiser of Σ w_i T_i² in the box on the equality (CASPR's standard objective).
-  Solved exactly through its n-dimensional dual (see `_quadratic_into`); where no T in the box satisfies the
-  equality, the tensions in the box that minimise ‖S_jᵀT + F‖₂ (bounded least squares, `_bounded_least_squares_into`).
-* `closed_form` (Pott's closed-form method): T = T_m + (S_jᵀ)⁺(−F − S_jᵀT_m), T_m the middle of the box.
+  Solved exactly, in up to three stages: (1) the weighted minimum-norm solution, the answer when no bound is active
+  (one n×n Cholesky; the only stage inlined into the kernel); (2) semismooth Newton ascent on the n-dimensional
+  dual, a few steps when some bounds are active (`_dual_newton_into`); (3) where that crawls or finds no answer,
+  bounded least squares (`_bounded_least_squares_into`), which either proves that no T in the box satisfies the
+  equality (its answer, the tensions in the box minimising ‖S_jᵀT + F‖₂, is then returned) or gives a feasible
+  start for the primal active-set method (`_primal_active_set_into`). m = n: T = −S_j⁻ᵀF by LU when in the box.
+* `closed_form` (Pott's closed-form method): T = T_m + (S_jᵀ)⁺(−F − S_jᵀT_m), (S_jᵀ)⁺ = S_j(S_jᵀS_j)⁻¹, T_m the
+  middle of the box, (lo + hi)/2; the finite bound where the other is infinite, 0 where both are.
 
 `distribute_tensions_into` is the allocation-free entry point of the compiled kernel (one call per RK4 stage);
 `distribute_tensions` wraps it for tests, notebooks and the statics command.
@@ -86,7 +91,7 @@ class DistributionWorkspace(NamedTuple):
     trial_tensions: np.ndarray  # (m,) T(y + α d)
     lower: np.ndarray  # (m,) bounds of the bounded least squares (crossed bounds collapsed onto hi)
     upper: np.ndarray  # (m,)
-    candidate: np.ndarray  # (m,) least-squares solution on the free cables
+    candidate: np.ndarray  # (m,) least-squares solution on the free cables; s_iᵀy in the active-set method
     cable_state: np.ndarray  # (m,) int, _AT_LOWER … _FIXED
     free_cables: np.ndarray  # (m,) int, indices of the free cables (first `count` entries)
     blocked: np.ndarray  # (m,) bool, cables refused entry until the iterate moves
