@@ -153,7 +153,7 @@ def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) ->
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
-    typer.echo(_gain_table(design_gains(scenario.controller), scenario))
+    typer.echo(_gain_table(design_gains(scenario.controller, scenario.robot_class), scenario))
 
 
 @app.command()
@@ -177,6 +177,38 @@ def dlcc(
     with _progress_bar(quiet) as progress:
         job = dlcc_to_file(scenario, output, force=force, progress=progress)
     _report_job(job, quiet, plot, force)
+
+
+@app.command()
+def statics(
+    scenario_file: ScenarioArgument,
+    pose: Annotated[
+        str | None,
+        typer.Option("--pose", help="Pose at rest, one value per DOF of the robot class, e.g. '0, 0, 0.45, 0, 0, 0' "
+                     "(default: the scenario's start pose).", show_default=False),
+    ] = None,
+    payload: Annotated[
+        float | None,
+        typer.Option("--payload", help="Payload mass in kg (default: the scenario's payload.mass).", show_default=False),
+    ] = None,
+    overrides: OverridesOption = None,
+) -> None:
+    """Print the tensions, motor torques and verdict that hold the robot at rest at one pose."""
+    from cablebot_cli.jobs import statics_of
+    from cablebot_cli.scenario import load_scenario
+    from cablebot_cli.summary import format_table, statics_summary
+
+    scenario = load_scenario(scenario_file, overrides or ())
+    equilibrium = statics_of(scenario, None if pose is None else _parse_pose(pose), payload)
+    typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names)))
+
+
+def _parse_pose(text: str) -> tuple[float, ...]:
+    """The numbers of `--pose '0, 0, 0.45'` (commas or spaces, optional brackets)."""
+    try:
+        return tuple(float(item) for item in text.strip().strip("[]").replace(",", " ").split())
+    except ValueError:
+        raise InputError(f"--pose: expected numbers separated by commas or spaces, found {text!r}") from None
 
 
 @app.command()
@@ -314,7 +346,7 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
     rows = [
         (row.dof, f"{row.stiffness:.6g}", f"{row.damping:.6g}", f"{row.sliding_slope:.6g}",
          f"{row.switching_gain:.6g}", _format_pole(row.slow_pole), _format_pole(row.fast_pole))
-        for row in gain_set.table_rows()
+        for row in gain_set.table_rows(scenario.robot_class.dof_names)
     ]
     widths = [max(len(line[column]) for line in [header, *rows]) for column in range(len(header))]
     lines = [
@@ -323,7 +355,7 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
         "  ".join(cell.ljust(width) for cell, width in zip(header, widths)),
     ]
     lines += ["  ".join(cell.ljust(width) for cell, width in zip(line, widths)) for line in rows]
-    if any(row.sliding_slope != row.sliding_slope for row in gain_set.table_rows()):
+    if any(row.sliding_slope != row.sliding_slope for row in gain_set.table_rows(scenario.robot_class.dof_names)):
         lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
     lines.append("Rotational DOFs: k in rad/s^2.")
     return "\n".join(lines)

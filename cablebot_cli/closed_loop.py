@@ -6,6 +6,9 @@ stages of step k read rows 2k (t_k), 2k+1 (t_k + dt/2) and 2k+2 (t_k + dt). The 
 kinematics evaluation per stage. Monitors reduce inside the loop (MODEL.md §6 `check`), so a DLCC trial needs no
 time series and stops at its first violation; a recording run fills a preallocated trace.
 
+Sizes: n DOFs (the robot class's coordinates of X, MODEL.md §9) and m ≥ n cables. With m = n the controller
+solves S_jᵀT = −F directly (Part I); with m > n the tension distribution chooses T (MODEL.md §10).
+
 Batch axis: element b carries payload b (its own plant mass/inertia and controller model mass/inertia);
 slices of the batch run in parallel on the cores.
 """
@@ -15,11 +18,16 @@ from typing import NamedTuple
 
 import numpy as np
 
-from cablebot_cli.controllers.smc import commanded_acceleration_into, motor_torque_command_into
-from cablebot_cli.jit import available_cores, compiled, compiled_nogil
-from cablebot_cli.robot.dynamics import coupled_acceleration_into, rigid_body_terms_into
-from cablebot_cli.robot.kinematics import cable_kinematics_into
-from cablebot_cli.robot.linalg import one_norm_condition
+from cablebot_cli.controllers.smc import (
+    commanded_acceleration_into,
+    motor_torque_command_into,
+    redundant_torque_command_into,
+)
+from cablebot_cli.jit import available_cores, compiled, compiled_inline, compiled_nogil
+from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
+from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
+from cablebot_cli.robot.kinematics import cable_kinematics_into, embed_coordinates_into
+from cablebot_cli.robot.linalg import lu_factor_in_place, one_norm_condition
 from cablebot_cli.robot.motors import cable_tension, envelope_usage, torque_envelope, winding_speed
 
 # Kernel status codes; their names are in outcome.STATUS_CODES.
@@ -31,26 +39,33 @@ STATUS_LEFT_WORKSPACE = 4
 STATUS_ILL_CONDITIONED = 5
 STATUS_NON_FINITE = 6
 STATUS_ORIENTATION_SINGULAR = 7
+STATUS_TENSION_INFEASIBLE = 8
 
-# First column of each 6-wide channel of one recorded sample (the trace's last axis); see `trace_channel`.
-TRACE_POSE = 0
-TRACE_VELOCITY = 6
-TRACE_SURFACE = 12
-TRACE_TORQUE = 18
-TRACE_TENSION = 24
-TRACE_SPEED = 30
-TRACE_LENGTH = 36
-TRACE_UPPER = 42
-TRACE_LOWER = 48
-TRACE_CONDITION = 54
-TRACE_WIDTH = 55
+TRACE_CHANNELS: tuple[tuple[str, str], ...] = (
+    ("pose", "dof"),
+    ("velocity", "dof"),
+    ("surface", "dof"),
+    ("torque", "cable"),
+    ("tension", "cable"),
+    ("speed", "cable"),
+    ("length", "cable"),
+    ("upper", "cable"),
+    ("lower", "cable"),
+    ("condition", "scalar"),
+)
+"""The channels of one recorded sample (the trace's last axis), in column order, each n (per DOF), m (per
+cable) or 1 wide; `_record_sample` writes them in this order and `trace_channel` reads them back."""
 
 
 class RobotArrays(NamedTuple):
-    """The robot in SI units, frame F (MODEL.md §1–3). Per-motor quantities are (6,)."""
+    """The robot in SI units, frame F (MODEL.md §1–3, §9): n DOFs, m cables. Per-motor quantities are (m,)."""
 
-    base_points: np.ndarray  # (6,3) A_i in F [m]
-    platform_points: np.ndarray  # (6,3) b_i in the body frame [m]
+    coordinates: np.ndarray  # (n,) int, indices into X = (x, y, z, ψ, θ, φ) of the class's DOFs
+    translational_count: int  # the first this many DOFs are positions [m], the rest angles [rad]
+    z_slot: int  # position of z among the DOFs
+    pitch_slot: int  # position of the pitch θ among the DOFs, −1 when the class has none
+    base_points: np.ndarray  # (m,3) A_i in F [m]
+    platform_points: np.ndarray  # (m,3) b_i in the body frame [m]
     gravity: float  # g₀ [m/s²]
     frame_height: float  # H [m]; the workspace is 0 < z < H
     drum_radius: np.ndarray  # r [m]
@@ -62,7 +77,7 @@ class RobotArrays(NamedTuple):
 
 
 class ControllerArrays(NamedTuple):
-    """Control law, switching mode and per-DOF gains (6,) (MODEL.md §4)."""
+    """Control law, switching mode, per-DOF gains (n,) (MODEL.md §4) and the tension distribution (§10)."""
 
     law: int  # smc.LAW_*
     switching_mode: int  # smc.SWITCHING_*
@@ -71,30 +86,32 @@ class ControllerArrays(NamedTuple):
     switching_gain: np.ndarray  # k [m/s², rad/s²]
     stiffness: np.ndarray  # k_p [1/s²]
     damping: np.ndarray  # k_d [1/s]
+    distribution_method: int  # distribution.DISTRIBUTION_* (used when m > n)
+    tension_weights: np.ndarray  # (m,) w_i of the quadratic distribution's Σ w_i T_i²
 
 
 class LimitArrays(NamedTuple):
     """Constraints and divergence monitors (MODEL.md §6). Absent bounds are +inf (or −inf for min_tension)."""
 
     position_error_bound: float  # E on ‖e_xyz‖ [m]
-    dof_error_bound: np.ndarray  # (6,) bounds on |e_j| [m, rad]
+    dof_error_bound: np.ndarray  # (n,) bounds on |e_j| [m, rad]
     error_window_final: bool  # True: only the final sample counts (point-to-point)
     error_window_start_step: int  # first step of the 'all' window
-    min_tension: float  # [N]; below it is a violation (slack T < 0 is always flagged)
+    min_tension: float  # [N]; below it is a violation (slack T < 0 is always flagged); the distribution's T_min
     max_condition: float  # cond(S_j) above which the run has diverged
     max_pitch: float  # |θ| at or above which the Euler coordinates are singular [rad]
     stop_on_violation: bool  # a DLCC trial stops at its first constraint violation
 
 
 class Excitation(NamedTuple):
-    """State-independent inputs sampled on the half-step grid, (2n+1, 6) each."""
+    """State-independent inputs sampled on the half-step grid of 2·n_steps + 1 rows."""
 
     time_step: float  # dt [s]
-    reference_pose: np.ndarray
-    reference_velocity: np.ndarray
-    reference_acceleration: np.ndarray
-    disturbance_torque: np.ndarray  # d added to each motor's commanded torque [N·m]
-    disturbance_acceleration: np.ndarray  # added to Ẍ [m/s², rad/s²]
+    reference_pose: np.ndarray  # (rows, n) X_d
+    reference_velocity: np.ndarray  # (rows, n) Ẋ_d
+    reference_acceleration: np.ndarray  # (rows, n) Ẍ_d
+    disturbance_torque: np.ndarray  # (rows, m) d added to each motor's commanded torque [N·m]
+    disturbance_acceleration: np.ndarray  # (rows, n) added to Ẍ [m/s², rad/s²]
 
 
 class BatchOutput(NamedTuple):
@@ -105,81 +122,119 @@ class BatchOutput(NamedTuple):
     event_step: np.ndarray  # (B,) int, −1 when none
     event_index: np.ndarray  # (B,) int, −1 when none
     event_value: np.ndarray  # (B,)
+    event_bound: np.ndarray  # (B,) int, smc.BOUND_FROM_* of a tension_infeasible event, else 0
     end_step: np.ndarray  # (B,) int
-    max_torque_ratio: np.ndarray  # (B,6)
-    max_torque_ratio_step: np.ndarray  # (B,6) int
-    min_torque_margin: np.ndarray  # (B,6) N·m
+    max_torque_ratio: np.ndarray  # (B,m)
+    max_torque_ratio_step: np.ndarray  # (B,m) int
+    min_torque_margin: np.ndarray  # (B,m) N·m
     max_position_error: np.ndarray  # (B,) m, over the error window
     max_position_error_step: np.ndarray  # (B,) int
     final_position_error: np.ndarray  # (B,) m
     max_orientation_error: np.ndarray  # (B,) rad
     sum_squared_position_error: np.ndarray  # (B,) m², over all integrated steps
-    max_dof_error: np.ndarray  # (B,6)
-    min_tension: np.ndarray  # (B,6) N
-    max_tension: np.ndarray  # (B,6) N
+    max_dof_error: np.ndarray  # (B,n)
+    min_tension: np.ndarray  # (B,m) N
+    max_tension: np.ndarray  # (B,m) N
     first_slack_step: np.ndarray  # (B,) int, −1 when never slack
     max_condition: np.ndarray  # (B,)
-    trace: np.ndarray  # (B, n_rec, TRACE_WIDTH), n_rec = 0 when not recording
+    trace: np.ndarray  # (B, n_rec, trace_width(n, m)), n_rec = 0 when not recording
     trace_length: np.ndarray  # (B,) int, samples written per element
 
 
 class _Workspace(NamedTuple):
-    rotation: np.ndarray
-    rate_matrix: np.ndarray
-    rate_matrix_dot: np.ndarray
-    lengths: np.ndarray
-    jacobian: np.ndarray
-    jacobian_rate_term: np.ndarray
-    cable_speed: np.ndarray
-    error: np.ndarray
-    error_rate: np.ndarray
-    surface: np.ndarray
-    command: np.ndarray
-    model_mass_matrix: np.ndarray
-    model_bias: np.ndarray
-    transposed_factors: np.ndarray
-    model_tension: np.ndarray
-    torque: np.ndarray
-    applied_torque: np.ndarray
-    plant_mass_matrix: np.ndarray
-    plant_bias: np.ndarray
-    coupled_mass_matrix: np.ndarray
-    pivots: np.ndarray
-    reflected_mass: np.ndarray
-    drum_load: np.ndarray
-    acceleration: np.ndarray
-    scratch: np.ndarray
+    """One thread's buffers for a stage evaluation: n DOFs, m cables."""
+
+    rotation: np.ndarray  # (3,3)
+    rate_matrix: np.ndarray  # (3,3)
+    rate_matrix_dot: np.ndarray  # (3,3)
+    full_pose: np.ndarray  # (6,) X with the coordinates the class lacks at zero
+    full_velocity: np.ndarray  # (6,)
+    lengths: np.ndarray  # (m,)
+    jacobian: np.ndarray  # (m,n)
+    jacobian_rate_term: np.ndarray  # (m,)
+    cable_speed: np.ndarray  # (m,)
+    error: np.ndarray  # (n,)
+    error_rate: np.ndarray  # (n,)
+    surface: np.ndarray  # (n,)
+    command: np.ndarray  # (n,)
+    full_mass_matrix: np.ndarray  # (6,6) spatial D before the class's restriction
+    full_bias: np.ndarray  # (6,)
+    model_mass_matrix: np.ndarray  # (n,n)
+    model_bias: np.ndarray  # (n,)
+    transposed_factors: np.ndarray  # (n,n) LU of S_jᵀ (m = n) or of S_jᵀS_j (m > n, condition number)
+    pivots: np.ndarray  # (n,) int
+    model_tension: np.ndarray  # (m,)
+    torque: np.ndarray  # (m,)
+    applied_torque: np.ndarray  # (m,)
+    plant_mass_matrix: np.ndarray  # (n,n)
+    plant_bias: np.ndarray  # (n,)
+    coupled_mass_matrix: np.ndarray  # (n,n)
+    reflected_mass: np.ndarray  # (m,)
+    drum_load: np.ndarray  # (m,)
+    acceleration: np.ndarray  # (n,)
+    scratch: np.ndarray  # (n,)
+    generalised_force: np.ndarray  # (n,) F of the distribution
+    commanded_cable_acceleration: np.ndarray  # (m,)
+    tension_lower: np.ndarray  # (m,)
+    tension_upper: np.ndarray  # (m,)
+    gram: np.ndarray  # (n,n) S_jᵀS_j
+    distribution: DistributionWorkspace
+    distribution_outcome: np.ndarray  # (3,) int: feasible (1/0), binding cable, smc.BOUND_FROM_* at the last stage
 
 
 @compiled
-def _new_workspace() -> _Workspace:
+def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
     return _Workspace(
         np.empty((3, 3)),
         np.empty((3, 3)),
         np.empty((3, 3)),
-        np.empty(6),
+        np.zeros(6),
+        np.zeros(6),
+        np.empty(cable_count),
+        np.empty((cable_count, dof_count)),
+        np.empty(cable_count),
+        np.empty(cable_count),
+        np.empty(dof_count),
+        np.empty(dof_count),
+        np.empty(dof_count),
+        np.empty(dof_count),
         np.empty((6, 6)),
         np.empty(6),
-        np.empty(6),
-        np.empty(6),
-        np.empty(6),
-        np.empty(6),
-        np.empty(6),
-        np.empty((6, 6)),
-        np.empty(6),
-        np.empty((6, 6)),
-        np.empty(6),
-        np.empty(6),
-        np.empty(6),
-        np.empty((6, 6)),
-        np.empty(6),
-        np.empty((6, 6)),
-        np.empty(6, dtype=np.int64),
-        np.empty(6),
-        np.empty(6),
-        np.empty(6),
-        np.empty(6),
+        np.empty((dof_count, dof_count)),
+        np.empty(dof_count),
+        np.empty((dof_count, dof_count)),
+        np.empty(dof_count, dtype=np.int64),
+        np.empty(cable_count),
+        np.empty(cable_count),
+        np.empty(cable_count),
+        np.empty((dof_count, dof_count)),
+        np.empty(dof_count),
+        np.empty((dof_count, dof_count)),
+        np.empty(cable_count),
+        np.empty(cable_count),
+        np.empty(dof_count),
+        np.empty(dof_count),
+        np.empty(dof_count),
+        np.empty(cable_count),
+        np.empty(cable_count),
+        np.empty(cable_count),
+        np.empty((dof_count, dof_count)),
+        new_distribution_workspace(dof_count, cable_count),
+        np.zeros(3, dtype=np.int64),
     )
+
+
+@compiled_inline
+def _class_rigid_body_terms_into(
+    mass: float, inertia: np.ndarray, robot: RobotArrays, work: _Workspace, mass_matrix: np.ndarray, bias: np.ndarray
+) -> None:
+    """D (n×n) and c + g (n,) of the robot class for `mass` [kg] and principal `inertia` (3,) [kg·m²], at the
+    velocity and orientation matrices already in `work`."""
+    rigid_body_terms_into(
+        mass, inertia, robot.gravity, work.full_velocity, work.rate_matrix, work.rate_matrix_dot,
+        work.full_mass_matrix, work.full_bias,
+    )
+    restrict_to_class_into(work.full_mass_matrix, work.full_bias, robot.coordinates, mass_matrix, bias)
 
 
 @compiled
@@ -188,6 +243,7 @@ def _evaluate_stage(
     grid_index: int,
     robot: RobotArrays,
     controller: ControllerArrays,
+    limits: LimitArrays,
     excitation: Excitation,
     plant_mass: float,
     plant_inertia: np.ndarray,
@@ -196,18 +252,23 @@ def _evaluate_stage(
     work: _Workspace,
     derivative: np.ndarray,
 ) -> bool:
-    """One closed-loop evaluation at `state` (12,) = [X, Ẋ] and half-step row `grid_index`.
+    """One closed-loop evaluation at `state` (2n,) = [X, Ẋ] and half-step row `grid_index`.
 
-    Fills `derivative` (12,) = [Ẋ, Ẍ] and the workspace (kinematics, τ_c, τ applied, Ẍ). Returns False when a
-    linear solve met a singular matrix.
+    Fills `derivative` (2n,) = [Ẋ, Ẍ] and the workspace (kinematics, τ_c, τ applied, Ẍ, and with m > n the
+    distribution's outcome). Returns False when a linear solve met a singular matrix.
     """
-    pose = state[:6]
-    velocity = state[6:]
+    dof_count = robot.coordinates.shape[0]
+    cable_count = robot.base_points.shape[0]
+    pose = state[:dof_count]
+    velocity = state[dof_count:]
+    embed_coordinates_into(pose, robot.coordinates, work.full_pose)
+    embed_coordinates_into(velocity, robot.coordinates, work.full_velocity)
     cable_kinematics_into(
-        pose,
-        velocity,
+        work.full_pose,
+        work.full_velocity,
         robot.base_points,
         robot.platform_points,
+        robot.coordinates,
         work.rotation,
         work.rate_matrix,
         work.rate_matrix_dot,
@@ -215,12 +276,12 @@ def _evaluate_stage(
         work.jacobian,
         work.jacobian_rate_term,
     )
-    for cable in range(6):
+    for cable in range(cable_count):
         speed = 0.0
-        for j in range(6):
+        for j in range(dof_count):
             speed += work.jacobian[cable, j] * velocity[j]
         work.cable_speed[cable] = speed
-    for dof in range(6):
+    for dof in range(dof_count):
         work.error[dof] = pose[dof] - excitation.reference_pose[grid_index, dof]
         work.error_rate[dof] = velocity[dof] - excitation.reference_velocity[grid_index, dof]
     commanded_acceleration_into(
@@ -237,53 +298,64 @@ def _evaluate_stage(
         work.surface,
         work.command,
     )
-    rigid_body_terms_into(
-        model_mass,
-        model_inertia,
-        robot.gravity,
-        velocity,
-        work.rate_matrix,
-        work.rate_matrix_dot,
-        work.model_mass_matrix,
-        work.model_bias,
-    )
-    solved = motor_torque_command_into(
-        work.model_mass_matrix,
-        work.model_bias,
-        work.command,
-        work.jacobian,
-        work.jacobian_rate_term,
-        work.cable_speed,
-        robot.drum_radius,
-        robot.rotor_inertia,
-        robot.viscous_friction,
-        work.transposed_factors,
-        work.pivots,
-        work.model_tension,
-        work.torque,
-    )
-    if not solved:
-        return False
-    for cable in range(6):
+    _class_rigid_body_terms_into(model_mass, model_inertia, robot, work, work.model_mass_matrix, work.model_bias)
+    if cable_count == dof_count:
+        solved = motor_torque_command_into(
+            work.model_mass_matrix,
+            work.model_bias,
+            work.command,
+            work.jacobian,
+            work.jacobian_rate_term,
+            work.cable_speed,
+            robot.drum_radius,
+            robot.rotor_inertia,
+            robot.viscous_friction,
+            work.transposed_factors,
+            work.pivots,
+            work.model_tension,
+            work.torque,
+        )
+        if not solved:
+            return False
+    else:
+        feasible, binding_cable, binding_bound = redundant_torque_command_into(
+            work.model_mass_matrix,
+            work.model_bias,
+            work.command,
+            work.jacobian,
+            work.jacobian_rate_term,
+            work.cable_speed,
+            robot.drum_radius,
+            robot.rotor_inertia,
+            robot.viscous_friction,
+            robot.stall_torque,
+            robot.no_load_speed,
+            robot.cap_at_stall,
+            limits.min_tension,
+            controller.distribution_method,
+            controller.tension_weights,
+            work.distribution,
+            work.generalised_force,
+            work.commanded_cable_acceleration,
+            work.tension_lower,
+            work.tension_upper,
+            work.model_tension,
+            work.torque,
+        )
+        work.distribution_outcome[0] = 1 if feasible else 0
+        work.distribution_outcome[1] = binding_cable
+        work.distribution_outcome[2] = binding_bound
+    for cable in range(cable_count):
         work.applied_torque[cable] = work.torque[cable] + excitation.disturbance_torque[grid_index, cable]
     if plant_mass == model_mass and plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
             and plant_inertia[2] == model_inertia[2]:
         # A controller that knows the payload has the plant's own rigid-body terms.
-        for i in range(6):
+        for i in range(dof_count):
             work.plant_bias[i] = work.model_bias[i]
-            for j in range(6):
+            for j in range(dof_count):
                 work.plant_mass_matrix[i, j] = work.model_mass_matrix[i, j]
     else:
-        rigid_body_terms_into(
-            plant_mass,
-            plant_inertia,
-            robot.gravity,
-            velocity,
-            work.rate_matrix,
-            work.rate_matrix_dot,
-            work.plant_mass_matrix,
-            work.plant_bias,
-        )
+        _class_rigid_body_terms_into(plant_mass, plant_inertia, robot, work, work.plant_mass_matrix, work.plant_bias)
     solved = coupled_acceleration_into(
         work.plant_mass_matrix,
         work.plant_bias,
@@ -300,26 +372,52 @@ def _evaluate_stage(
         work.drum_load,
         work.acceleration,
     )
-    for dof in range(6):
+    for dof in range(dof_count):
         derivative[dof] = velocity[dof]
-        derivative[6 + dof] = work.acceleration[dof]
+        derivative[dof_count + dof] = work.acceleration[dof]
     return solved
+
+
+@compiled
+def _jacobian_condition(work: _Workspace) -> float:
+    """The monitor's condition number of S_j at the last evaluated stage.
+
+    m = n: ‖S_jᵀ‖₁‖S_j⁻ᵀ‖₁ from the LU the controller already has. m > n: √cond₁(S_jᵀS_j), which is the 2-norm
+    condition σ_max/σ_min of S_j up to the 1-norm's factor of at most n; it is infinite when S_j loses rank.
+    """
+    cable_count, dof_count = work.jacobian.shape
+    if cable_count == dof_count:
+        return one_norm_condition(work.jacobian.T, work.transposed_factors, work.pivots, work.scratch)
+    for i in range(dof_count):
+        for j in range(dof_count):
+            accumulated = 0.0
+            for cable in range(cable_count):
+                accumulated += work.jacobian[cable, i] * work.jacobian[cable, j]
+            work.gram[i, j] = accumulated
+            work.transposed_factors[i, j] = accumulated
+    if not lu_factor_in_place(work.transposed_factors, work.pivots):
+        return np.inf
+    return np.sqrt(one_norm_condition(work.gram, work.transposed_factors, work.pivots, work.scratch))
 
 
 @compiled
 def _record_sample(trace_row: np.ndarray, state: np.ndarray, work: _Workspace, tension: np.ndarray,
                    speed: np.ndarray, upper: np.ndarray, lower: np.ndarray, condition: float) -> None:
-    for i in range(6):
-        trace_row[TRACE_POSE + i] = state[i]
-        trace_row[TRACE_VELOCITY + i] = state[6 + i]
-        trace_row[TRACE_SURFACE + i] = work.surface[i]
-        trace_row[TRACE_TORQUE + i] = work.torque[i]
-        trace_row[TRACE_TENSION + i] = tension[i]
-        trace_row[TRACE_SPEED + i] = speed[i]
-        trace_row[TRACE_LENGTH + i] = work.lengths[i]
-        trace_row[TRACE_UPPER + i] = upper[i]
-        trace_row[TRACE_LOWER + i] = lower[i]
-    trace_row[TRACE_CONDITION] = condition
+    """Write one sample in the column order of TRACE_CHANNELS."""
+    cable_count, dof_count = work.jacobian.shape
+    for i in range(dof_count):
+        trace_row[i] = state[i]
+        trace_row[dof_count + i] = state[dof_count + i]
+        trace_row[2 * dof_count + i] = work.surface[i]
+    column = 3 * dof_count
+    for i in range(cable_count):
+        trace_row[column + i] = work.torque[i]
+        trace_row[column + cable_count + i] = tension[i]
+        trace_row[column + 2 * cable_count + i] = speed[i]
+        trace_row[column + 3 * cable_count + i] = work.lengths[i]
+        trace_row[column + 4 * cable_count + i] = upper[i]
+        trace_row[column + 5 * cable_count + i] = lower[i]
+    trace_row[column + 6 * cable_count] = condition
 
 
 @compiled
@@ -347,17 +445,21 @@ def _integrate_one(
     out: BatchOutput,
 ) -> None:
     """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of MODEL.md §6 at every step."""
-    work = _new_workspace()
+    dof_count = robot.coordinates.shape[0]
+    cable_count = robot.base_points.shape[0]
+    state_size = 2 * dof_count
+    translational_count = robot.translational_count
+    work = _new_workspace(dof_count, cable_count)
     state = initial_state.copy()
-    stage_state = np.empty(12)
-    k1 = np.empty(12)
-    k2 = np.empty(12)
-    k3 = np.empty(12)
-    k4 = np.empty(12)
-    tension = np.empty(6)
-    speed = np.empty(6)
-    upper = np.empty(6)
-    lower = np.empty(6)
+    stage_state = np.empty(state_size)
+    k1 = np.empty(state_size)
+    k2 = np.empty(state_size)
+    k3 = np.empty(state_size)
+    k4 = np.empty(state_size)
+    tension = np.empty(cable_count)
+    speed = np.empty(cable_count)
+    upper = np.empty(cable_count)
+    lower = np.empty(cable_count)
     recording = out.trace.shape[1] > 0
     dt = excitation.time_step
 
@@ -366,18 +468,18 @@ def _integrate_one(
     event_step = -1
     event_index = -1
     event_value = np.nan
+    event_bound = 0
     # Running reductions live in this thread's own buffers: rows of `out` share cache lines between threads.
-    max_ratio = np.empty(6)
-    max_ratio_step = np.empty(6, dtype=np.int64)
-    min_margin = np.empty(6)
-    max_dof_error = np.empty(6)
-    min_tension = np.empty(6)
-    max_tension = np.empty(6)
-    for motor in range(6):
+    max_ratio = np.empty(cable_count)
+    max_ratio_step = np.empty(cable_count, dtype=np.int64)
+    min_margin = np.empty(cable_count)
+    min_tension = np.empty(cable_count)
+    max_tension = np.empty(cable_count)
+    max_dof_error = np.zeros(dof_count)
+    for motor in range(cable_count):
         max_ratio[motor] = -np.inf
         max_ratio_step[motor] = -1
         min_margin[motor] = np.inf
-        max_dof_error[motor] = 0.0
         min_tension[motor] = np.inf
         max_tension[motor] = -np.inf
     max_position_error = 0.0
@@ -391,14 +493,14 @@ def _integrate_one(
     step = 0
 
     while True:
-        solved = _evaluate_stage(state, 2 * step, robot, controller, excitation, plant_mass, plant_inertia,
+        solved = _evaluate_stage(state, 2 * step, robot, controller, limits, excitation, plant_mass, plant_inertia,
                                  model_mass, model_inertia, work, k1)
         condition = np.inf
         if solved:
-            condition = one_norm_condition(work.jacobian.T, work.transposed_factors, work.pivots, work.scratch)
-        for cable in range(6):
+            condition = _jacobian_condition(work)
+        for cable in range(cable_count):
             cable_acceleration = work.jacobian_rate_term[cable]
-            for j in range(6):
+            for j in range(dof_count):
                 cable_acceleration += work.jacobian[cable, j] * work.acceleration[j]
             tension[cable] = cable_tension(work.applied_torque[cable], cable_acceleration, work.cable_speed[cable],
                                            robot.drum_radius[cable], robot.rotor_inertia[cable],
@@ -412,10 +514,12 @@ def _integrate_one(
         divergence_value = np.nan
         if not (solved and _all_finite(state) and _all_finite(k1) and _all_finite(work.torque)):
             diverged = STATUS_NON_FINITE
-        elif not (0.0 < state[2] < robot.frame_height):
-            diverged, divergence_index, divergence_value = STATUS_LEFT_WORKSPACE, 2, state[2]
-        elif abs(state[4]) >= limits.max_pitch:
-            diverged, divergence_index, divergence_value = STATUS_ORIENTATION_SINGULAR, 4, abs(state[4])
+        elif not (0.0 < state[robot.z_slot] < robot.frame_height):
+            diverged, divergence_index, divergence_value = STATUS_LEFT_WORKSPACE, robot.z_slot, state[robot.z_slot]
+        elif robot.pitch_slot >= 0 and abs(state[robot.pitch_slot]) >= limits.max_pitch:
+            diverged, divergence_index, divergence_value = (
+                STATUS_ORIENTATION_SINGULAR, robot.pitch_slot, abs(state[robot.pitch_slot])
+            )
         elif condition > limits.max_condition:
             diverged, divergence_index, divergence_value = STATUS_ILL_CONDITIONED, -1, condition
         if diverged != STATUS_COMPLETED:
@@ -430,14 +534,17 @@ def _integrate_one(
             break
 
         # Monitors that only report.
-        position_error = np.sqrt(work.error[0] ** 2 + work.error[1] ** 2 + work.error[2] ** 2)
+        squared_position_error = 0.0
+        for dof in range(translational_count):
+            squared_position_error += work.error[dof] ** 2
+        position_error = np.sqrt(squared_position_error)
         sum_squared_error += position_error**2
-        for angle in range(3, 6):
+        for angle in range(translational_count, dof_count):
             max_orientation_error = max(max_orientation_error, abs(work.error[angle]))
         max_condition = max(max_condition, condition)
         worst_motor = -1
         worst_ratio = -np.inf
-        for motor in range(6):
+        for motor in range(cable_count):
             ratio = envelope_usage(work.torque[motor], lower[motor], upper[motor])
             if ratio > max_ratio[motor]:
                 max_ratio[motor] = ratio
@@ -451,33 +558,38 @@ def _integrate_one(
             if tension[motor] < 0.0 and first_slack_step < 0:
                 first_slack_step = step
 
-        # Constraints (MODEL.md §6): the first violation is the run's event.
+        # Constraints (MODEL.md §6, §10): the first violation is the run's event.
         violation = STATUS_COMPLETED
         violation_index = -1
         violation_value = np.nan
-        if worst_motor >= 0:
+        violation_bound = 0
+        if cable_count > dof_count and work.distribution_outcome[0] == 0:
+            violation, violation_index = STATUS_TENSION_INFEASIBLE, work.distribution_outcome[1]
+            violation_value = work.model_tension[violation_index]
+            violation_bound = work.distribution_outcome[2]
+        elif worst_motor >= 0:
             violation, violation_index, violation_value = STATUS_TORQUE_LIMIT, worst_motor, worst_ratio
         in_error_window = step == n_steps if limits.error_window_final else step >= limits.error_window_start_step
         if in_error_window:
             if position_error > max_position_error:
                 max_position_error = position_error
                 max_position_error_step = step
-            for dof in range(6):
+            for dof in range(dof_count):
                 max_dof_error[dof] = max(max_dof_error[dof], abs(work.error[dof]))
             if violation == STATUS_COMPLETED:
                 if position_error > limits.position_error_bound:
                     largest = 0
-                    for dof in range(1, 3):
+                    for dof in range(1, translational_count):
                         if abs(work.error[dof]) > abs(work.error[largest]):
                             largest = dof
                     violation, violation_index, violation_value = STATUS_ERROR_BOUND, largest, position_error
                 else:
-                    for dof in range(6):
+                    for dof in range(dof_count):
                         if abs(work.error[dof]) > limits.dof_error_bound[dof]:
                             violation, violation_index, violation_value = STATUS_ERROR_BOUND, dof, abs(work.error[dof])
                             break
         if violation == STATUS_COMPLETED:
-            for motor in range(6):
+            for motor in range(cable_count):
                 if tension[motor] < limits.min_tension:
                     violation, violation_index, violation_value = STATUS_MIN_TENSION, motor, tension[motor]
                     break
@@ -486,6 +598,7 @@ def _integrate_one(
             event_step = step
             event_index = violation_index
             event_value = violation_value
+            event_bound = violation_bound
 
         stop_now = violation != STATUS_COMPLETED and limits.stop_on_violation
         # The sample where the run ends is always kept, so a recording ends where the run did.
@@ -499,35 +612,37 @@ def _integrate_one(
             break
 
         half_grid = 2 * step + 1
-        for i in range(12):
+        for i in range(state_size):
             stage_state[i] = state[i] + 0.5 * dt * k1[i]
-        _evaluate_stage(stage_state, half_grid, robot, controller, excitation, plant_mass, plant_inertia,
+        _evaluate_stage(stage_state, half_grid, robot, controller, limits, excitation, plant_mass, plant_inertia,
                         model_mass, model_inertia, work, k2)
-        for i in range(12):
+        for i in range(state_size):
             stage_state[i] = state[i] + 0.5 * dt * k2[i]
-        _evaluate_stage(stage_state, half_grid, robot, controller, excitation, plant_mass, plant_inertia,
+        _evaluate_stage(stage_state, half_grid, robot, controller, limits, excitation, plant_mass, plant_inertia,
                         model_mass, model_inertia, work, k3)
-        for i in range(12):
+        for i in range(state_size):
             stage_state[i] = state[i] + dt * k3[i]
-        _evaluate_stage(stage_state, half_grid + 1, robot, controller, excitation, plant_mass, plant_inertia,
+        _evaluate_stage(stage_state, half_grid + 1, robot, controller, limits, excitation, plant_mass, plant_inertia,
                         model_mass, model_inertia, work, k4)
-        for i in range(12):
+        for i in range(state_size):
             state[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         step += 1
 
     # Element-wise copies: a slice assignment would compile a shape-mismatch error path (seconds of compile).
-    for motor in range(6):
+    for motor in range(cable_count):
         out.max_torque_ratio[element, motor] = max_ratio[motor]
         out.max_torque_ratio_step[element, motor] = max_ratio_step[motor]
         out.min_torque_margin[element, motor] = min_margin[motor]
-        out.max_dof_error[element, motor] = max_dof_error[motor]
         out.min_tension[element, motor] = min_tension[motor]
         out.max_tension[element, motor] = max_tension[motor]
+    for dof in range(dof_count):
+        out.max_dof_error[element, dof] = max_dof_error[dof]
     out.status[element] = status
     out.stopped[element] = stopped
     out.event_step[element] = event_step
     out.event_index[element] = event_index
     out.event_value[element] = event_value
+    out.event_bound[element] = event_bound
     out.end_step[element] = step
     out.max_position_error[element] = max_position_error
     out.max_position_error_step[element] = max_position_error_step
@@ -586,7 +701,7 @@ def integrate_batch(
 
     Parameters
     ----------
-    initial_state : (B,12) [X(0), Ẋ(0)].
+    initial_state : (B,2n) [X(0), Ẋ(0)].
     n_steps : number of RK4 steps; the excitation has 2·n_steps + 1 rows.
     plant_mass, model_mass : (B,) true and controller-model mass [kg].
     plant_inertia, model_inertia : (B,3) true and model principal inertia [kg·m²].
@@ -622,8 +737,17 @@ def _private_inputs(arguments: tuple) -> tuple:
     return (initial_state, n_steps, private(robot), private(controller), limits, private(excitation), *rest)
 
 
-def allocate_output(batch_size: int, n_steps: int, record_every: int | None) -> BatchOutput:
-    """Output buffers for `integrate_batch`; `record_every=None` keeps no trace (a DLCC trial)."""
+def trace_width(dof_count: int, cable_count: int) -> int:
+    """Columns of one recorded sample for n DOFs and m cables (see TRACE_CHANNELS)."""
+    widths = {"dof": dof_count, "cable": cable_count, "scalar": 1}
+    return sum(widths[size] for _, size in TRACE_CHANNELS)
+
+
+def allocate_output(
+    batch_size: int, n_steps: int, record_every: int | None, dof_count: int, cable_count: int
+) -> BatchOutput:
+    """Output buffers for `integrate_batch` for n DOFs and m cables; `record_every=None` keeps no trace (a DLCC
+    trial)."""
     n_trace = 0 if record_every is None else n_steps // record_every + 2
     return BatchOutput(
         status=np.zeros(batch_size, dtype=np.int64),
@@ -631,25 +755,35 @@ def allocate_output(batch_size: int, n_steps: int, record_every: int | None) -> 
         event_step=np.zeros(batch_size, dtype=np.int64),
         event_index=np.zeros(batch_size, dtype=np.int64),
         event_value=np.zeros(batch_size),
+        event_bound=np.zeros(batch_size, dtype=np.int64),
         end_step=np.zeros(batch_size, dtype=np.int64),
-        max_torque_ratio=np.zeros((batch_size, 6)),
-        max_torque_ratio_step=np.zeros((batch_size, 6), dtype=np.int64),
-        min_torque_margin=np.zeros((batch_size, 6)),
+        max_torque_ratio=np.zeros((batch_size, cable_count)),
+        max_torque_ratio_step=np.zeros((batch_size, cable_count), dtype=np.int64),
+        min_torque_margin=np.zeros((batch_size, cable_count)),
         max_position_error=np.zeros(batch_size),
         max_position_error_step=np.zeros(batch_size, dtype=np.int64),
         final_position_error=np.zeros(batch_size),
         max_orientation_error=np.zeros(batch_size),
         sum_squared_position_error=np.zeros(batch_size),
-        max_dof_error=np.zeros((batch_size, 6)),
-        min_tension=np.zeros((batch_size, 6)),
-        max_tension=np.zeros((batch_size, 6)),
+        max_dof_error=np.zeros((batch_size, dof_count)),
+        min_tension=np.zeros((batch_size, cable_count)),
+        max_tension=np.zeros((batch_size, cable_count)),
         first_slack_step=np.zeros(batch_size, dtype=np.int64),
         max_condition=np.zeros(batch_size),
-        trace=np.zeros((batch_size, n_trace, TRACE_WIDTH)),
+        trace=np.zeros((batch_size, n_trace, trace_width(dof_count, cable_count))),
         trace_length=np.zeros(batch_size, dtype=np.int64),
     )
 
 
-def trace_channel(trace: np.ndarray, first_column: int) -> np.ndarray:
-    """The (..., 6) channel of a trace that starts at `first_column` (one of the TRACE_* constants)."""
-    return trace[..., first_column : first_column + 6]
+def trace_channel(trace: np.ndarray, channel: str, dof_count: int, cable_count: int) -> np.ndarray:
+    """The (..., width) channel `channel` (a name of TRACE_CHANNELS) of a trace of n DOFs and m cables; the
+    scalar channel comes back as (...,)."""
+    widths = {"dof": dof_count, "cable": cable_count, "scalar": 1}
+    column = 0
+    for name, size in TRACE_CHANNELS:
+        if name == channel:
+            if size == "scalar":
+                return trace[..., column]
+            return trace[..., column : column + widths[size]]
+        column += widths[size]
+    raise KeyError(f"no trace channel {channel!r}")

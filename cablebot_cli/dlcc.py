@@ -89,6 +89,7 @@ def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None) -
         last_feasible=outcome.last_feasible,
         first_infeasible=outcome.first_infeasible,
         profile=outcome.profile,
+        dof_names=scenario.robot_class.dof_names,
     )
 
 
@@ -120,6 +121,7 @@ def _trial(run: Run, error_bound: float | None, search_round: int) -> Trial:
         feasible=feasible,
         constraint="none" if feasible else monitors.status,
         index=-1 if feasible else monitors.event_index,
+        bound="" if feasible else monitors.event_bound,
         time=math.nan if feasible else monitors.event_time,
         torque_ratio=float(np.max(monitors.max_torque_ratio)),
         error_ratio=error_ratio,
@@ -254,19 +256,24 @@ def _grid_refinement(prepared: PreparedSimulation, log: _SearchLog, report: Prog
 
 
 def _require_exact_conditions(scenario: Scenario) -> None:
-    """`exact` needs the closed loop Ẍ = a: a controller that knows the payload, and no disturbance."""
+    """`exact` needs the closed loop Ẍ = a (a controller that knows the payload, no disturbance) and torques and
+    tensions affine in the payload (as many cables as DOFs: a tension distribution with bounds is not)."""
     problems = []
     if scenario.controller.model_mass != "known_payload":
         problems.append("controller.model_mass is 'nominal' (it must be 'known_payload')")
     if scenario.disturbance.kind != "none":
         problems.append(f"disturbance.kind is '{scenario.disturbance.kind}' (it must be 'none')")
-    if scenario.limits.min_tension is not None:
-        problems.append("limits.min_tension is set (the closed form covers the torque envelope only)")
+    if scenario.robot.cable_count > scenario.robot_class.dof_count:
+        problems.append(
+            f"the robot has {scenario.robot.cable_count} cables for {scenario.robot_class.dof_count} DOFs (its "
+            "tension distribution is not affine in the payload)"
+        )
     if problems:
         raise InputError(
             "dlcc.method: 'exact' applies only when the controller knows the payload, there is no disturbance and "
-            "no minimum tension, "
-            "so that the motion does not depend on the payload (MODEL.md §6 variant 3); here "
+            "the robot has as many cables as DOFs, "
+            "so that the motion does not depend on the payload and torques and tensions are affine in it "
+            "(MODEL.md §6 variant 3); here "
             + " and ".join(problems)
             + ". Use method: grid."
         )
@@ -284,7 +291,7 @@ def _exact_search(prepared: PreparedSimulation, log: _SearchLog, report: Progres
         # Something other than torque already fails, whatever the payload: the closed form has nothing to add.
         return _bracketed_outcome(prepared, None, _trial(base, log.error_bound, 0), True, [])
 
-    profile = _capacity_profile(base, probe)
+    profile = _capacity_profile(base, probe, prepared.scenario.limits.min_tension)
     finite = np.isfinite(profile.capacity)
     if not finite.any() or profile.capacity.min() > settings.payload_max:
         return _bracketed_outcome(prepared, _trial(probe, log.error_bound, 0), None, True, [])
@@ -310,8 +317,9 @@ def _exact_search(prepared: PreparedSimulation, log: _SearchLog, report: Progres
     binding = Trial(
         payload_mass=capacity,
         feasible=False,
-        constraint="torque_limit",
+        constraint=str(profile.binding_constraint[sample]),
         index=int(profile.binding_motor[sample]),
+        bound="",
         time=float(profile.time[sample]),
         torque_ratio=1.0,
         error_ratio=above_trial.error_ratio,
@@ -330,24 +338,43 @@ def _exact_search(prepared: PreparedSimulation, log: _SearchLog, report: Progres
     )
 
 
-def _capacity_profile(base: Run, probe: Run) -> CapacityProfile:
-    """The payload each sampled instant alone allows: with τ_c = τ₀ + m_p τ₁ (τ₁ from the two runs' difference)
-    and an envelope that does not depend on m_p (the motion does not), motor i allows m_p ≤ (τ_u − τ₀)/τ₁ where
-    τ₁ > 0 and m_p ≤ (τ_l − τ₀)/τ₁ where τ₁ < 0 (MODEL.md §6 variant 3)."""
+def _capacity_profile(base: Run, probe: Run, min_tension: float | None) -> CapacityProfile:
+    """The payload each sampled instant alone allows.
+
+    The motion does not depend on m_p, so neither does the envelope, and the torque and the tension of every
+    motor are affine in it: τ_c = τ₀ + m_p τ₁ and T = T₀ + m_p T₁ (slopes from the two runs' difference). Motor i
+    allows m_p ≤ (τ_u − τ₀)/τ₁ where τ₁ > 0 and m_p ≤ (τ_l − τ₀)/τ₁ where τ₁ < 0 (MODEL.md §6 variant 3); its cable
+    allows m_p ≤ (T_min − T₀)/T₁ where T₁ < 0 (a tension that falls with the payload).
+    """
     base_recording, probe_recording = base.recording, probe.recording
-    torque_per_kg = (probe_recording.motor_torque - base_recording.motor_torque) / (probe.payload_mass - base.payload_mass)
+    payload_step = probe.payload_mass - base.payload_mass
+    torque_per_kg = (probe_recording.motor_torque - base_recording.motor_torque) / payload_step
     torque_at_zero = base_recording.motor_torque - base.payload_mass * torque_per_kg
     upper, lower = base_recording.torque_upper, base_recording.torque_lower
     with np.errstate(divide="ignore", invalid="ignore"):
-        allowed = np.where(
+        allowed_by_torque = np.where(
             torque_per_kg > 0,
             (upper - torque_at_zero) / torque_per_kg,
             np.where(torque_per_kg < 0, (lower - torque_at_zero) / torque_per_kg, np.inf),
         )
+        allowed_by_tension = np.full_like(allowed_by_torque, np.inf)
+        if min_tension is not None:
+            tension_per_kg = (probe_recording.cable_tension - base_recording.cable_tension) / payload_step
+            tension_at_zero = base_recording.cable_tension - base.payload_mass * tension_per_kg
+            allowed_by_tension = np.where(tension_per_kg < 0, (min_tension - tension_at_zero) / tension_per_kg, np.inf)
+    tension_binds = allowed_by_tension < allowed_by_torque
+    allowed = np.where(tension_binds, allowed_by_tension, allowed_by_torque)
     binding_motor = np.argmin(allowed, axis=1)
-    capacity = allowed[np.arange(allowed.shape[0]), binding_motor]
+    rows = np.arange(allowed.shape[0])
+    capacity = allowed[rows, binding_motor]
+    binding_constraint = np.where(tension_binds[rows, binding_motor], "min_tension", "torque_limit")
     binding_motor = np.where(np.isfinite(capacity), binding_motor, -1)
-    return CapacityProfile(time=base_recording.time.copy(), capacity=capacity, binding_motor=binding_motor)
+    return CapacityProfile(
+        time=base_recording.time.copy(),
+        capacity=capacity,
+        binding_motor=binding_motor,
+        binding_constraint=np.where(np.isfinite(capacity), binding_constraint, "none"),
+    )
 
 
 def _batch_width() -> int:

@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from cablebot_cli.controllers.design import design_gains
 from cablebot_cli.dlcc import ProgressCallback, find_dlcc
 from cablebot_cli.outcome import DlccResult, Run
@@ -17,7 +19,11 @@ from cablebot_cli.provenance import software_versions
 from cablebot_cli.files import refuse_overwrite
 from cablebot_cli.results import write_dlcc, write_simulation
 from cablebot_cli.scenario import Scenario
-from cablebot_cli.simulator import prepare, run_payloads
+from cablebot_cli.errors import InputError
+from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS
+from cablebot_cli.scenario import broadcast
+from cablebot_cli.simulator import prepare, reference_samples, robot_arrays, run_payloads, start_pose
+from cablebot_cli.statics import StaticEquilibrium, static_equilibrium
 from cablebot_cli.summary import SummaryRow, dlcc_summary, simulation_summary, summary_table_paths
 
 DEFAULT_RESULTS_DIRECTORY = Path("results")
@@ -107,9 +113,41 @@ def dlcc_to_file(
     write_dlcc(
         result_path,
         result,
-        gains=design_gains(scenario.controller),
+        gains=design_gains(scenario.controller, scenario.robot_class),
         summary_rows=summary,
+        dof_names=scenario.robot_class.dof_names,
+        cable_count=scenario.robot.cable_count,
         force=force,
         **_provenance(scenario),
     )
     return DlccJob(result=result, summary=summary, result_path=result_path, table_paths=table_paths)
+
+
+def statics_of(scenario: Scenario, pose: tuple[float, ...] | None = None, payload: float | None = None) -> StaticEquilibrium:
+    """`cablebot statics`: the tensions, torques and verdict at rest at `pose` (the class's n DOFs; default the
+    scenario's start pose) carrying `payload` kg (default `payload.mass`), with the scenario's distribution."""
+    robot_class = scenario.robot_class
+    if pose is None:
+        pose_values = start_pose(scenario, reference_samples(scenario, np.zeros(1)))
+    else:
+        if len(pose) != robot_class.dof_count:
+            raise InputError(
+                f"--pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) for a "
+                f"{scenario.robot.kind} robot, got {len(pose)}"
+            )
+        pose_values = np.array(pose, dtype=float)
+    z = pose_values[robot_class.z_slot]
+    if not 0.0 < z < scenario.robot.frame_height:
+        raise InputError(f"--pose: z = {z:g} m is outside the workspace (0 < z < {scenario.robot.frame_height:g} m)")
+    carried = scenario.payload.mass if payload is None else payload
+    if not (np.isfinite(carried) and carried >= 0.0):
+        raise InputError(f"--payload: expected a mass of at least 0 kg, found {carried}")
+    controller, limits = scenario.controller, scenario.limits
+    return static_equilibrium(
+        robot_arrays(scenario),
+        pose_values,
+        scenario.robot.platform.mass + carried,
+        min_tension=-np.inf if limits.min_tension is None else limits.min_tension,
+        distribution_method=DISTRIBUTION_METHODS[controller.distribution],
+        tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count)),
+    )

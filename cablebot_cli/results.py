@@ -3,12 +3,17 @@
 Everything here takes plain values (a `Run`, a gains object, text) and knows nothing of the scenario
 schema, the simulator kernel or the CLI.
 
-HDF5 layout (`layout_version` 1), for a run group G (the file root for a simulation file):
+HDF5 layout (`layout_version` 2), for a run group G (the file root for a simulation file) of a robot with n DOFs
+and m cables:
 
+* `G/dof` — (n,) UTF-8 names of the robot class's DOFs (x, y, z, roll, pitch, yaw or a subset), and
+  `G/cable_number` — (m,) cable (= motor) numbers 1…m; both are HDF5 dimension scales, attached to the DOF and cable axes of every
+  dataset below, so xarray and other netCDF readers label those axes.
 * `G/payload_mass` — scalar dataset, kg.
-* `G/monitors/<field>` — one dataset per `Monitors` field (0-d for scalars, (6,) for per-motor/cable/DOF
-  figures); `status` is a UTF-8 string, `stopped` and `slack` are booleans, `event_index` is 0-based.
-* `G/time`, `G/pose`, …, `G/cable/jacobian_condition` — the `Recording`, only when the run kept one.
+* `G/monitors/<field>` — one dataset per `Monitors` field (0-d for scalars, (n,) per DOF, (m,) per motor or
+  cable); `status` is a UTF-8 string, `stopped` and `slack` are booleans, `event_index` is 0-based.
+* `G/time` (a dimension scale), `G/pose`, …, `G/cable/jacobian_condition` — the `Recording`, only when the run
+  kept one; (N,) or (N, n) or (N, m).
 
 Every dataset carries `units` and `description` attributes; a dataset with a column axis also carries
 `columns` (comma-separated names, 1-based motor and cable numbers). Dimensionless numbers have units
@@ -20,7 +25,7 @@ A simulation file adds, at its root:
 * attributes `cablebot_version`, `created_utc`, `kind`, `scenario_name`, `scenario_yaml`,
   `scenario_sha256`, `frame`, `status`, `layout_version` (int) and any extra attributes;
 * `controller/` — the gains: `stiffness` [1/s^2], `damping` [1/s], `sliding_slope` [1/s],
-  `switching_gain` [m/s^2, rad/s^2], each (6,) per DOF, and `poles` (6, 2) [1/s] stored as native
+  `switching_gain` [m/s^2, rad/s^2], each (n,) per DOF, and `poles` (n, 2) [1/s] stored as native
   complex128 (HDF5 compound type with float64 fields `r` and `i`, which h5py reads back as complex);
 * `summary/` — a group with no datasets whose attributes are the summary rows in table order:
   attribute `<quantity>` holds the value (float64, string or bool) and `<quantity>.unit` its unit
@@ -49,7 +54,7 @@ from cablebot_cli.files import StrPath, refuse_overwrite, temporary_path
 from cablebot_cli.outcome import DOF_NAMES, DlccResult, Monitors, Recording, Run
 from cablebot_cli.summary import SummaryRow, event_value_unit, summary_table_paths, write_summary_tables
 
-LAYOUT_VERSION = 1
+LAYOUT_VERSION = 2
 """Version of the HDF5 layout this module writes and reads; bumped on any incompatible change."""
 
 RESULT_KINDS: tuple[str, ...] = ("simulation", "dlcc")
@@ -57,10 +62,15 @@ FRAME_DESCRIPTION = "F: z down from the base plane"
 
 _DIMENSIONLESS = "1"
 _NOT_A_QUANTITY = "n/a"
-_POSE_UNITS = "m (x, y, z), rad (roll, pitch, yaw)"
-_VELOCITY_UNITS = "m/s (x, y, z), rad/s (roll, pitch, yaw)"
-_ACCELERATION_UNITS = "m/s^2 (x, y, z), rad/s^2 (roll, pitch, yaw)"
+_POSE_UNITS = "m, rad"
+_VELOCITY_UNITS = "m/s, rad/s"
+_ACCELERATION_UNITS = "m/s^2, rad/s^2"
+"""Per-DOF units: the first for positions, the second for angles; `_dof_units` names the DOFs of each."""
+_MIXED_DOF_UNITS = frozenset({_POSE_UNITS, _VELOCITY_UNITS, _ACCELERATION_UNITS})
 _TORQUE_UNITS = "N m"
+_DOF_SCALE = "dof"
+_CABLE_SCALE = "cable_number"
+_TIME_SCALE = "time"
 _UNIT_SUFFIX = ".unit"
 _COMPRESSION = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
 
@@ -98,65 +108,75 @@ def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
 # ---------------------------------------------------------------------------------------------------
 
 
-def _motor_columns(count: int) -> str:
-    """`columns` attribute of a per-motor axis: "motor 1, …, motor <count>" (1-based)."""
-    return ", ".join(f"motor {motor + 1}" for motor in range(count))
+_ANGLE_NAMES = frozenset(DOF_NAMES[3:])
 
 
-def _cable_columns(count: int) -> str:
-    """`columns` attribute of a per-cable axis: "cable 1, …, cable <count>" (1-based)."""
-    return ", ".join(f"cable {cable + 1}" for cable in range(count))
+def _dof_units(units: str, dof_names: Sequence[str]) -> str:
+    """"m (x, y, z), rad (roll, pitch, yaw)" from "m, rad" and the DOF names (only the kinds present)."""
+    position_unit, angle_unit = units.split(", ")
+    positions = [name for name in dof_names if name not in _ANGLE_NAMES]
+    angles = [name for name in dof_names if name in _ANGLE_NAMES]
+    parts = [f"{position_unit} ({', '.join(positions)})"] if positions else []
+    if angles:
+        parts.append(f"{angle_unit} ({', '.join(angles)})")
+    return ", ".join(parts)
 
 
-def _dof_columns(count: int) -> str:
-    """`columns` attribute of a per-DOF axis: "x, y, z, roll, pitch, yaw"."""
-    return ", ".join(DOF_NAMES[:count])
+def _columns(axis: str, count: int, dof_names: Sequence[str]) -> str:
+    """`columns` attribute of an axis: DOF names, "motor 1, …" / "cable 1, …" (1-based) or "pole 1, pole 2"."""
+    if axis == _DOF_SCALE:
+        return ", ".join(dof_names)
+    noun = "cable" if axis == _CABLE_SCALE else axis
+    return ", ".join(f"{noun} {number + 1}" for number in range(count))
 
 
 @dataclass(frozen=True)
 class _DatasetSpec:
     """Where one field of a container goes in a run group, and the attributes that describe it.
 
-    `columns` maps the length of the column axis to the `columns` attribute; None for no column axis.
+    `axis` names the column axis: "dof" (units given as "position unit, angle unit"), "motor" or "cable"
+    (both on the cable scale: motor i drives cable i), "pole", or None for no column axis.
     """
 
     path: str
     field: str
     units: str
     description: str
-    columns: Callable[[int], str] | None = None
+    axis: str | None = None
 
 
 _RECORDING_SPECS: tuple[_DatasetSpec, ...] = (
     _DatasetSpec("time", "time", "s", "simulation time of each recorded sample"),
     _DatasetSpec("pose", "pose", _POSE_UNITS,
-                 "platform pose X = (x, y, z, roll psi, pitch theta, yaw phi) in frame F", _dof_columns),
-    _DatasetSpec("velocity", "velocity", _VELOCITY_UNITS, "pose rate dX/dt in frame F", _dof_columns),
+                 "platform pose X in frame F (the robot class's DOFs of x, y, z, roll psi, pitch theta, yaw phi)",
+                 _DOF_SCALE),
+    _DatasetSpec("velocity", "velocity", _VELOCITY_UNITS, "pose rate dX/dt in frame F", _DOF_SCALE),
     _DatasetSpec("reference/pose", "reference_pose", _POSE_UNITS, "reference pose X_d in frame F",
-                 _dof_columns),
+                 _DOF_SCALE),
     _DatasetSpec("reference/velocity", "reference_velocity", _VELOCITY_UNITS,
-                 "reference pose rate dX_d/dt in frame F", _dof_columns),
+                 "reference pose rate dX_d/dt in frame F", _DOF_SCALE),
     _DatasetSpec("reference/acceleration", "reference_acceleration", _ACCELERATION_UNITS,
-                 "reference pose acceleration d2X_d/dt2 in frame F", _dof_columns),
-    _DatasetSpec("error", "error", _POSE_UNITS, "tracking error e = X - X_d", _dof_columns),
+                 "reference pose acceleration d2X_d/dt2 in frame F", _DOF_SCALE),
+    _DatasetSpec("error", "error", _POSE_UNITS, "tracking error e = X - X_d", _DOF_SCALE),
     _DatasetSpec("sliding_surface", "sliding_surface", _VELOCITY_UNITS,
-                 "sliding surface s = de/dt + lambda e", _dof_columns),
+                 "sliding surface s = de/dt + lambda e", _DOF_SCALE),
     _DatasetSpec("motor/torque", "motor_torque", _TORQUE_UNITS, "commanded motor torque tau_c",
-                 _motor_columns),
+                 "motor"),
     _DatasetSpec("motor/torque_applied", "motor_torque_applied", _TORQUE_UNITS,
-                 "torque applied to the drum, tau_c + disturbance d", _motor_columns),
+                 "torque applied to the drum, tau_c + disturbance d", "motor"),
     _DatasetSpec("motor/speed", "motor_speed", "rad/s", "motor shaft speed d(beta)/dt, winding positive",
-                 _motor_columns),
+                 "motor"),
     _DatasetSpec("motor/torque_upper", "torque_upper", _TORQUE_UNITS,
-                 "upper bound tau_u of the torque-speed envelope at the current speed", _motor_columns),
+                 "upper bound tau_u of the torque-speed envelope at the current speed", "motor"),
     _DatasetSpec("motor/torque_lower", "torque_lower", _TORQUE_UNITS,
-                 "lower bound tau_l of the torque-speed envelope at the current speed", _motor_columns),
+                 "lower bound tau_l of the torque-speed envelope at the current speed", "motor"),
     _DatasetSpec("cable/tension", "cable_tension", "N",
-                 "cable tension T (negative = slack; bilateral model, never clipped)", _cable_columns),
+                 "cable tension T (negative = slack; bilateral model, never clipped)", _CABLE_SCALE),
     _DatasetSpec("cable/length", "cable_length", "m", "cable length q from exit point to attachment",
-                 _cable_columns),
+                 _CABLE_SCALE),
     _DatasetSpec("cable/jacobian_condition", "jacobian_condition", _DIMENSIONLESS,
-                 "infinity-norm condition number of the cable Jacobian S_j = dq/dX"),
+                 "condition number of the cable Jacobian S_j = dq/dX (infinity norm when square, "
+                 "sqrt of the 1-norm one of S_j^T S_j with more cables than DOFs)"),
 )
 """Recording field → dataset of a run group (DESIGN.md §3.3)."""
 
@@ -167,17 +187,20 @@ _MONITOR_SPECS: tuple[_DatasetSpec, ...] = (
                  "true when the integration ended before the end time t_f"),
     _DatasetSpec("monitors/event_time", "event_time", "s", "time of the event; NaN when no event"),
     _DatasetSpec("monitors/event_index", "event_index", _NOT_A_QUANTITY,
-                 "0-based motor (torque), cable (tension) or DOF (error) of the event; -1 when not applicable"),
+                 "0-based motor (torque), cable (tension, tension_infeasible) or DOF (error) of the event; -1 when "
+                 "not applicable"),
     _DatasetSpec("monitors/event_value", "event_value", _NOT_A_QUANTITY,
                  "offending value of the event (torque ratio, error, tension, z, condition number or |pitch|)"),
+    _DatasetSpec("monitors/event_bound", "event_bound", _NOT_A_QUANTITY,
+                 "the bound a tension_infeasible event hit: min_tension, motor_lower or motor_upper ('' otherwise)"),
     _DatasetSpec("monitors/end_time", "end_time", "s", "time of the last integrated sample"),
     _DatasetSpec("monitors/max_torque_ratio", "max_torque_ratio", _DIMENSIONLESS,
                  "max over t of tau_c/tau_u (tau_c >= 0) or tau_c/tau_l (tau_c < 0); > 1 is a violation",
-                 _motor_columns),
+                 "motor"),
     _DatasetSpec("monitors/max_torque_ratio_time", "max_torque_ratio_time", "s",
-                 "time at which each motor's torque ratio peaked", _motor_columns),
+                 "time at which each motor's torque ratio peaked", "motor"),
     _DatasetSpec("monitors/min_torque_margin", "min_torque_margin", _TORQUE_UNITS,
-                 "min over t of min(tau_u - tau_c, tau_c - tau_l); < 0 is a violation", _motor_columns),
+                 "min over t of min(tau_u - tau_c, tau_c - tau_l); < 0 is a violation", "motor"),
     _DatasetSpec("monitors/max_position_error", "max_position_error", "m",
                  "max over the error window of the Euclidean translational error |e_xyz|"),
     _DatasetSpec("monitors/max_position_error_time", "max_position_error_time", "s",
@@ -185,20 +208,20 @@ _MONITOR_SPECS: tuple[_DatasetSpec, ...] = (
     _DatasetSpec("monitors/final_position_error", "final_position_error", "m",
                  "translational error |e_xyz| at the end time"),
     _DatasetSpec("monitors/max_orientation_error", "max_orientation_error", "rad",
-                 "max over t and the three angles of |e_angle|"),
+                 "max over t and the robot's angles of |e_angle| (0 without angles)"),
     _DatasetSpec("monitors/rms_position_error", "rms_position_error", "m",
                  "RMS over all integrated steps of |e_xyz|"),
     _DatasetSpec("monitors/max_dof_error", "max_dof_error", _POSE_UNITS,
-                 "max over the error window of |e_j| per DOF", _dof_columns),
+                 "max over the error window of |e_j| per DOF", _DOF_SCALE),
     _DatasetSpec("monitors/min_tension", "min_tension", "N", "min over t of each cable tension",
-                 _cable_columns),
+                 _CABLE_SCALE),
     _DatasetSpec("monitors/max_tension", "max_tension", "N", "max over t of each cable tension",
-                 _cable_columns),
+                 _CABLE_SCALE),
     _DatasetSpec("monitors/slack", "slack", _NOT_A_QUANTITY, "true when any tension was < 0 at any step"),
     _DatasetSpec("monitors/first_slack_time", "first_slack_time", "s",
                  "time of the first negative tension; NaN when never slack"),
     _DatasetSpec("monitors/max_condition", "max_condition", _DIMENSIONLESS,
-                 "max over t of the infinity-norm condition number of S_j"),
+                 "max over t of the condition number of S_j (see cable/jacobian_condition)"),
 )
 """Monitors field → dataset of a run group; `event_value` gets its units from the status."""
 
@@ -234,77 +257,107 @@ def _write_scalar(group: h5py.Group, path: str, value: Any) -> h5py.Dataset:
     return group.create_dataset(path, data=np.asarray(value))
 
 
-def _write_spec(group: h5py.Group, spec: _DatasetSpec, value: Any, *, units: str, compress: bool) -> None:
-    """Write one container field as described by its spec."""
+def _write_spec(
+    group: h5py.Group, spec: _DatasetSpec, value: Any, *, units: str, compress: bool, dof_names: Sequence[str],
+    scales: h5py.Group, time_axis: bool = False,
+) -> None:
+    """Write one container field as described by its spec, its axes attached to the dimension scales in
+    `scales` (`time` on axis 0 when `time_axis`, the spec's DOF or cable scale on the last axis)."""
     if isinstance(value, np.ndarray):
         dataset = _write_array(group, spec.path, value, compress=compress)
-        columns = spec.columns(value.shape[-1]) if spec.columns is not None and value.ndim > 0 else None
+        has_columns = spec.axis is not None and value.ndim > (1 if time_axis else 0)
+        columns = _columns(spec.axis, value.shape[-1], dof_names) if has_columns else None
+        if spec.axis == _DOF_SCALE and units in _MIXED_DOF_UNITS:
+            units = _dof_units(units, dof_names)
+        if time_axis and spec.path != _TIME_SCALE:
+            dataset.dims[0].attach_scale(scales[_TIME_SCALE])
+        if has_columns and spec.axis != "pole":
+            dataset.dims[value.ndim - 1].attach_scale(scales[_DOF_SCALE if spec.axis == _DOF_SCALE else _CABLE_SCALE])
     else:
         dataset = _write_scalar(group, spec.path, value)
         columns = None
     _describe(dataset, units=units, description=spec.description, columns=columns)
 
 
+def _write_axis_scales(group: h5py.Group, dof_names: Sequence[str], cable_count: int) -> None:
+    """`group/dof` (the DOF names) and `group/cable` (1…m) as HDF5 dimension scales."""
+    dof = group.create_dataset(_DOF_SCALE, data=np.array(dof_names, dtype=h5py.string_dtype("utf-8")))
+    _describe(dof, units=_NOT_A_QUANTITY, description="names of the robot class's DOFs, in the order of X", columns=None)
+    dof.make_scale(_DOF_SCALE)
+    cable = group.create_dataset(_CABLE_SCALE, data=np.arange(1, cable_count + 1, dtype=np.int64))
+    _describe(cable, units=_NOT_A_QUANTITY, description="cable numbers, 1-based; motor i drives cable i", columns=None)
+    cable.make_scale(_CABLE_SCALE)
+
+
 def _write_monitors(group: h5py.Group, monitors: Monitors) -> None:
     """Write every Monitors field under `group/monitors/`."""
     for spec in _MONITOR_SPECS:
         units = _event_value_units(monitors.status) if spec.field == "event_value" else spec.units
-        _write_spec(group, spec, getattr(monitors, spec.field), units=units, compress=False)
+        _write_spec(group, spec, getattr(monitors, spec.field), units=units, compress=False,
+                    dof_names=monitors.dof_names, scales=group)
 
 
-def _write_recording(group: h5py.Group, recording: Recording) -> None:
+def _write_recording(group: h5py.Group, recording: Recording, dof_names: Sequence[str]) -> None:
     """Write every Recording time series into `group` at its DESIGN.md §3.3 path, gzip-compressed."""
     for spec in _RECORDING_SPECS:
         values = np.asarray(getattr(recording, spec.field))
-        _write_spec(group, spec, values, units=spec.units, compress=True)
+        _write_spec(group, spec, values, units=spec.units, compress=True, dof_names=dof_names, scales=group,
+                    time_axis=True)
+        if spec.field == "time":
+            group[_TIME_SCALE].make_scale(_TIME_SCALE)
 
 
 def write_run_group(group: h5py.Group, run: Run) -> None:
-    """Write one run into an (empty) HDF5 group: payload mass, monitors and, when kept, its recording.
+    """Write one run into an (empty) HDF5 group: DOF and cable scales, payload mass, monitors and, when kept,
+    its recording.
 
     Use the file itself for a simulation file, or a subgroup (e.g. `dlcc/last_feasible`) to store
     several runs in one file with the same layout. Arrays are stored exactly (same dtype and values).
     """
+    _write_axis_scales(group, run.monitors.dof_names, run.monitors.min_tension.size)
     payload = _write_scalar(group, _PAYLOAD_MASS_PATH, float(run.payload_mass))
     _describe(payload, units="kg", description="payload mass carried by the platform in this run",
               columns=None)
     _write_monitors(group, run.monitors)
     if run.recording is not None:
-        _write_recording(group, run.recording)
+        _write_recording(group, run.recording, run.monitors.dof_names)
 
 
 class GainsLike(Protocol):
     """What the writer needs of a gain set (duck-typed; see `cablebot_cli.controllers.lqr.GainSet`)."""
 
-    stiffness: np.ndarray  # (6,) k_p, 1/s^2
-    damping: np.ndarray  # (6,) k_d, 1/s
-    sliding_slope: np.ndarray  # (6,) lambda, 1/s, NaN when not mapped
-    switching_gain: np.ndarray  # (6,) k, m/s^2 or rad/s^2, NaN when not mapped
-    poles: np.ndarray  # (6, 2) complex closed-loop poles per DOF, 1/s
+    stiffness: np.ndarray  # (n,) k_p, 1/s^2
+    damping: np.ndarray  # (n,) k_d, 1/s
+    sliding_slope: np.ndarray  # (n,) lambda, 1/s, NaN when not mapped
+    switching_gain: np.ndarray  # (n,) k, m/s^2 or rad/s^2, NaN when not mapped
+    poles: np.ndarray  # (n, 2) complex closed-loop poles per DOF, 1/s
 
 
 _GAIN_SPECS: tuple[_DatasetSpec, ...] = (
     _DatasetSpec("stiffness", "stiffness", "1/s^2",
-                 "LQR position gain k_p per DOF, a = Xdd_d - k_d de/dt - k_p e", _dof_columns),
-    _DatasetSpec("damping", "damping", "1/s", "LQR rate gain k_d per DOF", _dof_columns),
+                 "LQR position gain k_p per DOF, a = Xdd_d - k_d de/dt - k_p e", _DOF_SCALE),
+    _DatasetSpec("damping", "damping", "1/s", "LQR rate gain k_d per DOF", _DOF_SCALE),
     _DatasetSpec("sliding_slope", "sliding_slope", "1/s",
                  "SMC sliding-surface slope lambda per DOF (s = de/dt + lambda e); NaN when not mapped",
-                 _dof_columns),
+                 _DOF_SCALE),
     _DatasetSpec("switching_gain", "switching_gain", _ACCELERATION_UNITS,
-                 "SMC switching gain k per DOF; NaN when not mapped", _dof_columns),
+                 "SMC switching gain k per DOF; NaN when not mapped", _DOF_SCALE),
     _DatasetSpec("poles", "poles", "1/s",
-                 "closed-loop poles of each DOF's error dynamics (rows x, y, z, roll, pitch, yaw); "
+                 "closed-loop poles of each DOF's error dynamics (one row per DOF); "
                  "complex128, stored as an HDF5 compound of float64 fields r (real) and i (imaginary)",
-                 lambda count: ", ".join(f"pole {pole + 1}" for pole in range(count))),
+                 "pole"),
 )
 
 
-def write_gains_group(group: h5py.Group, gains: GainsLike) -> None:
-    """Write the controller gains into `group/controller/` (shapes (6,) per DOF, poles (6, 2) complex)."""
+def write_gains_group(group: h5py.Group, gains: GainsLike, dof_names: Sequence[str]) -> None:
+    """Write the controller gains into `group/controller/` (shapes (n,) per DOF, poles (n, 2) complex), their
+    DOF axes on the `dof` scale of `group`."""
     controller = group.create_group("controller", track_order=True)
     for spec in _GAIN_SPECS:
         values = np.asarray(getattr(gains, spec.field))
-        _write_spec(controller, spec, values, units=spec.units, compress=False)
+        _write_spec(controller, spec, values, units=spec.units, compress=False, dof_names=dof_names, scales=group)
+        if spec.axis == "pole":
+            controller[spec.path].dims[0].attach_scale(group[_DOF_SCALE])
 
 
 def write_summary_group(group: h5py.Group, rows: Sequence[SummaryRow]) -> None:
@@ -398,6 +451,8 @@ def write_simulation(
         summary_rows=summary_rows,
         extra_root_attrs=extra_root_attrs,
         force=force,
+        dof_names=run.monitors.dof_names,
+        cable_count=run.monitors.min_tension.size,
     )
 
 
@@ -414,6 +469,8 @@ def _write_result_file(
     summary_rows: Sequence[SummaryRow],
     extra_root_attrs: Mapping[str, str | float | int] | None,
     force: bool,
+    dof_names: Sequence[str],
+    cable_count: int,
 ) -> Path:
     """The part every result file shares: refuse to overwrite, then atomically the root attributes, the
     kind-specific body, the gains and the summary, then the summary tables beside it."""
@@ -429,7 +486,9 @@ def _write_result_file(
             extra_root_attrs=extra_root_attrs,
         )
         write_body(file)
-        write_gains_group(file, gains)
+        if _DOF_SCALE not in file:
+            _write_axis_scales(file, dof_names, cable_count)
+        write_gains_group(file, gains, dof_names)
         write_summary_group(file, summary_rows)
     write_summary_tables(target, summary_rows, force=force)
     return target
@@ -446,7 +505,7 @@ _TRIAL_SPECS: tuple[tuple[str, str, str], ...] = (
     ("payload_mass", "kg", "payload mass tried"),
     ("feasible", _NOT_A_QUANTITY, "whether every constraint held along the whole trajectory"),
     ("constraint", _NOT_A_QUANTITY, "what made the trial infeasible ('none' when feasible): a run status"),
-    ("index", _NOT_A_QUANTITY, "0-based motor (torque_limit, min_tension) or DOF (error_bound) of the violation, -1 if none"),
+    ("index", _NOT_A_QUANTITY, "0-based motor (torque_limit), cable (min_tension, tension_infeasible) or DOF (error_bound) of the violation, -1 if none"),
     ("time", "s", "time of the first violation, NaN when feasible"),
     ("torque_ratio", _DIMENSIONLESS, "peak commanded torque / torque-speed envelope over motors and time (> 1 = outside)"),
     ("error_ratio", _DIMENSIONLESS, "max position error over the window / error bound E (> 1 = outside); NaN without E"),
@@ -498,8 +557,13 @@ def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
             ("time", profile.time, "s", "sample times of the capacity profile"),
             ("capacity", profile.capacity, "kg", "payload each instant alone allows (inf where no motor limits it)"),
             ("binding_motor", profile.binding_motor, _NOT_A_QUANTITY, "0-based motor setting the capacity, -1 if none"),
+            ("binding_constraint", profile.binding_constraint, _NOT_A_QUANTITY,
+             "constraint setting the capacity: torque_limit or min_tension, none where nothing binds"),
         ):
-            dataset = _write_array(group, f"profile/{name}", np.asarray(values), compress=True)
+            values = np.asarray(values)
+            if values.dtype.kind == "U":
+                values = values.astype(h5py.string_dtype("utf-8"))
+            dataset = _write_array(group, f"profile/{name}", values, compress=True)
             _describe(dataset, units=units, description=description, columns=None)
 
 
@@ -512,11 +576,14 @@ def write_dlcc(
     scenario_sha256: str,
     gains: GainsLike,
     summary_rows: Sequence[SummaryRow],
+    dof_names: Sequence[str],
+    cable_count: int,
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
 ) -> Path:
     """Write the result of `cablebot dlcc` (kind "dlcc", root status = the search outcome) and its summary
-    tables, atomically, with the same refusal rules as `write_simulation`. Returns the HDF5 path."""
+    tables, atomically, with the same refusal rules as `write_simulation`; `dof_names` and `cable_count` label
+    the root's axes (the gains). Returns the HDF5 path."""
     return _write_result_file(
         Path(path),
         kind="dlcc",
@@ -529,6 +596,8 @@ def write_dlcc(
         summary_rows=summary_rows,
         extra_root_attrs=extra_root_attrs,
         force=force,
+        dof_names=dof_names,
+        cable_count=cable_count,
     )
 
 
@@ -542,9 +611,16 @@ def _python_scalar(value: Any) -> Any:
     return value.item() if isinstance(value, np.generic) else value
 
 
+_DIMENSION_SCALE_ATTRIBUTES = frozenset({"DIMENSION_LIST", "REFERENCE_LIST", "CLASS", "NAME"})
+"""The attributes with which HDF5 records dimension scales (object references): bookkeeping, not content."""
+
+
 def _read_attributes(attributes: h5py.AttributeManager) -> dict[str, Any]:
-    """All attributes of an HDF5 object, in stored order, with numpy scalars as Python scalars."""
-    return {name: _python_scalar(value) for name, value in attributes.items()}
+    """All attributes of an HDF5 object but the dimension-scale bookkeeping, in stored order, with numpy scalars
+    as Python scalars."""
+    return {
+        name: _python_scalar(value) for name, value in attributes.items() if name not in _DIMENSION_SCALE_ATTRIBUTES
+    }
 
 
 def _read_dataset(dataset: h5py.Dataset) -> np.ndarray:
@@ -594,8 +670,9 @@ class ResultFile:
         return _python_scalar(values[()]) if values.ndim == 0 else values
 
     def _monitors(self, group: str) -> Monitors:
-        """The Monitors stored under `group/monitors/`."""
-        return Monitors(**{spec.field: self._field_value(_join(group, spec.path)) for spec in _MONITOR_SPECS})
+        """The Monitors stored under `group/monitors/`, with the DOF names of the group's `dof` scale."""
+        fields = {spec.field: self._field_value(_join(group, spec.path)) for spec in _MONITOR_SPECS}
+        return Monitors(**fields, dof_names=tuple(str(name) for name in self._require(_join(group, _DOF_SCALE))))
 
     def _recording(self, group: str) -> Recording | None:
         """The Recording stored in `group`, or None when the run was written without one."""

@@ -23,7 +23,7 @@ import os
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, ClassVar, Literal, Union
 
 import numpy as np
 import yaml
@@ -46,11 +46,12 @@ from pydantic import (
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.presets import ROBOT_PRESETS
+from cablebot_cli.robot.classes import ROBOT_CLASSES, SPATIAL_DOF_NAMES, RobotClass
 
-CABLE_COUNT = 6
-"""Cables (and motors) of the robots this tool models."""
-DOF_COUNT = 6
-"""Degrees of freedom of the platform: x, y, z, roll ψ, pitch θ, yaw φ."""
+MAX_CABLES = 64
+"""Most cables (and motors) a robot may have."""
+MAX_DOFS = len(SPATIAL_DOF_NAMES)
+"""Most DOFs a robot class has (a spatial platform: x, y, z, roll ψ, pitch θ, yaw φ)."""
 
 _GEOMETRY_TOLERANCE_M = 1e-9
 """Points closer than this (m) to a line, or to each other, count as on it / the same point."""
@@ -91,10 +92,23 @@ def _fixed_list(element: Any, count: int, noun: str) -> Any:
     return Annotated[tuple[element, ...], Field(min_length=count, max_length=count), _exact_count(count, noun)]
 
 
+def _sized_list(element: Any, most: int, noun: str) -> Any:
+    """A list of 1 to `most` elements whose exact count depends on the robot (its class's DOFs, its cables);
+    `Scenario` checks the count, so that the message can say which robot wants how many."""
+
+    def check_count(value: Any) -> Any:
+        if isinstance(value, (list, tuple)) and not 1 <= len(value) <= most:
+            raise ValueError(f"expected 1 to {most} {noun}, got {len(value)}")
+        return value
+
+    return Annotated[tuple[element, ...], Field(min_length=1, max_length=most), BeforeValidator(check_count)]
+
+
 Point3 = _fixed_list(FiniteFloat, 3, "coordinates (x, y, z)")
 """A point (x, y, z), m."""
-Pose = _fixed_list(FiniteFloat, DOF_COUNT, "values (x, y, z, roll ψ, pitch θ, yaw φ)")
-"""X = (x, y, z [m], ψ, θ, φ [rad]) in frame F (z down [R1]); also used for the velocity Ẋ (m/s, rad/s)."""
+Pose = _sized_list(FiniteFloat, MAX_DOFS, "values (one per DOF of the robot class)")
+"""X in frame F (z down [R1]): the robot class's DOFs (x, y, z [m], ψ, θ, φ [rad] for a spatial robot); also
+used for the velocity Ẋ (m/s, rad/s)."""
 
 _ONE_FOR_ALL = "one_for_all"
 _ONE_EACH = "one_each"
@@ -102,40 +116,43 @@ _ONE_OR_SIX_TAGS = frozenset({_ONE_FOR_ALL, _ONE_EACH})
 
 
 def _one_or_six_tag(value: Any) -> str:
-    """Which branch of a `_one_or_six` union a raw value is meant for: a list is one value each."""
+    """Which branch of a `_one_or_each` union a raw value is meant for: a list is one value each."""
     return _ONE_EACH if isinstance(value, (list, tuple)) else _ONE_FOR_ALL
 
 
-def _one_or_six(element: Any, noun: str) -> Any:
-    """One `element` shared by all six DOFs (or motors), or a list of exactly six, one each.
+def _one_or_each(element: Any, most: int, noun: str) -> Any:
+    """One `element` shared by every DOF (or motor), or a list with one each (its count checked by `Scenario`).
 
     The union is tagged by shape, so a bad value gets one error from the branch it was meant for instead
     of one error per branch.
     """
-    one_each = _fixed_list(element, 6, noun)
+    one_each = _sized_list(element, most, noun)
     return Annotated[
         Union[Annotated[element, Tag(_ONE_FOR_ALL)], Annotated[one_each, Tag(_ONE_EACH)]],
         Discriminator(_one_or_six_tag),
     ]
 
 
-_PER_DOF_NOUN = "values (one per DOF: x, y, z, roll, pitch, yaw)"
-PerDof = _one_or_six(FiniteFloat, _PER_DOF_NOUN)
-"""A finite float for all six DOFs, or a list of six (x, y, z, roll, pitch, yaw)."""
-PositivePerDof = _one_or_six(PositiveFloat, _PER_DOF_NOUN)
-NonNegativePerDof = _one_or_six(NonNegativeFloat, _PER_DOF_NOUN)
-PerMotor = _one_or_six(FiniteFloat, "values (one per motor, in cable order)")
-"""A finite float for all six motors, or a list of six in cable order."""
+_PER_DOF_NOUN = "values (one per DOF of the robot class)"
+PerDof = _one_or_each(FiniteFloat, MAX_DOFS, _PER_DOF_NOUN)
+"""A finite float for every DOF, or a list with one per DOF of the robot class (x, y, z, roll, pitch, yaw for a
+spatial robot)."""
+PositivePerDof = _one_or_each(PositiveFloat, MAX_DOFS, _PER_DOF_NOUN)
+NonNegativePerDof = _one_or_each(NonNegativeFloat, MAX_DOFS, _PER_DOF_NOUN)
+_PER_MOTOR_NOUN = "values (one per motor, in cable order)"
+PerMotor = _one_or_each(FiniteFloat, MAX_CABLES, _PER_MOTOR_NOUN)
+"""A finite float for every motor, or a list with one per motor in cable order."""
+PositivePerMotor = _one_or_each(PositiveFloat, MAX_CABLES, _PER_MOTOR_NOUN)
 PrincipalInertia = _fixed_list(PositiveFloat, 3, "principal inertias (Ixx, Iyy, Izz)")
 """(Ixx, Iyy, Izz), kg·m²."""
 
 
-def as_six(value: float | Sequence[float]) -> tuple[float, ...]:
-    """The six per-DOF (or per-motor) values of a `PerDof`/`PerMotor` field: a scalar is broadcast."""
+def broadcast(value: float | Sequence[float], count: int) -> tuple[float, ...]:
+    """The `count` per-DOF (or per-motor) values of a `PerDof`/`PerMotor` field: a scalar is repeated."""
     if isinstance(value, (int, float)):
-        return (float(value),) * 6
-    if len(value) != 6:
-        raise ValueError(f"expected a number or 6 numbers, got {len(value)}")
+        return (float(value),) * count
+    if len(value) != count:
+        raise ValueError(f"expected a number or {count} numbers, got {len(value)}")
     return tuple(float(item) for item in value)
 
 
@@ -194,8 +211,10 @@ class Platform(_Section):
     """The moving platform (end-effector) without payload."""
 
     mass: PositiveFloat = Field(description="Platform mass m, kg.")
-    inertia: PrincipalInertia = Field(
-        description="Principal inertia (Ixx, Iyy, Izz) about the centre of mass in the body frame, kg·m² [R5]."
+    inertia: PrincipalInertia | None = Field(
+        None,
+        description="Principal inertia (Ixx, Iyy, Izz) about the centre of mass in the body frame, kg·m² [R5]; "
+        "required for the classes that rotate (spatial, planar: only Iyy enters), unused by point masses.",
     )
 
 
@@ -221,41 +240,99 @@ class Motor(_Section):
     )
 
 
-CableList = _fixed_list(Cable, CABLE_COUNT, "cables")
-MotorSpec = _one_or_six(Motor, "motors (one per cable, in cable order)")
-"""One motor shared by all cables, or six in cable order."""
+CableList = _sized_list(Cable, MAX_CABLES, "cables")
+MotorSpec = _one_or_each(Motor, MAX_CABLES, "motors (one per cable, in cable order)")
+"""One motor shared by all cables, or one per cable in cable order."""
 
 
 class Robot(_Section):
     """Geometry, platform and motors of the cable robot."""
 
+    kind: Literal["spatial", "point_mass", "planar", "planar_point"] = Field(
+        "spatial",
+        description="Robot class: spatial = a platform with x, y, z, roll, pitch, yaw (at least 6 cables); "
+        "point_mass = x, y, z, every platform_point at the centre of mass (at least 3 cables); planar = x, z, "
+        "pitch in the vertical plane y = 0 (at least 3 cables); planar_point = x, z, a point mass in that plane "
+        "(at least 2 cables). Poses, velocities, gains and per-DOF limits list the class's DOFs in this order.",
+    )
     frame_height: PositiveFloat = Field(
         1.2, description="Frame height H, m: the floor lies at z = H in frame F (z down from the base plane [R1])."
     )
     gravity: PositiveFloat = Field(9.81, description="Gravitational acceleration g₀, along +z of frame F, m/s².")
     cables: CableList = Field(
-        description="The six cables in motor order, each with its base exit point and platform attachment point, m."
+        description="The cables in motor order, each with its base exit point and platform attachment point, m; "
+        "at least as many as the robot class has DOFs."
     )
     platform: Platform = Field(description="The moving platform without payload.")
     motors: MotorSpec = Field(
-        description="Motor and drum parameters: one mapping shared by all cables, or a list of six in cable order."
+        description="Motor and drum parameters: one mapping shared by all cables, or a list with one per cable in "
+        "cable order."
     )
 
     @property
+    def robot_class(self) -> RobotClass:
+        return ROBOT_CLASSES[self.kind]
+
+    @property
+    def cable_count(self) -> int:
+        """m, the number of cables (and motors)."""
+        return len(self.cables)
+
+    @property
     def motor_list(self) -> tuple[Motor, ...]:
-        """The six motors in cable order (a shared entry repeated)."""
-        return self.motors if isinstance(self.motors, tuple) else (self.motors,) * CABLE_COUNT
+        """The motors in cable order (a shared entry repeated)."""
+        return self.motors if isinstance(self.motors, tuple) else (self.motors,) * self.cable_count
+
+    @model_validator(mode="after")
+    def _check_class_geometry(self) -> Robot:
+        robot_class = self.robot_class
+        if self.cable_count < robot_class.dof_count:
+            raise _FieldError(
+                ("cables",),
+                f"expected at least {robot_class.dof_count} cables for a {self.kind} robot "
+                f"({', '.join(robot_class.dof_names)}), got {self.cable_count}",
+            )
+        if self.platform.inertia is None and not robot_class.point_attachments:
+            raise _FieldError(
+                ("platform", "inertia"),
+                f"required field is missing: a {self.kind} robot rotates, so its platform needs (Ixx, Iyy, Izz)",
+            )
+        if isinstance(self.motors, tuple) and len(self.motors) != self.cable_count:
+            raise _FieldError(
+                ("motors",),
+                f"expected one motor shared by all cables or exactly {self.cable_count} (one per cable), "
+                f"got {len(self.motors)}",
+            )
+        for index, cable in enumerate(self.cables):
+            if robot_class.point_attachments and any(abs(value) > _GEOMETRY_TOLERANCE_M for value in cable.platform_point):
+                raise _FieldError(
+                    ("cables", index, "platform_point"),
+                    f"expected [0, 0, 0] for a {self.kind} robot (every cable attaches at the centre of mass), "
+                    f"found {list(cable.platform_point)}",
+                )
+            for point_name in ("base_point", "platform_point") if robot_class.planar else ():
+                point = getattr(cable, point_name)
+                if abs(point[1]) > _GEOMETRY_TOLERANCE_M:
+                    raise _FieldError(
+                        ("cables", index, point_name),
+                        f"expected y = 0 for a {self.kind} robot (every point in the vertical x-z plane), "
+                        f"found y = {point[1]} m",
+                    )
+        return self
 
     @model_validator(mode="after")
     def _check_anchors_span_planes(self) -> Robot:
-        # Anchors on one line leave a rotation about that line uncontrolled: S_j is singular everywhere.
+        # Anchors on one line leave a rotation about that line uncontrolled: S_j is singular everywhere. Only a
+        # spatial platform rotates about every axis; the other classes' start-pose rank check covers them.
+        if self.kind != "spatial":
+            return self
         for point_name in ("base_point", "platform_point"):
             rank = _affine_rank([getattr(cable, point_name) for cable in self.cables])
             if rank < 2:
                 shape = "all at one point" if rank == 0 else "all on one line"
                 raise _FieldError(
                     ("cables",),
-                    f"degenerate geometry: expected the six {point_name} entries to span a plane, found them {shape}",
+                    f"degenerate geometry: expected the {point_name} entries to span a plane, found them {shape}",
                 )
         return self
 
@@ -342,8 +419,9 @@ class Controller(_Section):
 
     law: Literal["smc", "lqr"] = Field(
         "smc",
-        description="smc: the sliding-mode law of Eq. 12; lqr: the linear law a = Ẍ_d − k_d ė − k_p e "
-        "(MODEL.md §4.2, point-to-point control).",
+        description="smc: the sliding-mode law of Eq. 12; lqr: feedback linearisation, the linear law "
+        "a = Ẍ_d − k_d ė − k_p e with the same computed-torque map (MODEL.md §4.2; the SMC equals it inside its "
+        "boundary layer), used for point-to-point control and as the paper's comparison controller.",
     )
     switching: Literal["sat", "paper", "sign"] = Field(
         "sat",
@@ -359,27 +437,48 @@ class Controller(_Section):
         "payload (then tracking is exact without disturbance).",
     )
     gains: Gains = Field(description="The gains, selected by `design`: sliding, linear or lqr.")
+    distribution: Literal["quadratic", "closed_form"] = Field(
+        "quadratic",
+        description="[R11] Tension distribution for robots with more cables than DOFs: quadratic = the bounded "
+        "minimum of Σ w_i T_i² (exact); closed_form = Pott's closed-form method (fast, may leave the bounds near "
+        "the workspace edge). Bounds: limits.min_tension and each motor's torque-speed envelope. Unused when the "
+        "robot has as many cables as DOFs.",
+    )
+    tension_weights: PositivePerMotor = Field(
+        1.0, description="Weights w_i of the quadratic distribution's Σ w_i T_i² (no unit); one value or one per cable."
+    )
 
 
 class CircleTrajectory(_Section):
-    """Table 1: one turn of a horizontal circle, rest to rest, phase ϑ(t) accelerating then decelerating."""
+    """Table 1: one turn of a circle, rest to rest, phase ϑ(t) accelerating then decelerating, angles at zero."""
 
     kind: Literal["circle"] = Field("circle", description="Selects the Table 1 circle.")
     center: Point3 = Field((0.0, 0.0, 0.45), description="Centre of the circle in frame F (z down [R1]), m.")
     radius: PositiveFloat = Field(0.05, description="Radius ρ of the circle, m.")
     duration: PositiveFloat = Field(8.0, description="Time for the full turn, s.")
+    plane: Literal["xy", "xz"] = Field(
+        "xy",
+        description="Plane of the circle: xy = horizontal (x = ρ cos ϑ, y = ρ sin ϑ about the centre, Table 1); "
+        "xz = vertical (x = ρ cos ϑ, z = ρ sin ϑ), the one a planar robot can follow.",
+    )
 
     def _key_poses(self) -> Iterator[tuple[tuple[str, ...], tuple[float, ...]]]:
-        # The circle is horizontal with zero angles: its centre bounds its z and pitch.
-        yield ("center",), (*self.center, 0.0, 0.0, 0.0)
+        # Zero angles throughout; a vertical circle reaches z ± ρ, a horizontal one stays at the centre's z.
+        reach = self.radius if self.plane == "xz" else 0.0
+        for offset in (-reach, reach):
+            x, y, z = self.center
+            yield ("center",), (x, y, z + offset, 0.0, 0.0, 0.0)
 
 
 class SetPointTrajectory(_Section):
     """Point-to-point regulation (MODEL.md §5): start at rest at `start`, constant reference `target`."""
 
     kind: Literal["set_point"] = Field("set_point", description="Selects point-to-point regulation.")
-    start: Pose = Field(description="Initial pose X(0) in frame F (z down [R1]): x, y, z in m, ψ, θ, φ in rad.")
-    target: Pose = Field(description="Constant reference pose X_d in frame F: x, y, z in m, ψ, θ, φ in rad.")
+    start: Pose = Field(
+        description="Initial pose X(0) in frame F (z down [R1]), one value per DOF of the robot class (spatial: "
+        "x, y, z in m, ψ, θ, φ in rad)."
+    )
+    target: Pose = Field(description="Constant reference pose X_d in frame F, one value per DOF of the robot class.")
     duration: PositiveFloat = Field(description="Simulated time, s (MODEL.md §5 uses 15 s).")
 
     def _key_poses(self) -> Iterator[tuple[tuple[str, ...], tuple[float, ...]]]:
@@ -391,7 +490,10 @@ class Waypoint(_Section):
     """A pose the reference passes through at rest."""
 
     time: NonNegativeFloat = Field(description="Time at which the reference is at rest at `pose`, s.")
-    pose: Pose = Field(description="Pose in frame F (z down [R1]): x, y, z in m, ψ, θ, φ in rad.")
+    pose: Pose = Field(
+        description="Pose in frame F (z down [R1]), one value per DOF of the robot class (spatial: x, y, z in m, "
+        "ψ, θ, φ in rad)."
+    )
 
 
 class WaypointTrajectory(_Section):
@@ -442,6 +544,7 @@ class MotorTorqueDisturbance(_Section):
     """Eq. 23: d_i = A_i sin(ω_i t + φ_i) added to each motor's commanded torque."""
 
     kind: Literal["motor_torque"] = Field("motor_torque", description="Selects a sinusoidal torque on each motor.")
+    per_motor_fields: ClassVar[tuple[str, ...]] = ("amplitude", "frequency", "phase")
     amplitude: PerMotor = Field(0.5, description="Amplitude A_i, N·m; one value or one per motor.")
     frequency: PerMotor = Field(5.0, description="Angular frequency ω_i, rad/s; one value or one per motor.")
     phase: PerMotor = Field(0.0, description="Phase φ_i, rad; one value or one per motor.")
@@ -451,6 +554,7 @@ class AccelerationDisturbance(_Section):
     """A sinusoidal acceleration A_j sin(ω_j t + φ_j) added to each DOF (MODEL.md §7 check 16)."""
 
     kind: Literal["acceleration"] = Field("acceleration", description="Selects a sinusoidal acceleration per DOF.")
+    per_dof_fields: ClassVar[tuple[str, ...]] = ("amplitude", "frequency", "phase")
     amplitude: PerDof = Field(
         0.5, description="Amplitude A_j, m/s² (x, y, z) or rad/s² (angles); one value or one per DOF."
     )
@@ -470,11 +574,13 @@ class Simulation(_Section):
     duration: PositiveFloat | None = Field(None, description="Simulated time, s; null = the trajectory's duration.")
     initial_pose: Pose | None = Field(
         None,
-        description="Initial pose X(0) in frame F (z down [R1]): x, y, z in m, ψ, θ, φ in rad; null = the reference "
-        "at t = 0 (set_point: its start).",
+        description="Initial pose X(0) in frame F (z down [R1]), one value per DOF of the robot class (spatial: "
+        "x, y, z in m, ψ, θ, φ in rad); null = the reference at t = 0 (set_point: its start).",
     )
-    initial_velocity: Pose = Field(
-        (0.0,) * DOF_COUNT, description="Initial velocity Ẋ(0): ẋ, ẏ, ż in m/s, ψ̇, θ̇, φ̇ in rad/s."
+    initial_velocity: Pose | None = Field(
+        None,
+        description="Initial velocity Ẋ(0), one value per DOF of the robot class (spatial: ẋ, ẏ, ż in m/s, "
+        "ψ̇, θ̇, φ̇ in rad/s); null = at rest.",
     )
     record_every: PositiveInt = Field(1, description="Keep every n-th integration step in the result file (count).")
 
@@ -498,9 +604,10 @@ class Limits(_Section):
         0.0, description="Start t_on of the error window, s (only with error_window = all)."
     )
     min_tension: FiniteFloat | None = Field(
-        None,
-        description="Minimum cable tension, N: a tension below it is a constraint violation; null = negative "
-        "tensions are only reported as slack.",
+        0.0,
+        description="[R12] Minimum cable tension T_min, N: a tension below it is a constraint violation (a cable "
+        "cannot push, so the default 0 makes every negative tension one); it is also the lower bound of the "
+        "tension distribution. null = negative tensions are only reported as slack.",
     )
     max_condition: Annotated[FiniteFloat, Field(gt=1)] = Field(
         1e6, description="Condition number of the Jacobian S_j above which the run counts as diverged (no unit)."
@@ -606,11 +713,60 @@ class Scenario(_Section):
         """Validate scenario YAML text (e.g. a result file's `scenario_yaml`); `source` names it in errors."""
         return _scenario_from_text(text, source, overrides)
 
+    @property
+    def robot_class(self) -> RobotClass:
+        return self.robot.robot_class
+
+    @model_validator(mode="after")
+    def _check_class_sizes(self) -> Scenario:
+        """Every per-DOF list has the class's n entries and every per-motor list the robot's m."""
+        robot_class = self.robot.robot_class
+        dof_wanted = (robot_class.dof_count, f"one per DOF of a {self.robot.kind} robot: {', '.join(robot_class.dof_names)}")
+        motor_wanted = (self.robot.cable_count, "one per cable, in cable order")
+        for path, value, (count, meaning) in self._sized_values(dof_wanted, motor_wanted):
+            if isinstance(value, tuple) and len(value) != count:
+                raise _FieldError(path, f"expected {count} values ({meaning}), got {len(value)}")
+        if self.trajectory.kind == "circle":
+            if robot_class.planar and self.trajectory.plane != "xz":
+                raise _FieldError(
+                    ("trajectory", "plane"),
+                    f"expected 'xz' for a {self.robot.kind} robot (it moves in the vertical x-z plane), found "
+                    f"{self.trajectory.plane!r}",
+                )
+            if robot_class.planar and self.trajectory.center[1] != 0.0:
+                raise _FieldError(
+                    ("trajectory", "center"),
+                    f"expected y = 0 for a {self.robot.kind} robot, found y = {self.trajectory.center[1]} m",
+                )
+        return self
+
+    def _sized_values(self, per_dof: tuple, per_motor: tuple) -> Iterator[tuple[tuple, Any, tuple]]:
+        """(path, value, wanted) of every field whose count depends on the robot."""
+        gains = self.controller.gains
+        for name in type(gains).model_fields:
+            if name != "design":
+                yield ("controller", "gains", name), getattr(gains, name), per_dof
+        yield ("controller", "tension_weights"), self.controller.tension_weights, per_motor
+        if self.trajectory.kind != "circle":
+            for path, pose in self.trajectory._key_poses():
+                yield ("trajectory", *path), pose, per_dof
+        for name in ("initial_pose", "initial_velocity"):
+            yield ("simulation", name), getattr(self.simulation, name), per_dof
+        yield ("limits", "dof_error"), self.limits.dof_error, per_dof
+        disturbance = self.disturbance
+        for name in getattr(disturbance, "per_dof_fields", ()):
+            yield ("disturbance", name), getattr(disturbance, name), per_dof
+        for name in getattr(disturbance, "per_motor_fields", ()):
+            yield ("disturbance", name), getattr(disturbance, name), per_motor
+
     @model_validator(mode="after")
     def _check_workspace(self) -> Scenario:
+        coordinates = self.robot.robot_class.coordinates
         poses = [(("trajectory", *path), pose) for path, pose in self.trajectory._key_poses()]
+        if self.trajectory.kind != "circle":
+            poses = [(path, _full_pose(pose, coordinates)) for path, pose in poses]
         if self.simulation.initial_pose is not None:
-            poses.append((("simulation", "initial_pose"), self.simulation.initial_pose))
+            poses.append((("simulation", "initial_pose"), _full_pose(self.simulation.initial_pose, coordinates)))
         for path, pose in poses:
             problem = _workspace_problem(pose, self.robot.frame_height, self.limits.max_pitch)
             if problem:
@@ -628,6 +784,14 @@ def _represent_list(dumper: yaml.SafeDumper, items: list) -> yaml.Node:
 
 
 _ScenarioDumper.add_representer(list, _represent_list)
+
+
+def _full_pose(pose: Sequence[float], coordinates: Sequence[int]) -> tuple[float, ...]:
+    """The full X (6,) of a class's pose, the coordinates it lacks at zero."""
+    full = [0.0] * MAX_DOFS
+    for value, coordinate in zip(pose, coordinates):
+        full[coordinate] = value
+    return tuple(full)
 
 
 def _workspace_problem(pose: Sequence[float], frame_height_m: float, max_pitch_rad: float) -> str | None:

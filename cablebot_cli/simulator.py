@@ -14,16 +14,6 @@ from typing import Sequence
 import numpy as np
 
 from cablebot_cli.closed_loop import (
-    TRACE_CONDITION,
-    TRACE_LENGTH,
-    TRACE_LOWER,
-    TRACE_POSE,
-    TRACE_SPEED,
-    TRACE_SURFACE,
-    TRACE_TENSION,
-    TRACE_TORQUE,
-    TRACE_UPPER,
-    TRACE_VELOCITY,
     BatchOutput,
     ControllerArrays,
     Excitation,
@@ -37,9 +27,11 @@ from cablebot_cli.controllers.design import design_gains
 from cablebot_cli.controllers.lqr import GainSet
 from cablebot_cli.controllers.smc import CONTROL_LAWS, SWITCHING_MODES
 from cablebot_cli.errors import InputError
-from cablebot_cli.outcome import STATUS_CODES, Monitors, Recording, Run
-from cablebot_cli.robot.kinematics import cable_kinematics
-from cablebot_cli.scenario import Scenario, as_six
+from cablebot_cli.outcome import BOUND_NAMES, STATUS_CODES, Monitors, Recording, Run
+from cablebot_cli.robot.classes import RobotClass
+from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS
+from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
+from cablebot_cli.scenario import Scenario, broadcast
 from cablebot_cli.trajectories import ReferenceSamples, circle_reference, set_point_reference, waypoint_reference
 
 
@@ -54,13 +46,27 @@ class PreparedSimulation:
     limits: LimitArrays
     excitation: Excitation
     n_steps: int
-    initial_state: np.ndarray  # (12,) [X(0), Ẋ(0)]
+    initial_state: np.ndarray  # (2n,) [X(0), Ẋ(0)]
     platform_mass: float  # kg
-    platform_inertia: np.ndarray  # (3,) kg·m²
+    platform_inertia: np.ndarray  # (3,) kg·m²; zeros for a point mass (its rotations are not modelled)
 
     @property
     def time_step(self) -> float:
         return self.excitation.time_step
+
+    @property
+    def robot_class(self) -> RobotClass:
+        return self.scenario.robot_class
+
+    @property
+    def dof_count(self) -> int:
+        """n, the robot class's DOFs."""
+        return self.robot_class.dof_count
+
+    @property
+    def cable_count(self) -> int:
+        """m, the robot's cables."""
+        return self.scenario.robot.cable_count
 
 
 def prepare(scenario: Scenario) -> PreparedSimulation:
@@ -72,9 +78,13 @@ def prepare(scenario: Scenario) -> PreparedSimulation:
     disturbance_torque, disturbance_acceleration = disturbance_samples(scenario, grid_times)
     robot = robot_arrays(scenario)
     initial_pose = start_pose(scenario, reference)
-    initial_state = np.concatenate([initial_pose, np.array(scenario.simulation.initial_velocity, dtype=float)])
+    initial_velocity = scenario.simulation.initial_velocity
+    initial_state = np.concatenate(
+        [initial_pose, np.zeros(initial_pose.size) if initial_velocity is None else np.array(initial_velocity, float)]
+    )
     _check_start(scenario, robot, initial_pose)
-    gains = design_gains(scenario.controller)
+    gains = design_gains(scenario.controller, scenario.robot_class)
+    inertia = scenario.robot.platform.inertia
     return PreparedSimulation(
         scenario=scenario,
         gains=gains,
@@ -92,7 +102,7 @@ def prepare(scenario: Scenario) -> PreparedSimulation:
         n_steps=n_steps,
         initial_state=initial_state,
         platform_mass=scenario.robot.platform.mass,
-        platform_inertia=np.array(scenario.robot.platform.inertia, dtype=float),
+        platform_inertia=np.zeros(3) if inertia is None else np.array(inertia, dtype=float),
     )
 
 
@@ -124,7 +134,9 @@ def run_payloads(
         model_mass = np.full(batch_size, prepared.platform_mass)
         model_inertia = np.tile(prepared.platform_inertia, (batch_size, 1))
     record_every = prepared.scenario.simulation.record_every
-    output = allocate_output(batch_size, prepared.n_steps, record_every if record else None)
+    output = allocate_output(
+        batch_size, prepared.n_steps, record_every if record else None, prepared.dof_count, prepared.cable_count
+    )
     integrate_batch(
         np.tile(prepared.initial_state, (batch_size, 1)),
         prepared.n_steps,
@@ -142,7 +154,7 @@ def run_payloads(
     return [
         Run(
             payload_mass=float(payloads[element]),
-            monitors=_monitors(output, element, prepared.time_step),
+            monitors=_monitors(output, element, prepared.time_step, prepared.robot_class.dof_names),
             recording=_recording(output, element, prepared, record_every) if record else None,
         )
         for element in range(batch_size)
@@ -150,19 +162,30 @@ def run_payloads(
 
 
 def reference_samples(scenario: Scenario, times: np.ndarray) -> ReferenceSamples:
-    """X_d, Ẋ_d, Ẍ_d of the scenario's trajectory at `times` (n,), each (n, 6), frame F (MODEL.md §5)."""
+    """X_d, Ẋ_d, Ẍ_d of the scenario's trajectory at `times` (k,), each (k, n) for the robot class's n DOFs,
+    frame F (MODEL.md §5). The trajectories are defined on the full X; a class keeps its coordinates' columns."""
     trajectory = scenario.trajectory
+    coordinates = list(scenario.robot_class.coordinates)
     if trajectory.kind == "circle":
-        return circle_reference(times, trajectory.center, trajectory.radius, trajectory.duration)
-    if trajectory.kind == "set_point":
-        return set_point_reference(times, trajectory.target)
-    waypoint_times = [waypoint.time for waypoint in trajectory.waypoints]
-    waypoint_poses = [waypoint.pose for waypoint in trajectory.waypoints]
-    return waypoint_reference(times, waypoint_times, waypoint_poses)
+        full = circle_reference(times, trajectory.center, trajectory.radius, trajectory.duration, trajectory.plane)
+    elif trajectory.kind == "set_point":
+        full = set_point_reference(times, _full_pose(trajectory.target, coordinates))
+    else:
+        waypoint_times = [waypoint.time for waypoint in trajectory.waypoints]
+        waypoint_poses = [_full_pose(waypoint.pose, coordinates) for waypoint in trajectory.waypoints]
+        full = waypoint_reference(times, waypoint_times, waypoint_poses)
+    return ReferenceSamples(*(np.ascontiguousarray(samples[..., coordinates]) for samples in full))
+
+
+def _full_pose(pose: Sequence[float], coordinates: Sequence[int]) -> np.ndarray:
+    """The full X (6,) of a class's pose (n,), the coordinates it lacks at zero."""
+    full = np.zeros(6)
+    full[list(coordinates)] = pose
+    return full
 
 
 def start_pose(scenario: Scenario, reference: ReferenceSamples) -> np.ndarray:
-    """X(0) (6,): `simulation.initial_pose`, else a set point's `start`, else the reference at t = 0."""
+    """X(0) (n,): `simulation.initial_pose`, else a set point's `start`, else the reference at t = 0."""
     if scenario.simulation.initial_pose is not None:
         return np.array(scenario.simulation.initial_pose, dtype=float)
     if scenario.trajectory.kind == "set_point":
@@ -171,14 +194,16 @@ def start_pose(scenario: Scenario, reference: ReferenceSamples) -> np.ndarray:
 
 
 def disturbance_samples(scenario: Scenario, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Motor-torque [N·m] and acceleration [m/s², rad/s²] disturbances at `times` (n,), each (n, 6) (Eq. 23)."""
-    torque = np.zeros((times.size, 6))
-    acceleration = np.zeros((times.size, 6))
+    """Motor-torque [N·m] (k, m) and acceleration [m/s², rad/s²] (k, n) disturbances at `times` (k,) (Eq. 23)."""
+    dof_count, cable_count = scenario.robot_class.dof_count, scenario.robot.cable_count
+    torque = np.zeros((times.size, cable_count))
+    acceleration = np.zeros((times.size, dof_count))
     disturbance = scenario.disturbance
     if disturbance.kind == "none":
         return torque, acceleration
-    sinusoid = np.array(as_six(disturbance.amplitude)) * np.sin(
-        np.outer(times, as_six(disturbance.frequency)) + np.array(as_six(disturbance.phase))
+    count = cable_count if disturbance.kind == "motor_torque" else dof_count
+    sinusoid = np.array(broadcast(disturbance.amplitude, count)) * np.sin(
+        np.outer(times, broadcast(disturbance.frequency, count)) + np.array(broadcast(disturbance.phase, count))
     )
     if disturbance.kind == "motor_torque":
         return sinusoid, acceleration
@@ -188,15 +213,20 @@ def disturbance_samples(scenario: Scenario, times: np.ndarray) -> tuple[np.ndarr
 def robot_arrays(scenario: Scenario) -> RobotArrays:
     """The scenario's robot as kernel arrays (SI, frame F)."""
     robot = scenario.robot
-    motors = robot.motors if isinstance(robot.motors, (list, tuple)) else [robot.motors] * 6
+    robot_class = robot.robot_class
+    motors = robot.motor_list
 
     def per_motor(field: str) -> np.ndarray:
         return np.array([getattr(motor, field) for motor in motors], dtype=float)
 
     cap_flags = {motor.cap_at_stall for motor in motors}
     if len(cap_flags) > 1:
-        raise InputError("robot.motors: cap_at_stall must be the same for all six motors.")
+        raise InputError("robot.motors: cap_at_stall must be the same for every motor.")
     return RobotArrays(
+        coordinates=np.array(robot_class.coordinates, dtype=np.int64),
+        translational_count=robot_class.translational_count,
+        z_slot=robot_class.z_slot,
+        pitch_slot=robot_class.pitch_slot,
         base_points=np.array([cable.base_point for cable in robot.cables], dtype=float),
         platform_points=np.array([cable.platform_point for cable in robot.cables], dtype=float),
         gravity=float(robot.gravity),
@@ -220,14 +250,19 @@ def _controller_arrays(scenario: Scenario, gains: GainSet) -> ControllerArrays:
         switching_gain=np.ascontiguousarray(gains.switching_gain, dtype=float),
         stiffness=np.ascontiguousarray(gains.stiffness, dtype=float),
         damping=np.ascontiguousarray(gains.damping, dtype=float),
+        distribution_method=DISTRIBUTION_METHODS[controller.distribution],
+        tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count)),
     )
 
 
 def _limit_arrays(scenario: Scenario, time_step: float) -> LimitArrays:
     limits = scenario.limits
+    dof_count = scenario.robot_class.dof_count
     return LimitArrays(
         position_error_bound=math.inf if limits.position_error is None else float(limits.position_error),
-        dof_error_bound=np.full(6, math.inf) if limits.dof_error is None else np.array(as_six(limits.dof_error)),
+        dof_error_bound=np.full(dof_count, math.inf)
+        if limits.dof_error is None
+        else np.array(broadcast(limits.dof_error, dof_count)),
         error_window_final=limits.error_window == "final",
         error_window_start_step=int(math.ceil(limits.error_window_start / time_step - 1e-9)),
         min_tension=-math.inf if limits.min_tension is None else float(limits.min_tension),
@@ -249,14 +284,17 @@ def _step_count(duration: float, time_step: float) -> int:
 
 
 def _check_start(scenario: Scenario, robot: RobotArrays, initial_pose: np.ndarray) -> None:
-    """Refuse a start the model cannot integrate: a singular or ill-conditioned Jacobian at X(0)."""
-    kinematics = cable_kinematics(initial_pose, np.zeros(6), robot.base_points, robot.platform_points)
-    condition = np.linalg.cond(kinematics.jacobian.T, 1)
+    """Refuse a start the model cannot integrate: a rank-deficient or ill-conditioned Jacobian at X(0)."""
+    kinematics = cable_kinematics(
+        initial_pose, np.zeros(initial_pose.size), robot.base_points, robot.platform_points, robot.coordinates
+    )
+    condition = jacobian_condition(kinematics.jacobian)
     if not np.isfinite(condition) or condition > scenario.limits.max_condition:
         raise InputError(
-            f"robot.cables: the cable Jacobian S_j is singular or ill-conditioned at the start pose "
+            f"robot.cables: the cable Jacobian S_j is rank-deficient or ill-conditioned at the start pose "
             f"{np.array2string(initial_pose, precision=4)} (cond = {condition:.3g} > limits.max_condition = "
-            f"{scenario.limits.max_condition:.3g}); the geometry is degenerate or the start pose is outside the "
+            f"{scenario.limits.max_condition:.3g}); the cables cannot control every DOF of the "
+            f"{scenario.robot.kind} robot there: the geometry is degenerate or the start pose is outside the "
             "workspace the cables can control."
         )
 
@@ -265,7 +303,7 @@ def _event_time(step: int, time_step: float) -> float:
     return float("nan") if step < 0 else step * time_step
 
 
-def _monitors(output: BatchOutput, element: int, time_step: float) -> Monitors:
+def _monitors(output: BatchOutput, element: int, time_step: float, dof_names: tuple[str, ...]) -> Monitors:
     end_step = int(output.end_step[element])
     return Monitors(
         status=STATUS_CODES[int(output.status[element])],
@@ -273,6 +311,7 @@ def _monitors(output: BatchOutput, element: int, time_step: float) -> Monitors:
         event_time=_event_time(int(output.event_step[element]), time_step),
         event_index=int(output.event_index[element]),
         event_value=float(output.event_value[element]),
+        event_bound=BOUND_NAMES[int(output.event_bound[element])],
         end_time=end_step * time_step,
         max_torque_ratio=output.max_torque_ratio[element].copy(),
         max_torque_ratio_time=output.max_torque_ratio_step[element] * time_step,
@@ -288,6 +327,7 @@ def _monitors(output: BatchOutput, element: int, time_step: float) -> Monitors:
         slack=bool(output.first_slack_step[element] >= 0),
         first_slack_time=_event_time(int(output.first_slack_step[element]), time_step),
         max_condition=float(output.max_condition[element]),
+        dof_names=dof_names,
     )
 
 
@@ -305,24 +345,27 @@ def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, 
     steps = _recorded_steps(int(output.end_step[element]), record_every, n_samples)
     grid_rows = 2 * steps
     excitation = prepared.excitation
-    pose = trace_channel(trace, TRACE_POSE)
-    velocity = trace_channel(trace, TRACE_VELOCITY)
-    torque = trace_channel(trace, TRACE_TORQUE)
+
+    def channel(name: str) -> np.ndarray:
+        return trace_channel(trace, name, prepared.dof_count, prepared.cable_count)
+
+    pose = channel("pose")
+    torque = channel("torque")
     return Recording(
         time=steps * prepared.time_step,
         pose=pose,
-        velocity=velocity,
+        velocity=channel("velocity"),
         reference_pose=excitation.reference_pose[grid_rows],
         reference_velocity=excitation.reference_velocity[grid_rows],
         reference_acceleration=excitation.reference_acceleration[grid_rows],
         error=pose - excitation.reference_pose[grid_rows],
-        sliding_surface=trace_channel(trace, TRACE_SURFACE),
+        sliding_surface=channel("surface"),
         motor_torque=torque,
         motor_torque_applied=torque + excitation.disturbance_torque[grid_rows],
-        motor_speed=trace_channel(trace, TRACE_SPEED),
-        torque_upper=trace_channel(trace, TRACE_UPPER),
-        torque_lower=trace_channel(trace, TRACE_LOWER),
-        cable_tension=trace_channel(trace, TRACE_TENSION),
-        cable_length=trace_channel(trace, TRACE_LENGTH),
-        jacobian_condition=trace[:, TRACE_CONDITION],
+        motor_speed=channel("speed"),
+        torque_upper=channel("upper"),
+        torque_lower=channel("lower"),
+        cable_tension=channel("tension"),
+        cable_length=channel("length"),
+        jacobian_condition=channel("condition"),
     )

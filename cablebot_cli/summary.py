@@ -11,11 +11,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from cablebot_cli.files import StrPath, atomic_write_text, refuse_overwrite
-from cablebot_cli.outcome import DOF_NAMES, STATUS_COMPLETED, DlccResult, Monitors, Run, Trial
+from cablebot_cli.outcome import STATUS_COMPLETED, DlccResult, Monitors, Run, Trial
+
+if TYPE_CHECKING:
+    from cablebot_cli.statics import StaticEquilibrium
 
 _TORQUE_UNITS = "N m"
 
@@ -41,6 +45,7 @@ _EVENT_VALUES: dict[str, _EventValue] = {
     "torque_limit": _EventValue("event torque / envelope", ""),
     "error_bound": _EventValue("event position error", "m"),
     "min_tension": _EventValue("event tension", "N"),
+    "tension_infeasible": _EventValue("event distributed tension", "N"),
     "left_workspace": _EventValue("event z", "m"),
     "ill_conditioned": _EventValue("event cond(S_j)", ""),
     "orientation_singular": _EventValue("event |pitch|", "rad"),
@@ -54,10 +59,12 @@ def event_value_unit(status: str) -> str | None:
     return None if event_value is None else event_value.unit
 
 
-def _event_target(status: str, index: int) -> str:
-    """Human name of what an event happened on ("motor 2", "cable 5", "DOF z"), "" when none.
+def _event_target(status: str, index: int, dof_names: Sequence[str], bound: str = "") -> str:
+    """Human name of what an event happened on ("motor 2", "cable 5", "DOF z", "cable 3 (motor_upper bound)"),
+    "" when none.
 
-    `index` is the 0-based `Monitors.event_index`; the name uses 1-based motor and cable numbers.
+    `index` is the 0-based `Monitors.event_index` (a DOF index into `dof_names`); the name uses 1-based motor
+    and cable numbers.
     """
     if index < 0:
         return ""
@@ -65,14 +72,16 @@ def _event_target(status: str, index: int) -> str:
         return f"motor {index + 1}"
     if status == "min_tension":
         return f"cable {index + 1}"
+    if status == "tension_infeasible":
+        return f"cable {index + 1} ({bound} bound)" if bound else f"cable {index + 1}"
     if status == "error_bound":
-        return f"DOF {DOF_NAMES[index]}"
+        return f"DOF {dof_names[index]}"
     return ""
 
 
 def describe_event(monitors: Monitors) -> str:
     """One line saying what stopped or violated the run, e.g. "torque_limit on motor 2 at t = 1.903 s"."""
-    target = _event_target(monitors.status, monitors.event_index)
+    target = _event_target(monitors.status, monitors.event_index, monitors.dof_names, monitors.event_bound)
     where = f" on {target}" if target else ""
     when = f" at t = {monitors.event_time:.6g} s" if math.isfinite(monitors.event_time) else ""
     return f"{monitors.status}{where}{when}"
@@ -251,11 +260,11 @@ def read_summary_csv(path: StrPath) -> list[SummaryRow]:
 
 
 
-def describe_trial(trial: Trial) -> str:
+def describe_trial(trial: Trial, dof_names: Sequence[str]) -> str:
     """"torque_limit on motor 2 at t = 1.903 s" for an infeasible trial, "feasible" otherwise."""
     if trial.feasible:
         return "feasible"
-    target = _event_target(trial.constraint, trial.index)
+    target = _event_target(trial.constraint, trial.index, dof_names, trial.bound)
     where = f" on {target}" if target else ""
     when = f" at t = {trial.time:.6g} s" if math.isfinite(trial.time) else ""
     return f"{trial.constraint}{where}{when}"
@@ -273,7 +282,7 @@ def dlcc_summary(result: DlccResult, *, position_error_bound: float | None) -> l
     ]
     if result.binding is not None:
         rows += [
-            SummaryRow("binding constraint", describe_trial(result.binding), ""),
+            SummaryRow("binding constraint", describe_trial(result.binding, result.dof_names), ""),
             SummaryRow("binding payload", float(result.binding.payload_mass), "kg"),
         ]
     rows.append(SummaryRow("feasibility monotone in payload", bool(result.monotone), ""))
@@ -296,3 +305,40 @@ def dlcc_summary(result: DlccResult, *, position_error_bound: float | None) -> l
     ]
     rows += [SummaryRow(f"warning {number + 1}", text, "") for number, text in enumerate(result.warnings)]
     return rows
+
+
+def statics_summary(equilibrium: StaticEquilibrium, dof_names: Sequence[str]) -> list[SummaryRow]:
+    """The table of `cablebot statics`: the pose and mass, each cable's tension, bounds, torque and envelope use
+    (1-based cable numbers), and the verdict."""
+    pose = ", ".join(f"{name} = {value:.6g}" for name, value in zip(dof_names, equilibrium.pose))
+    rows = [
+        SummaryRow("pose", pose, "m, rad"),
+        SummaryRow("mass held (platform + payload)", equilibrium.total_mass, "kg"),
+        SummaryRow("tensions from", "tension distribution" if equilibrium.distributed else "S_j^T T = -F", ""),
+    ]
+    for cable, (tension, torque, ratio) in enumerate(
+        zip(equilibrium.tension, equilibrium.torque, equilibrium.torque_ratio)
+    ):
+        rows.append(SummaryRow(f"cable {cable + 1} tension", float(tension), "N"))
+        rows.append(SummaryRow(f"motor {cable + 1} torque", float(torque), _TORQUE_UNITS))
+        rows.append(SummaryRow(f"motor {cable + 1} torque / stall", float(ratio), ""))
+    rows += [
+        SummaryRow("tension bounds", f"{float(np.max(equilibrium.tension_lower)):g} to "
+                   f"{float(np.min(equilibrium.tension_upper)):g}", "N"),
+        SummaryRow("cond(S_j)", float(equilibrium.condition), ""),
+        SummaryRow("verdict", _statics_verdict(equilibrium), ""),
+    ]
+    return rows
+
+
+def _statics_verdict(equilibrium: StaticEquilibrium) -> str:
+    if equilibrium.feasible:
+        return "holds: every tension within its bounds"
+    if not equilibrium.realisable and equilibrium.binding_cable >= 0:
+        return (f"cannot hold: no tensions within the bounds hold the weight (cable {equilibrium.binding_cable + 1}, "
+                f"{equilibrium.binding_bound} bound)")
+    low = np.flatnonzero(equilibrium.tension < equilibrium.tension_lower)
+    if low.size:
+        return f"cannot hold: cable {low[0] + 1} would need {equilibrium.tension[low[0]]:.6g} N (a cable cannot push)"
+    high = int(np.argmax(equilibrium.torque_ratio))
+    return f"cannot hold: motor {high + 1} would need {equilibrium.torque_ratio[high]:.6g} x its stall torque"

@@ -61,14 +61,19 @@ def _bang_bang_phase(
     return phase, phase_rate, phase_acceleration
 
 
-def circle_reference(
-    times: ArrayLike, center: ArrayLike, radius: float, duration: float
-) -> ReferenceSamples:
-    """One horizontal circle, rest to rest, zero orientation (Table 1, MODEL.md §5).
+CIRCLE_PLANES = {"xy": 1, "xz": 2}
+"""Plane of a circle → the coordinate of X that carries its ρ sin ϑ (the other is always x)."""
 
-    x = c_x + ρ cos ϑ, y = c_y + ρ sin ϑ, z = c_z, with the phase ϑ going from 0 to 2π under constant angular
-    acceleration for the first half of `duration` and constant deceleration for the second half. The path
-    starts and ends at (c_x + ρ, c_y, c_z); the peak speed 4πρ/T is reached at T/2.
+
+def circle_reference(
+    times: ArrayLike, center: ArrayLike, radius: float, duration: float, plane: str = "xy"
+) -> ReferenceSamples:
+    """One circle, rest to rest, zero orientation (Table 1, MODEL.md §5; MODEL.md §12 for the vertical one).
+
+    x = c_x + ρ cos ϑ and, in the plane `xy` (horizontal, Table 1), y = c_y + ρ sin ϑ, or in the plane `xz`
+    (vertical), z = c_z + ρ sin ϑ; the third coordinate stays at the centre's. The phase ϑ goes from 0 to 2π
+    under constant angular acceleration for the first half of `duration` and constant deceleration for the
+    second half. The path starts and ends at the centre + (ρ, 0, 0); the peak speed 4πρ/T is reached at T/2.
 
     Parameters
     ----------
@@ -80,6 +85,7 @@ def circle_reference(
         ρ, m.
     duration : float
         T, s; > 0.
+    plane : "xy" or "xz"
 
     Returns
     -------
@@ -88,6 +94,7 @@ def circle_reference(
     """
     times = np.asarray(times, dtype=float)
     center = np.asarray(center, dtype=float)
+    sine_axis = CIRCLE_PLANES[plane]
     phase, rate, phase_acceleration = _bang_bang_phase(times, duration, 2.0 * np.pi)
     cos_phase, sin_phase = np.cos(phase), np.sin(phase)
     centripetal = radius * rate**2
@@ -95,13 +102,13 @@ def circle_reference(
     pose = np.zeros(times.shape + (POSE_SIZE,))
     velocity = np.zeros_like(pose)
     acceleration = np.zeros_like(pose)
+    pose[..., :3] = center
     pose[..., 0] = center[0] + radius * cos_phase
-    pose[..., 1] = center[1] + radius * sin_phase
-    pose[..., 2] = center[2]
+    pose[..., sine_axis] = center[sine_axis] + radius * sin_phase
     velocity[..., 0] = -radius * rate * sin_phase
-    velocity[..., 1] = radius * rate * cos_phase
+    velocity[..., sine_axis] = radius * rate * cos_phase
     acceleration[..., 0] = -centripetal * cos_phase - tangential * sin_phase
-    acceleration[..., 1] = -centripetal * sin_phase + tangential * cos_phase
+    acceleration[..., sine_axis] = -centripetal * sin_phase + tangential * cos_phase
     return ReferenceSamples(pose, velocity, acceleration)
 
 

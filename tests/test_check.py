@@ -33,9 +33,11 @@ def check(*arguments: object):
 
 def write_short_circle(directory, stem="icasbot_circle", **changes):
     """A copy of the shipped circle lasting 0.5 s at dt = 2 ms, as `directory/<stem>.yaml`; `changes` are
-    further top-level sections."""
+    further top-level sections. Its radius shrinks with the square of the duration, so the accelerations (and a
+    cable's tension, which must stay positive) are those of the shipped circle."""
     scenario = yaml.safe_load(SHIPPED_CIRCLE.read_text(encoding="utf-8"))
     scenario["trajectory"]["duration"] = 0.5
+    scenario["trajectory"]["radius"] *= (0.5 / 8.0) ** 2
     scenario["simulation"]["time_step"] = 0.002
     scenario.update(changes)
     directory.mkdir(parents=True, exist_ok=True)

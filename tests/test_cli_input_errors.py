@@ -60,9 +60,9 @@ BAD_FILE_CASES = [
     ("NaN", lambda text: text + "limits:\n  position_error: .nan\n", "position_error", "limits.position_error",
      "expected a finite number, found nan"),
     ("five cables", lambda text: with_explicit_robot(text, keep_five_cables), "cables:", "robot.cables",
-     "expected exactly 6 cables, got 5"),
+     "expected at least 6 cables for a spatial robot (x, y, z, roll, pitch, yaw), got 5"),
     ("collinear anchors", lambda text: with_explicit_robot(text, put_base_points_on_a_line), "cables:",
-     "robot.cables", "degenerate geometry: expected the six base_point entries to span a plane"),
+     "robot.cables", "degenerate geometry: expected the base_point entries to span a plane"),
     ("start outside the workspace",
      lambda text: text.replace("kind: circle", "kind: set_point\n  start: [0, 0, 1.5, 0, 0, 0]\n"
                                "  target: [0, 0, 0.1, 0, 0, 0]\n  duration: 15"),
@@ -76,7 +76,8 @@ BAD_FILE_CASES = [
      "expected an error bound greater than 0 m, found 0; omit position_error (or set it to null) for no error "
      "constraint"),
     ("wrong length", lambda text: text.replace("sliding_slope: 20.0", "sliding_slope: [1, 2, 3]"),
-     "sliding_slope", "controller.gains.sliding_slope", "expected exactly 6 values (one per DOF"),
+     "sliding_slope", "controller.gains.sliding_slope",
+     "expected 6 values (one per DOF of a spatial robot: x, y, z, roll, pitch, yaw), got 3"),
     ("bad list item", lambda text: text.replace("sliding_slope: 20.0", "sliding_slope: [1, 2, -3, 4, 5, 6]"),
      "sliding_slope", "controller.gains.sliding_slope[2]", "expected a number greater than 0, found -3"),
     ("unknown kind", lambda text: text.replace("kind: circle", "kind: spiral"), "kind: spiral", "trajectory.kind",

@@ -34,6 +34,9 @@ from cablebot_cli.simulator import prepare, run_payloads
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SHORT_RUN = ["trajectory.duration=1.0", "simulation.time_step=0.002"]
+SHORT_CIRCLE_RADIUS = "trajectory.radius=0.00078125"
+"""The circle lasts 1 s instead of 8 s: its radius scaled by (1/8)² keeps its accelerations, and the tensions
+positive, as in the shipped circle."""
 DLCC_ERROR_BOUND = 0.005  # m: tight enough that 1 kg on the nominal-model circle violates it within 1 s
 MOTORS = [f"motor {motor}" for motor in range(1, 7)]
 CABLES = [f"cable {cable}" for cable in range(1, 7)]
@@ -56,7 +59,7 @@ def simulate_short(scenario_name: str, directory: Path, extra_overrides: tuple[s
 @pytest.fixture(scope="session")
 def circle_path(tmp_path_factory) -> Path:
     """1 s of the Table 1 circle: every torque well inside its envelope, E = 0.1 m over the whole run."""
-    return simulate_short("icasbot_circle", tmp_path_factory.mktemp("circle"))
+    return simulate_short("icasbot_circle", tmp_path_factory.mktemp("circle"), (SHORT_CIRCLE_RADIUS,))
 
 
 @pytest.fixture(scope="session")
@@ -84,6 +87,7 @@ def trial_of(run: Run, *, search_round: int) -> Trial:
         feasible=feasible,
         constraint="none" if feasible else monitors.status,
         index=-1 if feasible else monitors.event_index,
+        bound="",
         time=math.nan if feasible else monitors.event_time,
         torque_ratio=float(np.max(monitors.max_torque_ratio)),
         error_ratio=monitors.max_position_error / DLCC_ERROR_BOUND,
@@ -99,6 +103,7 @@ def handmade_trial(payload_mass: float, feasible: bool, torque_ratio: float, err
         feasible=feasible,
         constraint="none" if feasible else "error_bound",
         index=-1 if feasible else 2,
+        bound="",
         time=math.nan if feasible else 0.4,
         torque_ratio=torque_ratio,
         error_ratio=error_ratio,
@@ -129,11 +134,17 @@ def dlcc_path(tmp_path_factory) -> Path:
     time = feasible_run.recording.time
     allowed = np.linspace(5.0, 9.0, time.size)
     allowed[::7] = np.inf  # instants at which no motor limits the payload
-    profile = CapacityProfile(time=time, capacity=allowed, binding_motor=np.where(np.isinf(allowed), -1, 3))
+    profile = CapacityProfile(
+        time=time,
+        capacity=allowed,
+        binding_motor=np.where(np.isinf(allowed), -1, 3),
+        binding_constraint=np.where(np.isinf(allowed), "none", "torque_limit"),
+    )
     result = DlccResult(
         method="grid", outcome="found", capacity=0.6, tolerance=0.1, payload_min=0.0, payload_max=1.0,
         binding=binding, monotone=True, warnings=(), trials=trials, runs=len(trials), simulated_seconds=5.0,
         wall_seconds=1.0, last_feasible=feasible_run, first_infeasible=infeasible_run, profile=profile,
+        dof_names=scenario.robot_class.dof_names,
     )
     return write_dlcc(
         tmp_path_factory.mktemp("dlcc") / "circle.dlcc.h5",
@@ -143,6 +154,8 @@ def dlcc_path(tmp_path_factory) -> Path:
         scenario_sha256=scenario.sha256(),
         gains=prepared.gains,
         summary_rows=dlcc_summary(result, position_error_bound=DLCC_ERROR_BOUND),
+        dof_names=scenario.robot_class.dof_names,
+        cable_count=scenario.robot.cable_count,
     )
 
 

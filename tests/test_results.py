@@ -83,6 +83,7 @@ def make_monitors(rng: np.random.Generator) -> Monitors:
         event_time=VIOLATION_TIME,
         event_index=VIOLATING_MOTOR_INDEX,
         event_value=VIOLATION_RATIO,
+        event_bound="",
         end_time=VIOLATION_TIME,
         max_torque_ratio=max_torque_ratio,
         max_torque_ratio_time=rng.uniform(0.0, VIOLATION_TIME, size=MOTOR_COUNT),
@@ -98,6 +99,7 @@ def make_monitors(rng: np.random.Generator) -> Monitors:
         slack=True,
         first_slack_time=0.75,
         max_condition=29.5,
+        dof_names=("x", "y", "z", "roll", "pitch", "yaw"),
     )
 
 
@@ -241,7 +243,7 @@ def test_root_attributes(tmp_path, run, gains):
     assert attrs["scenario_sha256"] == SCENARIO_SHA256
     assert attrs["frame"] == "F: z down from the base plane"
     assert attrs["status"] == "torque_limit"
-    assert attrs["layout_version"] == 1 and isinstance(attrs["layout_version"], int)
+    assert attrs["layout_version"] == 2 and isinstance(attrs["layout_version"], int)
     assert attrs["numpy_version"] == np.__version__
     assert attrs["record_every"] == 10
     created = datetime.fromisoformat(attrs["created_utc"])
@@ -292,7 +294,7 @@ def test_run_without_recording_writes_monitors_only(tmp_path, run, gains):
     result = read_result(write(tmp_path / "run.h5", run_without_recording, gains))
 
     groups = {path.split("/")[0] for path in result.datasets}
-    assert groups == {"payload_mass", "monitors", "controller"}
+    assert groups == {"payload_mass", "monitors", "controller", "dof", "cable_number"}
     assert "summary" in result.group_attrs
     rebuilt = result.run()
     assert rebuilt.recording is None
@@ -589,7 +591,26 @@ def test_reader_rejects_a_foreign_hdf5_file(tmp_path):
 def test_reader_rejects_another_layout_version(tmp_path, run, gains):
     path = write(tmp_path / "run.h5", run, gains)
     with h5py.File(path, "a") as file:
-        file.attrs["layout_version"] = 2
+        file.attrs["layout_version"] = 99
 
-    with pytest.raises(InputError, match="layout_version 2"):
+    with pytest.raises(InputError, match="layout_version 99"):
         read_result(path)
+
+
+def test_dof_and_cable_axes_are_dimension_scales_that_xarray_labels(tmp_path, run, gains):
+    """DESIGN §7: the time, DOF and cable axes are HDF5 dimension scales, so a netCDF reader labels them."""
+    xarray = pytest.importorskip("xarray")
+    pytest.importorskip("h5netcdf")
+    path = write(tmp_path / "run.h5", run, gains)
+    with h5py.File(path, "r") as file:
+        assert [scale.name for scale in file["pose"].dims[1].values()] == ["/dof"]
+        assert [scale.name for scale in file["motor/torque"].dims[1].values()] == ["/cable_number"]
+        assert [scale.name for scale in file["cable/tension"].dims[0].values()] == ["/time"]
+    with xarray.open_dataset(path, engine="h5netcdf", phony_dims="access") as dataset:
+        pose = dataset["pose"]
+        assert pose.dims == ("time", "dof")
+        assert list(pose["dof"].values) == list(run.monitors.dof_names)
+        np.testing.assert_array_equal(pose.values, run.recording.pose)
+        np.testing.assert_array_equal(dataset["cable_number"].values, np.arange(1, MOTOR_COUNT + 1))
+    with xarray.open_dataset(path, engine="h5netcdf", group="motor", phony_dims="access") as motor:
+        np.testing.assert_array_equal(motor["torque"].values, run.recording.motor_torque)

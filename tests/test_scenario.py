@@ -14,7 +14,7 @@ from cablebot_cli.scenario import (
     Motor,
     Scenario,
     ScenarioError,
-    as_six,
+    broadcast,
     load_scenario,
     scenario_json_schema,
 )
@@ -182,7 +182,7 @@ def test_rich_scenario_values(write_scenario):
     scenario = load_scenario(write_scenario(RICH_SCENARIO_YAML))
 
     assert scenario.controller.gains.position_weight == (10.0, 10.0, 700.0, 10.0, 10.0, 10.0)
-    assert as_six(scenario.controller.gains.input_weight) == (0.1,) * 6
+    assert broadcast(scenario.controller.gains.input_weight, 6) == (0.1,) * 6
     assert scenario.trajectory.waypoints[1].pose == (0.0, 0.0, 0.1, 0.0, 0.1, 0.0)
     assert scenario.duration == 5.0  # the last waypoint's time
     assert scenario.simulation.time_step == 2e-3
@@ -204,10 +204,10 @@ def test_defaults(minimal_path):
     assert scenario.disturbance.kind == "none"
     simulation = scenario.simulation
     assert (simulation.time_step, simulation.duration, simulation.initial_pose) == (1e-3, None, None)
-    assert simulation.initial_velocity == (0.0,) * 6
+    assert simulation.initial_velocity is None  # at rest
     assert simulation.record_every == 1
     limits = scenario.limits
-    assert (limits.position_error, limits.dof_error, limits.min_tension) == (None, None, None)
+    assert (limits.position_error, limits.dof_error, limits.min_tension) == (None, None, 0.0)  # [R12]
     assert (limits.error_window, limits.error_window_start) == ("all", 0.0)
     assert limits.max_condition == 1e6
     assert limits.max_pitch == pytest.approx(1.3963, abs=1e-4)
@@ -235,16 +235,17 @@ def test_per_motor_parameters(minimal_path):
     robot = load_scenario(minimal_path, [f"robot.motors=[{', '.join(motors)}]"]).robot
 
     assert [m.stall_torque for m in robot.motor_list] == [0.75] * 5 + [1.5]
-    with pytest.raises(ScenarioError, match=r"robot\.motors: expected exactly 6 motors"):
+    with pytest.raises(ScenarioError, match=r"robot\.motors: expected one motor shared by all cables or exactly 6"):
         load_scenario(minimal_path, [f"robot.motors=[{', '.join(motors[:5])}]"])
 
 
-def test_as_six():
-    assert as_six(2) == (2.0,) * 6
-    assert as_six([1, 2, 3, 4, 5, 6]) == (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
-    assert all(isinstance(value, float) for value in as_six(2))
+def test_broadcast():
+    assert broadcast(2, 6) == (2.0,) * 6
+    assert broadcast(2, 3) == (2.0,) * 3
+    assert broadcast([1, 2, 3, 4, 5, 6], 6) == (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
+    assert all(isinstance(value, float) for value in broadcast(2, 6))
     with pytest.raises(ValueError, match="got 5"):
-        as_six([1, 2, 3, 4, 5])
+        broadcast([1, 2, 3, 4, 5], 6)
 
 
 @pytest.mark.parametrize(
@@ -331,7 +332,7 @@ def test_cross_field_checks(minimal_path, override, field, expected):
 def test_collinear_platform_points_are_degenerate(minimal_path):
     overrides = [f"robot.cables.{index}.platform_point=[{0.01 * index}, 0, 0]" for index in range(6)]
 
-    with pytest.raises(ScenarioError, match="six platform_point entries to span a plane, found them all on one line"):
+    with pytest.raises(ScenarioError, match="platform_point entries to span a plane, found them all on one line"):
         load_scenario(minimal_path, overrides)
 
 

@@ -16,7 +16,8 @@ from cablebot_cli.controllers.lqr import (
     design_linear_gains,
 )
 from cablebot_cli.errors import InputError
-from cablebot_cli.scenario import Controller, as_six
+from cablebot_cli.robot.classes import RobotClass
+from cablebot_cli.scenario import Controller, broadcast
 
 
 def band_slope(controller: Controller) -> float | None:
@@ -28,15 +29,20 @@ def band_slope(controller: Controller) -> float | None:
     return None
 
 
-def design_gains(controller: Controller) -> GainSet:
-    """The controller's GainSet (every DOF's k_p, k_d, λ, k and in-band poles).
+def design_gains(controller: Controller, robot_class: RobotClass) -> GainSet:
+    """The controller's GainSet (k_p, k_d, λ, k and in-band poles of each DOF of `robot_class`).
 
     Raises InputError (GainMappingError for complex Eq. 20 roots) when the law needs a pair that does not exist.
     """
     gains = controller.gains
     slope = band_slope(controller)
+    dof_count, dof_names = robot_class.dof_count, robot_class.dof_names
+
+    def per_dof(value: float | tuple[float, ...]) -> tuple[float, ...]:
+        return broadcast(value, dof_count)
+
     if gains.design == "sliding":
-        sliding_slope, switching_gain = as_six(gains.sliding_slope), as_six(gains.switching_gain)
+        sliding_slope, switching_gain = per_dof(gains.sliding_slope), per_dof(gains.switching_gain)
         if slope is not None:
             return GainSet.from_sliding_gains(sliding_slope, switching_gain, slope)
         if controller.law == "lqr":
@@ -44,14 +50,16 @@ def design_gains(controller: Controller) -> GainSet:
                 "controller.gains: the lqr law needs stiffness k_p and damping k_d, and sliding gains (λ, k) have "
                 "no linear equivalent under `sign` switching (it has no band); give design: linear or design: lqr."
             )
-        unmapped = np.full(6, np.nan)
-        return GainSet(unmapped, unmapped, np.array(sliding_slope), np.array(switching_gain), np.full((6, 2), np.nan + 0j))
+        unmapped = np.full(dof_count, np.nan)
+        return GainSet(
+            unmapped, unmapped, np.array(sliding_slope), np.array(switching_gain), np.full((dof_count, 2), np.nan + 0j)
+        )
 
     if gains.design == "linear":
-        stiffness, damping = as_six(gains.stiffness), as_six(gains.damping)
+        stiffness, damping = per_dof(gains.stiffness), per_dof(gains.damping)
     else:
         stiffness, damping = design_linear_gains(
-            as_six(gains.position_weight), as_six(gains.velocity_weight), as_six(gains.input_weight)
+            per_dof(gains.position_weight), per_dof(gains.velocity_weight), per_dof(gains.input_weight)
         )
     if controller.law == "smc":
         if slope is None:
@@ -60,11 +68,11 @@ def design_gains(controller: Controller) -> GainSet:
                 "through a linear switching band (Eq. 20), and `sign` switching has none; use switching: sat, "
                 "or give design: sliding."
             )
-        return GainSet.from_linear_gains(stiffness, damping, slope)
+        return GainSet.from_linear_gains(stiffness, damping, slope, dof_names)
     try:
-        return GainSet.from_linear_gains(stiffness, damping, slope)
+        return GainSet.from_linear_gains(stiffness, damping, slope, dof_names)
     except GainMappingError:
         # The lqr law runs on (k_p, k_d) alone; λ and k are only the paper-style equivalent, here complex.
         stiffness, damping = np.asarray(stiffness, float), np.asarray(damping, float)
-        unmapped = np.full(6, np.nan)
+        unmapped = np.full(dof_count, np.nan)
         return GainSet(stiffness, damping, unmapped, unmapped, closed_loop_poles(stiffness, damping))

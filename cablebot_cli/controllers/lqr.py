@@ -1,9 +1,10 @@
 """LQR design of the error-system gains and their mapping to sliding-mode gains (MODEL.md §4.2).
 
-The tracking error e = X − X_d of each of the six DOFs (x, y, z [m], ψ, θ, φ [rad], frame F of MODEL.md §1.1)
-is a double integrator driven by the virtual acceleration u = ë (Eq. 17, corrected in [R9]). With
-block-diagonal Q and diagonal R the 12-state LQR (Eq. 14–16) decouples into six 2-state problems, each giving
-the law u = −k_p e − k_d ė. The paper prints K_F = −[k_p, k_d]; this module returns the positive gains.
+The tracking error e = X − X_d of each of the n DOFs of the robot class (six for a spatial platform: x, y, z [m],
+ψ, θ, φ [rad], frame F of MODEL.md §1.1) is a double integrator driven by the virtual acceleration u = ë (Eq. 17,
+corrected in [R9]). With block-diagonal Q and diagonal R the 2n-state LQR (Eq. 14–16) decouples into n 2-state
+problems, each giving the law u = −k_p e − k_d ė. The paper prints K_F = −[k_p, k_d]; this module returns the
+positive gains. Per-DOF arrays below are (n,); the spatial DOF names are used where none are given.
 
 Inside the boundary layer of the switching function the sliding-mode law a = Ẍ_d − λė − kσ(s), s = ė + λe,
 with slope σ' = dσ/ds, is the same linear law when σ'kλ = k_p and σ'k + λ = k_d (Eq. 20, with 0.1 replaced
@@ -25,7 +26,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import DOF_NAMES
 
 DOF_COUNT = len(DOF_NAMES)
-"""Number of generalised coordinates X = (x, y, z, ψ, θ, φ)."""
+"""Number of generalised coordinates of a spatial platform, X = (x, y, z, ψ, θ, φ): the most a class has."""
 
 PAPER_SWITCHING_SLOPE = 0.1
 """In-band slope of the paper's switching function, Eq. 19 (σ = 0.1 s), s/m; = 1/Φ for `sat` with Φ = 10."""
@@ -61,27 +62,28 @@ class GainTableRow(NamedTuple):
     fast_pole: complex
 
 
-def error_system_matrices() -> tuple[np.ndarray, np.ndarray]:
-    """State-space matrices of the six decoupled error double integrators (Eq. 17, corrected in [R9]).
+def error_system_matrices(dof_count: int = DOF_COUNT) -> tuple[np.ndarray, np.ndarray]:
+    """State-space matrices of the n decoupled error double integrators (Eq. 17, corrected in [R9]).
 
     Returns
     -------
-    state_matrix : (12, 12) ndarray
-        A = blkdiag(6 × [[0, 1], [0, 0]]), state order [e₁, ė₁, …, e₆, ė₆].
-    input_matrix : (12, 6) ndarray
-        B = blkdiag(6 × [0; 1]); the input is the virtual acceleration u = ë (m/s², rad/s²).
+    state_matrix : (2n, 2n) ndarray
+        A = blkdiag(n × [[0, 1], [0, 0]]), state order [e₁, ė₁, …, e_n, ė_n].
+    input_matrix : (2n, n) ndarray
+        B = blkdiag(n × [0; 1]); the input is the virtual acceleration u = ë (m/s², rad/s²).
     """
-    identity = np.eye(DOF_COUNT)
+    identity = np.eye(dof_count)
     state_matrix = np.kron(identity, np.array([[0.0, 1.0], [0.0, 0.0]]))
     input_matrix = np.kron(identity, np.array([[0.0], [1.0]]))
     return state_matrix, input_matrix
 
 
 def _dof_vector(values: ArrayLike, quantity: str, allow_zero: bool) -> np.ndarray:
-    """`values` as a (6,) float array; InputError unless all are finite and > 0 (≥ 0 if `allow_zero`)."""
+    """`values` as an (n,) float array, 1 ≤ n ≤ 6; InputError unless all are finite and > 0 (≥ 0 if
+    `allow_zero`)."""
     vector = np.asarray(values, dtype=float)
-    if vector.shape != (DOF_COUNT,):
-        raise InputError(f"{quantity} needs one value per DOF {DOF_NAMES}, got shape {vector.shape}.")
+    if vector.ndim != 1 or not 1 <= vector.size <= DOF_COUNT:
+        raise InputError(f"{quantity} needs one value per DOF (at most {DOF_COUNT}), got shape {vector.shape}.")
     lower_bound_met = vector >= 0.0 if allow_zero else vector > 0.0
     if not np.all(np.isfinite(vector) & lower_bound_met):
         expected = "finite and ≥ 0" if allow_zero else "finite and > 0"
@@ -116,7 +118,9 @@ def solve_error_system_lqr(
     q1 = _dof_vector(position_weight, "LQR position weight q1", allow_zero=False)
     q2 = _dof_vector(velocity_weight, "LQR velocity weight q2", allow_zero=True)
     r = _dof_vector(input_weight, "LQR input weight r", allow_zero=False)
-    state_matrix, input_matrix = error_system_matrices()
+    if not q1.size == q2.size == r.size:
+        raise InputError(f"LQR weights need the same number of DOFs, got {q1.size}, {q2.size} and {r.size}.")
+    state_matrix, input_matrix = error_system_matrices(q1.size)
     state_weight = np.diag(np.column_stack((q1, q2)).ravel())
     import control  # python-control pulls in matplotlib and scipy.signal (1.5 s): only when an LQR is designed
 
@@ -144,8 +148,9 @@ def design_linear_gains(
         k_d per DOF, 1/s (positive; the paper prints −k_d).
     """
     gain_matrix = solve_error_system_lqr(position_weight, velocity_weight, input_weight).gain_matrix
-    dof_index = np.arange(DOF_COUNT)
-    diagonal_blocks = gain_matrix.reshape(DOF_COUNT, DOF_COUNT, 2)[dof_index, dof_index]
+    dof_count = gain_matrix.shape[0]
+    dof_index = np.arange(dof_count)
+    diagonal_blocks = gain_matrix.reshape(dof_count, dof_count, 2)[dof_index, dof_index]
     return diagonal_blocks[:, 0].copy(), diagonal_blocks[:, 1].copy()
 
 
@@ -195,10 +200,12 @@ def closed_loop_poles(stiffness: ArrayLike, damping: ArrayLike) -> np.ndarray:
     return np.stack((stiffness / fast_pole, fast_pole), axis=-1)
 
 
-def _mapping_failure_message(stiffness: np.ndarray, damping: np.ndarray, failing: np.ndarray) -> str:
+def _mapping_failure_message(
+    stiffness: np.ndarray, damping: np.ndarray, failing: np.ndarray, dof_names: tuple[str, ...]
+) -> str:
     """One-paragraph explanation of why the DOFs flagged in `failing` have no Eq. 20 mapping."""
     listed = ", ".join(
-        f"{DOF_NAMES[i]} (k_p = {stiffness[i]:.6g} 1/s², k_d = {damping[i]:.6g} 1/s)"
+        f"{dof_names[i]} (k_p = {stiffness[i]:.6g} 1/s², k_d = {damping[i]:.6g} 1/s)"
         for i in np.flatnonzero(failing)
     )
     return (
@@ -209,7 +216,7 @@ def _mapping_failure_message(stiffness: np.ndarray, damping: np.ndarray, failing
 
 
 def sliding_gains_from_linear(
-    stiffness: ArrayLike, damping: ArrayLike, switching_slope: float
+    stiffness: ArrayLike, damping: ArrayLike, switching_slope: float, dof_names: tuple[str, ...] = DOF_NAMES
 ) -> tuple[np.ndarray, np.ndarray]:
     """Sliding-mode gains equivalent in the boundary layer to u = −k_p e − k_d ė (Eq. 20, MODEL.md §4.2).
 
@@ -225,6 +232,7 @@ def sliding_gains_from_linear(
         k_d per DOF, 1/s; > 0.
     switching_slope : float
         σ' = dσ/ds inside the band: 1/Φ for `sat` (s/m), 0.1 for the paper's Eq. 19; > 0.
+    dof_names : the DOFs' names, for the error message.
 
     Returns
     -------
@@ -247,7 +255,7 @@ def sliding_gains_from_linear(
     discriminant = damping**2 - 4.0 * stiffness
     failing = discriminant < -DISCRIMINANT_CLAMP_RELATIVE * damping**2
     if np.any(failing):
-        raise GainMappingError(_mapping_failure_message(stiffness, damping, failing))
+        raise GainMappingError(_mapping_failure_message(stiffness, damping, failing, dof_names))
     sliding_slope = 0.5 * (damping + np.sqrt(np.maximum(discriminant, 0.0)))
     switching_gain = stiffness / (sliding_slope * switching_slope)
     return sliding_slope, switching_gain
@@ -281,7 +289,7 @@ def linear_gains_from_sliding(
 
 @dataclass(frozen=True, eq=False)
 class GainSet:
-    """Controller gains of the six DOFs, in the units of the module docstring (MODEL.md §4.2).
+    """Controller gains of the n DOFs, in the units of the module docstring (MODEL.md §4.2); arrays are (n,).
 
     Attributes
     ----------
@@ -305,18 +313,22 @@ class GainSet:
 
     @classmethod
     def from_linear_gains(
-        cls, stiffness: ArrayLike, damping: ArrayLike, switching_slope: float | None
+        cls,
+        stiffness: ArrayLike,
+        damping: ArrayLike,
+        switching_slope: float | None,
+        dof_names: tuple[str, ...] = DOF_NAMES,
     ) -> GainSet:
         """Gain set from (k_p, k_d); map them to (λ, k) by Eq. 20 unless `switching_slope` is None.
 
-        Raises GainMappingError when a mapping is asked for and does not exist.
+        Raises GainMappingError (naming the DOFs by `dof_names`) when a mapping is asked for and does not exist.
         """
         stiffness = _dof_vector(stiffness, "stiffness k_p", allow_zero=False)
         damping = _dof_vector(damping, "damping k_d", allow_zero=False)
         if switching_slope is None:
-            sliding_slope, switching_gain = np.full(DOF_COUNT, np.nan), np.full(DOF_COUNT, np.nan)
+            sliding_slope, switching_gain = np.full(stiffness.size, np.nan), np.full(stiffness.size, np.nan)
         else:
-            sliding_slope, switching_gain = sliding_gains_from_linear(stiffness, damping, switching_slope)
+            sliding_slope, switching_gain = sliding_gains_from_linear(stiffness, damping, switching_slope, dof_names)
         return cls(stiffness, damping, sliding_slope, switching_gain, closed_loop_poles(stiffness, damping))
 
     @classmethod
@@ -329,8 +341,8 @@ class GainSet:
         stiffness, damping = linear_gains_from_sliding(sliding_slope, switching_gain, switching_slope)
         return cls(stiffness, damping, sliding_slope, switching_gain, closed_loop_poles(stiffness, damping))
 
-    def table_rows(self) -> list[GainTableRow]:
-        """One row per DOF: name, k_p, k_d, λ, k, slow pole, fast pole."""
+    def table_rows(self, dof_names: tuple[str, ...] = DOF_NAMES) -> list[GainTableRow]:
+        """One row per DOF, named by `dof_names`: name, k_p, k_d, λ, k, slow pole, fast pole."""
         return [
             GainTableRow(
                 name,
@@ -341,5 +353,5 @@ class GainSet:
                 complex(self.poles[i, 0]),
                 complex(self.poles[i, 1]),
             )
-            for i, name in enumerate(DOF_NAMES)
+            for i, name in enumerate(dof_names[: self.stiffness.size])
         ]

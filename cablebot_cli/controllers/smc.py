@@ -4,15 +4,17 @@ e = X − X_d, ė = Ẋ − Ẋ_d, s = ė + Λe (Λ = diag(λ_i), λ_i > 0).
 Commanded acceleration (Eq. 10):  a = Ẍ_d − Λė − K σ(s)          (law `smc`)
                                  a = Ẍ_d − k_d ė − k_p e          (law `lqr`, MODEL.md §4.2: the LQR law
                                                                    that the SMC equals in every band)
-Motor torque (Eq. 12 [R7]): the cable tensions that realise a under the controller's model, T̂ = −S_j⁻ᵀ(D̂a + ĉ + ĝ),
-turned into drum torques with the COMMANDED winding acceleration β̈_cmd = −(S_j a + Ṡ_jẊ)/r.
+Motor torque (Eq. 12 [R7]): the cable tensions that realise a under the controller's model, S_jᵀT̂ = −(D̂a + ĉ + ĝ)
+(solved directly when m = n, by the tension distribution when m > n), turned into drum torques with the
+COMMANDED winding acceleration β̈_cmd = −(S_j a + Ṡ_jẊ)/r.
 """
 
 import numpy as np
 
 from cablebot_cli.jit import compiled_inline
+from cablebot_cli.robot.distribution import BOUND_UPPER, DistributionWorkspace, distribute_tensions_into
 from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
-from cablebot_cli.robot.motors import torque_for_tension
+from cablebot_cli.robot.motors import cable_tension, torque_envelope, torque_for_tension, winding_speed
 
 LAW_SLIDING = 0
 LAW_LINEAR = 1
@@ -64,12 +66,12 @@ def commanded_acceleration_into(
     surface: np.ndarray,
     command: np.ndarray,
 ) -> None:
-    """Fill the sliding surface s (6,) and the commanded acceleration a (6,) (Eq. 5–10; MODEL.md §4.1–4.2).
+    """Fill the sliding surface s (n,) and the commanded acceleration a (n,) (Eq. 5–10; MODEL.md §4.1–4.2).
 
-    Gains are (6,) per DOF: λ [1/s], k [m/s² or rad/s²], k_p [1/s²], k_d [1/s]. For the `lqr` law the
-    surface is reported with λ = k_d, the paper's out-of-band mapping (Eq. 20).
+    Gains are (n,) per DOF: λ [1/s], k [m/s² or rad/s²], k_p [1/s²], k_d [1/s]. For the `lqr` law (feedback
+    linearisation) the surface is reported with λ = k_d, the paper's out-of-band mapping (Eq. 20).
     """
-    for dof in range(6):
+    for dof in range(error.shape[0]):
         if law == LAW_SLIDING:
             surface[dof] = error_rate[dof] + sliding_slope[dof] * error[dof]
             command[dof] = (
@@ -98,33 +100,35 @@ def motor_torque_command_into(
     tension: np.ndarray,
     torque: np.ndarray,
 ) -> bool:
-    """Eq. 12 (sign-checked [R7], β per [R3]): the motor torques τ_c (6,) [N·m] that realise the command a.
+    """Eq. 12 (sign-checked [R7], β per [R3]) for as many cables as DOFs (m = n): the motor torques τ_c (n,)
+    [N·m] that realise the command a. (More cables than DOFs: `redundant_torque_command_into`.)
 
     Parameters
     ----------
-    model_mass_matrix, model_bias : D̂ (6×6) and ĉ + ĝ (6,) with the controller's model mass and inertia.
-    command : (6,) commanded acceleration a.
-    jacobian, jacobian_rate_term, cable_speed : S_j, Ṡ_jẊ and q̇ = S_jẊ of the measured state.
-    transposed_factors, pivots : (6×6), (6,) output: the LU factors of S_jᵀ (reused for the condition number).
-    tension : (6,) output, the model's required tensions T̂ = −S_j⁻ᵀ(D̂a + ĉ + ĝ) [N].
-    torque : (6,) output τ_c.
+    model_mass_matrix, model_bias : D̂ (n×n) and ĉ + ĝ (n,) with the controller's model mass and inertia.
+    command : (n,) commanded acceleration a.
+    jacobian, jacobian_rate_term, cable_speed : S_j (n×n), Ṡ_jẊ and q̇ = S_jẊ (n,) of the measured state.
+    transposed_factors, pivots : (n×n), (n,) output: the LU factors of S_jᵀ (reused for the condition number).
+    tension : (n,) output, the model's required tensions T̂ = −S_j⁻ᵀ(D̂a + ĉ + ĝ) [N].
+    torque : (n,) output τ_c.
 
     Returns False when S_j is singular.
     """
-    for i in range(6):
-        for j in range(6):
+    size = command.shape[0]
+    for i in range(size):
+        for j in range(size):
             transposed_factors[i, j] = jacobian[j, i]
-    for i in range(6):
+    for i in range(size):
         generalised_force = model_bias[i]
-        for j in range(6):
+        for j in range(size):
             generalised_force += model_mass_matrix[i, j] * command[j]
         tension[i] = -generalised_force
     if not lu_factor_in_place(transposed_factors, pivots):
         return False
     lu_solve_in_place(transposed_factors, pivots, tension)
-    for cable in range(6):
+    for cable in range(size):
         commanded_cable_acceleration = jacobian_rate_term[cable]
-        for j in range(6):
+        for j in range(size):
             commanded_cable_acceleration += jacobian[cable, j] * command[j]
         torque[cable] = torque_for_tension(
             tension[cable],
@@ -135,3 +139,96 @@ def motor_torque_command_into(
             viscous_friction[cable],
         )
     return True
+
+
+BOUND_FROM_MIN_TENSION = 1
+"""A tension's lower bound that the minimum tension set (not the motor envelope)."""
+BOUND_FROM_LOWER_ENVELOPE = 2
+"""A tension's lower bound that the motor's lower torque envelope set."""
+BOUND_FROM_UPPER_ENVELOPE = 3
+"""A tension's upper bound (always the motor's upper torque envelope)."""
+
+
+@compiled_inline
+def redundant_torque_command_into(
+    model_mass_matrix: np.ndarray,
+    model_bias: np.ndarray,
+    command: np.ndarray,
+    jacobian: np.ndarray,
+    jacobian_rate_term: np.ndarray,
+    cable_speed: np.ndarray,
+    drum_radius: np.ndarray,
+    rotor_inertia: np.ndarray,
+    viscous_friction: np.ndarray,
+    stall_torque: np.ndarray,
+    no_load_speed: np.ndarray,
+    cap_at_stall: bool,
+    min_tension: float,
+    distribution_method: int,
+    tension_weights: np.ndarray,
+    distribution_work: DistributionWorkspace,
+    generalised_force: np.ndarray,
+    commanded_cable_acceleration: np.ndarray,
+    tension_lower: np.ndarray,
+    tension_upper: np.ndarray,
+    tension: np.ndarray,
+    torque: np.ndarray,
+) -> tuple:
+    """Eq. 12 for more cables than DOFs (m > n, MODEL.md §10 [R11]): the tensions T (m,) with S_jᵀT = −F,
+    F = D̂a + ĉ + ĝ (n,), from the tension distribution, and the motor torques τ_c (m,) [N·m] that produce them.
+
+    Each tension is bounded so that a feasible answer keeps every motor inside its torque–speed envelope at its
+    current speed β̇ = −q̇/r (Eq. 21–22) and above `min_tension` [N]:
+        T_lo = max(min_tension, T(τ_l)),  T_hi = T(τ_u),  T(τ) = (τ − J β̈_cmd − c β̇)/r,  β̈_cmd = −(S_j a + Ṡ_jẊ)/r.
+
+    Returns (feasible, cable, bound): when no tension in the bounds realises F, the tensions are the bounded
+    least-squares ones, `cable` (0-based) is the binding cable and `bound` one of BOUND_FROM_* (else −1, 0).
+    """
+    cable_count, dof_count = jacobian.shape
+    for i in range(dof_count):
+        force = model_bias[i]
+        for j in range(dof_count):
+            force += model_mass_matrix[i, j] * command[j]
+        generalised_force[i] = force
+    for cable in range(cable_count):
+        acceleration = jacobian_rate_term[cable]
+        for j in range(dof_count):
+            acceleration += jacobian[cable, j] * command[j]
+        commanded_cable_acceleration[cable] = acceleration
+        lower_torque, upper_torque = torque_envelope(
+            winding_speed(cable_speed[cable], drum_radius[cable]), stall_torque[cable], no_load_speed[cable], cap_at_stall
+        )
+        radius, inertia, friction = drum_radius[cable], rotor_inertia[cable], viscous_friction[cable]
+        tension_lower[cable] = max(
+            min_tension, cable_tension(lower_torque, acceleration, cable_speed[cable], radius, inertia, friction)
+        )
+        tension_upper[cable] = cable_tension(upper_torque, acceleration, cable_speed[cable], radius, inertia, friction)
+    feasible, cable, bound = distribute_tensions_into(
+        distribution_method, jacobian, generalised_force, tension_lower, tension_upper, tension_weights,
+        distribution_work, tension,
+    )
+    for index in range(cable_count):
+        torque[index] = torque_for_tension(
+            tension[index],
+            commanded_cable_acceleration[index],
+            cable_speed[index],
+            drum_radius[index],
+            rotor_inertia[index],
+            viscous_friction[index],
+        )
+        # A tension at a bound set by the envelope needs exactly the envelope's torque: take it, rather than its
+        # round trip through T(τ) and back, which can land an ulp outside and read as a torque violation.
+        lower_torque, upper_torque = torque_envelope(
+            winding_speed(cable_speed[index], drum_radius[index]), stall_torque[index], no_load_speed[index],
+            cap_at_stall,
+        )
+        if tension[index] >= tension_upper[index]:
+            torque[index] = upper_torque
+        elif tension[index] <= tension_lower[index] and tension_lower[index] > min_tension:
+            torque[index] = lower_torque
+    if feasible:
+        return True, -1, 0
+    if bound == BOUND_UPPER:
+        return False, cable, BOUND_FROM_UPPER_ENVELOPE
+    from_minimum = tension_lower[cable] == min_tension
+    return False, cable, BOUND_FROM_MIN_TENSION if from_minimum else BOUND_FROM_LOWER_ENVELOPE

@@ -27,12 +27,15 @@ def rigid_body_terms_into(
 
     D = blkdiag(m I₃, Pᵀ I_b P);  c = [0₃ ; Pᵀ(I_b Ṗ Θ̇ + (PΘ̇) × I_b (PΘ̇))];  g = [0, 0, −m g₀, 0, 0, 0].
 
+    These are the terms of the full spatial model; `restrict_to_class_into` keeps a robot class's rows and
+    columns (MODEL.md §9).
+
     Parameters
     ----------
     mass : platform (+ payload) mass [kg].
     inertia : (3,) principal body-frame inertia Ixx, Iyy, Izz [kg·m²].
     gravity : g₀ [m/s²]; gravity acts along +z of frame F.
-    velocity : (6,) Ẋ; only the Euler rates Θ̇ = velocity[3:] enter.
+    velocity : (6,) the full Ẋ; only the Euler rates Θ̇ = velocity[3:] enter.
     rate_matrix, rate_matrix_dot : (3,3) P and Ṗ at the current pose.
     """
     for i in range(6):
@@ -71,6 +74,18 @@ def rigid_body_terms_into(
 
 
 @compiled_inline
+def restrict_to_class_into(
+    full_mass_matrix: np.ndarray, full_bias: np.ndarray, coordinates: np.ndarray, mass_matrix: np.ndarray, bias: np.ndarray
+) -> None:
+    """Keep the rows and columns `coordinates` (n,) of the spatial D (6×6) and c + g (6,): a class's D (n×n)
+    and bias (n,) (MODEL.md §9). Exact because the class's geometry exerts nothing along the other coordinates."""
+    for i in range(coordinates.shape[0]):
+        bias[i] = full_bias[coordinates[i]]
+        for j in range(coordinates.shape[0]):
+            mass_matrix[i, j] = full_mass_matrix[coordinates[i], coordinates[j]]
+
+
+@compiled_inline
 def coupled_acceleration_into(
     rigid_mass_matrix: np.ndarray,
     bias: np.ndarray,
@@ -94,23 +109,26 @@ def coupled_acceleration_into(
         M Ẍ = −S_jᵀ[τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇] − (c + g) + M d_a,   M = D + S_jᵀ diag(J/r²) S_j,
 
     where d_a (6,) is an external acceleration disturbance applied as the generalised force M d_a, so that it
-    adds exactly d_a to the closed-loop acceleration. Per-motor r, J, c are (6,) arrays.
+    adds exactly d_a to the closed-loop acceleration. Per-motor r, J, c are (m,) arrays. Given τ, Ẍ is unique
+    for any number of cables m ≥ n (MODEL.md §9).
 
     Parameters
     ----------
-    rigid_mass_matrix, bias : D (6×6) and c + g (6,) from `rigid_body_terms_into` with the TRUE mass.
-    jacobian, jacobian_rate_term : S_j (6×6) and Ṡ_jẊ (6,) [m/s²].
-    cable_speed : (6,) q̇ = S_j Ẋ [m/s].
-    applied_torque : (6,) τ = τ_c + d acting on each drum [N·m].
-    coupled_mass_matrix : (6×6) output: the Cholesky factor of M (lower triangle).
-    reflected_mass, drum_load : (6,) outputs: J/r² [kg] and the drum load τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇ [N],
+    rigid_mass_matrix, bias : D (n×n) and c + g (n,) of the robot class, with the TRUE mass.
+    jacobian, jacobian_rate_term : S_j (m×n) and Ṡ_jẊ (m,) [m/s²].
+    cable_speed : (m,) q̇ = S_j Ẋ [m/s].
+    applied_torque : (m,) τ = τ_c + d acting on each drum [N·m].
+    disturbance_acceleration : (n,) d_a [m/s², rad/s²].
+    coupled_mass_matrix : (n×n) output: the Cholesky factor of M (lower triangle).
+    reflected_mass, drum_load : (m,) outputs: J/r² [kg] and the drum load τ/r + (J/r²) Ṡ_jẊ + (c/r²) q̇ [N],
         the tension the drum equation gives at Ẍ = 0.
-    acceleration : (6,) output Ẍ.
+    acceleration : (n,) output Ẍ.
 
     Returns False when M is not numerically positive definite (it always is for a physical robot).
     """
     # Per-cable drum terms, shared by every row.
-    for cable in range(6):
+    cable_count, dof_count = jacobian.shape
+    for cable in range(cable_count):
         radius_squared = drum_radius[cable] * drum_radius[cable]
         reflected_mass[cable] = rotor_inertia[cable] / radius_squared
         # The tension at Ẍ = 0 (q̈ = Ṡ_jẊ); the rest, (J/r²) S_jẌ, moves to the left-hand side as reflected mass.
@@ -122,18 +140,18 @@ def coupled_acceleration_into(
             rotor_inertia[cable],
             viscous_friction[cable],
         )
-    for i in range(6):
-        for j in range(i, 6):
+    for i in range(dof_count):
+        for j in range(i, dof_count):
             reflected = 0.0
-            for cable in range(6):
+            for cable in range(cable_count):
                 reflected += jacobian[cable, i] * reflected_mass[cable] * jacobian[cable, j]
             coupled_mass_matrix[i, j] = rigid_mass_matrix[i, j] + reflected
             coupled_mass_matrix[j, i] = coupled_mass_matrix[i, j]
-    for i in range(6):
+    for i in range(dof_count):
         generalised_force = -bias[i]
-        for cable in range(6):
+        for cable in range(cable_count):
             generalised_force -= jacobian[cable, i] * drum_load[cable]
-        for j in range(6):
+        for j in range(dof_count):
             generalised_force += coupled_mass_matrix[i, j] * disturbance_acceleration[j]
         acceleration[i] = generalised_force
     if not cholesky_factor_in_place(coupled_mass_matrix):

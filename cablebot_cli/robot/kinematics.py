@@ -68,6 +68,7 @@ def cable_kinematics_into(
     velocity: np.ndarray,
     base_points: np.ndarray,
     platform_points: np.ndarray,
+    coordinates: np.ndarray,
     rotation: np.ndarray,
     rate_matrix: np.ndarray,
     rate_matrix_dot: np.ndarray,
@@ -75,17 +76,20 @@ def cable_kinematics_into(
     jacobian: np.ndarray,
     jacobian_rate_term: np.ndarray,
 ) -> None:
-    """Cable lengths q, Jacobian S_j = ∂q/∂X and the rate term Ṡ_j Ẋ at one state (MODEL.md §1.3).
+    """Cable lengths q, Jacobian S_j = ∂q/∂X and the rate term Ṡ_j Ẋ at one state (MODEL.md §1.3), for any
+    number m of cables and any robot class (the columns of the class's coordinates, see `robot.classes`).
 
     Parameters
     ----------
-    pose, velocity : (6,) X and Ẋ in F [m, rad; m/s, rad/s].
-    base_points : (6,3) cable exit points A_i in F [m].
-    platform_points : (6,3) attachment points b_i in the body frame, relative to the CoM [m].
+    pose, velocity : (6,) the full X and Ẋ in F [m, rad; m/s, rad/s], the coordinates a class lacks at zero.
+    base_points : (m,3) cable exit points A_i in F [m].
+    platform_points : (m,3) attachment points b_i in the body frame, relative to the CoM [m].
+    coordinates : (n,) int, the indices into X of the class's DOFs (0…5 for a spatial robot).
     rotation, rate_matrix, rate_matrix_dot : (3,3) outputs R, P, Ṗ (filled here, reused by the dynamics).
-    lengths : (6,) output q_i = ‖A_i − p − R b_i‖ [m].
-    jacobian : (6,6) output; row i is [−u_iᵀ, −((R b_i) × u_i)ᵀ R P], u_i the unit vector platform → anchor.
-    jacobian_rate_term : (6,) output (Ṡ_j Ẋ)_i = u_i·l̈⁰_i + (‖l̇_i‖² − (u_i·l̇_i)²)/q_i [m/s²], i.e. q̈ at Ẍ = 0.
+    lengths : (m,) output q_i = ‖A_i − p − R b_i‖ [m].
+    jacobian : (m,n) output; column k is column coordinates[k] of the spatial S_j, whose row i is
+        [−u_iᵀ, −((R b_i) × u_i)ᵀ R P], u_i the unit vector platform → anchor.
+    jacobian_rate_term : (m,) output (Ṡ_j Ẋ)_i = u_i·l̈⁰_i + (‖l̇_i‖² − (u_i·l̇_i)²)/q_i [m/s²], i.e. q̈ at Ẍ = 0.
     """
     orientation_matrices_into(pose[3], pose[4], pose[5], velocity[3], velocity[4], rotation, rate_matrix, rate_matrix_dot)
 
@@ -102,7 +106,7 @@ def cable_kinematics_into(
         _row_times(rotation, 2, rate_matrix),
     )
 
-    for cable in range(6):
+    for cable in range(base_points.shape[0]):
         attachment = _matrix_times(rotation, (platform_points[cable, 0], platform_points[cable, 1], platform_points[cable, 2]))
         cable_vector = (
             base_points[cable, 0] - pose[0] - attachment[0],
@@ -115,13 +119,17 @@ def cable_kinematics_into(
         lengths[cable] = length
 
         moment_arm = _cross(attachment, unit)
-        for i in range(3):
-            jacobian[cable, i] = -unit[i]
-            jacobian[cable, 3 + i] = -(
-                moment_arm[0] * rotation_times_rate[0][i]
-                + moment_arm[1] * rotation_times_rate[1][i]
-                + moment_arm[2] * rotation_times_rate[2][i]
-            )
+        for k in range(coordinates.shape[0]):
+            coordinate = coordinates[k]
+            if coordinate < 3:
+                jacobian[cable, k] = -unit[coordinate]
+            else:
+                angle = coordinate - 3
+                jacobian[cable, k] = -(
+                    moment_arm[0] * rotation_times_rate[0][angle]
+                    + moment_arm[1] * rotation_times_rate[1][angle]
+                    + moment_arm[2] * rotation_times_rate[2][angle]
+                )
 
         attachment_velocity = _cross(omega, attachment)
         cable_rate = (
@@ -138,6 +146,15 @@ def cable_kinematics_into(
         )
         along_rate = _dot(unit, cable_rate)
         jacobian_rate_term[cable] = _dot(unit, cable_acceleration) + (_dot(cable_rate, cable_rate) - along_rate**2) * inverse_length
+
+
+@compiled_inline
+def embed_coordinates_into(values: np.ndarray, coordinates: np.ndarray, full: np.ndarray) -> None:
+    """Fill the full 6-vector `full` from a class's n `values` at indices `coordinates`, zeros elsewhere."""
+    for index in range(6):
+        full[index] = 0.0
+    for k in range(coordinates.shape[0]):
+        full[coordinates[k]] = values[k]
 
 
 @compiled
@@ -170,33 +187,60 @@ def _matrix_times(matrix: np.ndarray, vector: tuple) -> tuple:
 
 
 class CableKinematics(NamedTuple):
-    """Result of `cable_kinematics` (frame F, SI units)."""
+    """Result of `cable_kinematics` (frame F, SI units; m cables, n DOFs)."""
 
     rotation: np.ndarray  # (3,3) R, body → F
     rate_matrix: np.ndarray  # (3,3) P
     rate_matrix_dot: np.ndarray  # (3,3) Ṗ
-    lengths: np.ndarray  # (6,) q [m]
-    jacobian: np.ndarray  # (6,6) S_j
-    jacobian_rate_term: np.ndarray  # (6,) Ṡ_j Ẋ [m/s²]
+    lengths: np.ndarray  # (m,) q [m]
+    jacobian: np.ndarray  # (m,n) S_j
+    jacobian_rate_term: np.ndarray  # (m,) Ṡ_j Ẋ [m/s²]
+
+
+SPATIAL_COORDINATES = np.arange(6)
+"""The coordinates of a spatial robot: all of X."""
 
 
 def cable_kinematics(
-    pose: np.ndarray, velocity: np.ndarray, base_points: np.ndarray, platform_points: np.ndarray
+    pose: np.ndarray,
+    velocity: np.ndarray,
+    base_points: np.ndarray,
+    platform_points: np.ndarray,
+    coordinates: np.ndarray = SPATIAL_COORDINATES,
 ) -> CableKinematics:
-    """Allocating wrapper of `cable_kinematics_into` for one state (see there for shapes and units)."""
+    """Allocating wrapper of `cable_kinematics_into` for one state.
+
+    `pose` and `velocity` are the class's n values (the coordinates `coordinates` of X, default all six); see
+    `cable_kinematics_into` for the other shapes and the units.
+    """
+    coordinates = np.ascontiguousarray(coordinates, dtype=np.int64)
+    full_pose, full_velocity = np.zeros(6), np.zeros(6)
+    full_pose[coordinates] = pose
+    full_velocity[coordinates] = velocity
+    cable_count = len(base_points)
     outputs = CableKinematics(
         rotation=np.empty((3, 3)),
         rate_matrix=np.empty((3, 3)),
         rate_matrix_dot=np.empty((3, 3)),
-        lengths=np.empty(6),
-        jacobian=np.empty((6, 6)),
-        jacobian_rate_term=np.empty(6),
+        lengths=np.empty(cable_count),
+        jacobian=np.empty((cable_count, coordinates.size)),
+        jacobian_rate_term=np.empty(cable_count),
     )
     cable_kinematics_into(
-        np.ascontiguousarray(pose, dtype=np.float64),
-        np.ascontiguousarray(velocity, dtype=np.float64),
+        full_pose,
+        full_velocity,
         np.ascontiguousarray(base_points, dtype=np.float64),
         np.ascontiguousarray(platform_points, dtype=np.float64),
+        coordinates,
         *outputs,
     )
     return outputs
+
+
+def jacobian_condition(jacobian: np.ndarray) -> float:
+    """The condition number the closed loop monitors for S_j (m×n): ‖S_jᵀ‖₁‖S_j⁻ᵀ‖₁ when m = n, √cond₁(S_jᵀS_j)
+    when m > n (the 2-norm condition of S_j up to a factor of at most n); infinite when S_j loses rank."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if jacobian.shape[0] == jacobian.shape[1]:
+            return float(np.linalg.cond(jacobian.T, 1))
+        return float(np.sqrt(np.linalg.cond(jacobian.T @ jacobian, 1)))

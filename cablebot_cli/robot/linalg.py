@@ -1,20 +1,17 @@
-"""Allocation-free dense linear algebra for the 6×6 systems of the closed loop.
+"""Allocation-free dense linear algebra for the small (n×n, n ≤ 6) systems of the closed loop.
 
 The functions are inlined into their callers: measured, that makes the kernel about 10% faster and its
 one-time compile shorter (fewer separately compiled functions).
 
-The kernel solves two 6×6 systems per RK4 stage (the controller's S_jᵀ solve and the plant's mass matrix);
-calling LAPACK through numpy would allocate on every call, so LU with partial pivoting is written out here.
-Every function works in place on caller-owned buffers.
+The kernel solves two n×n systems per RK4 stage (the controller's S_jᵀ solve, or the tension distribution's,
+and the plant's mass matrix); calling LAPACK through numpy would allocate on every call, so LU with partial
+pivoting and Cholesky are written out here. Every function works in place on caller-owned buffers; the size is
+the matrix's.
 """
 
 import numpy as np
 
 from cablebot_cli.jit import compiled_inline
-
-SIZE = 6
-"""The systems are 6×6 (six cables, six DOFs); a compile-time size lets the compiler unroll every loop."""
-
 
 @compiled_inline
 def lu_factor_in_place(matrix: np.ndarray, pivots: np.ndarray) -> bool:
@@ -24,7 +21,7 @@ def lu_factor_in_place(matrix: np.ndarray, pivots: np.ndarray) -> bool:
     `pivots` (n,) int receives the row swapped into place at each step. Returns False when a pivot is exactly
     zero (singular matrix); the caller decides what that means physically.
     """
-    size = SIZE
+    size = matrix.shape[0]
     for col in range(size):
         best_row = col
         best_abs = abs(matrix[col, col])
@@ -54,7 +51,7 @@ def lu_factor_in_place(matrix: np.ndarray, pivots: np.ndarray) -> bool:
 @compiled_inline
 def lu_solve_in_place(factors: np.ndarray, pivots: np.ndarray, rhs: np.ndarray) -> None:
     """Overwrite `rhs` (n,) with the solution of A x = rhs, given A's factors from `lu_factor_in_place`."""
-    size = SIZE
+    size = rhs.shape[0]
     for col in range(size):
         swap_row = pivots[col]
         if swap_row != col:
@@ -79,7 +76,7 @@ def one_norm_condition(matrix: np.ndarray, factors: np.ndarray, pivots: np.ndarr
 
     ‖A⁻¹‖₁ is the largest column sum of A⁻¹, built one column at a time in the scratch vector `column` (n,).
     """
-    size = SIZE
+    size = matrix.shape[0]
     matrix_norm = 0.0
     for j in range(size):
         column_sum = 0.0
@@ -106,7 +103,7 @@ def cholesky_factor_in_place(matrix: np.ndarray) -> bool:
 
     Returns False when a pivot is not positive (the matrix is not positive definite).
     """
-    size = SIZE
+    size = matrix.shape[0]
     for col in range(size):
         diagonal = matrix[col, col]
         for k in range(col):
@@ -126,7 +123,7 @@ def cholesky_factor_in_place(matrix: np.ndarray) -> bool:
 @compiled_inline
 def cholesky_solve_in_place(factor: np.ndarray, rhs: np.ndarray) -> None:
     """Overwrite `rhs` (n,) with the solution of A x = rhs, given the factor from `cholesky_factor_in_place`."""
-    size = SIZE
+    size = rhs.shape[0]
     for row in range(size):
         accumulated = rhs[row]
         for k in range(row):

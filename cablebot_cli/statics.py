@@ -1,0 +1,111 @@
+"""The robot at rest at one pose: the tensions that hold it, the motor torques, and whether the motors can.
+
+At rest (Ẋ = 0, a = 0) the controller's law reduces to statics: the generalised force it must balance is the
+weight, F = g = (0, 0, −(m + m_p) g₀, 0, 0, 0) restricted to the class's DOFs, and the tensions satisfy
+S_jᵀT = −F (MODEL.md §1.2, §9–10). This module evaluates exactly the kernel's torque command at that state — the
+direct solve when m = n, the tension distribution with its bounds when m > n — so `cablebot statics` and the
+closed loop can never disagree about a pose. At rest the envelope is ±stall torque and τ = r T.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cablebot_cli.closed_loop import RobotArrays
+from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
+from cablebot_cli.outcome import BOUND_NAMES
+from cablebot_cli.robot.distribution import new_distribution_workspace
+from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
+from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
+from cablebot_cli.robot.motors import envelope_usage
+
+
+@dataclass(frozen=True)
+class StaticEquilibrium:
+    """The tensions, torques and verdict at one pose at rest (m cables, n DOFs; frame F, SI units)."""
+
+    pose: np.ndarray  # (n,) X [m, rad]
+    total_mass: float  # platform + payload [kg]
+    tension: np.ndarray  # (m,) T [N]
+    torque: np.ndarray  # (m,) τ = r T [N·m]
+    torque_ratio: np.ndarray  # (m,) envelope usage of τ against ±stall torque (> 1 = outside)
+    tension_lower: np.ndarray  # (m,) the lowest tension allowed [N]: max(T_min, −stall/r)
+    tension_upper: np.ndarray  # (m,) the highest [N]: stall/r
+    distributed: bool  # more cables than DOFs: T came from the tension distribution
+    realisable: bool  # some tension within the bounds holds the weight (always True when m = n and S_j is regular)
+    binding_cable: int  # 0-based cable whose bound the distribution could not meet, −1 when none
+    binding_bound: str  # "min_tension", "motor_lower" or "motor_upper" for that cable, "" when none
+    condition: float  # condition number of S_j (the monitors' definition)
+
+    @property
+    def feasible(self) -> bool:
+        """Every tension realisable within [T_lower, T_upper]: the motors can hold this pose at rest."""
+        tolerance = 1e-9 * max(1.0, float(np.max(np.abs(self.tension_upper))))
+        within = np.all(self.tension >= self.tension_lower - tolerance) and np.all(
+            self.tension <= self.tension_upper + tolerance
+        )
+        return bool(self.realisable and within)
+
+
+def static_equilibrium(
+    robot: RobotArrays,
+    pose: np.ndarray,
+    total_mass: float,
+    *,
+    min_tension: float,
+    distribution_method: int,
+    tension_weights: np.ndarray,
+) -> StaticEquilibrium:
+    """Tensions and torques that hold the robot at rest at `pose` (n,) carrying `total_mass` [kg].
+
+    `min_tension` [N] (−inf for none), the distribution method (distribution.DISTRIBUTION_*) and the weights (m,)
+    are the controller's. With m = n the tensions are −S_j⁻ᵀF whatever their sign; a tension below
+    `min_tension` or a torque beyond stall makes the pose infeasible (`feasible`).
+    """
+    pose = np.ascontiguousarray(pose, dtype=float)
+    dof_count, cable_count = pose.size, robot.base_points.shape[0]
+    at_rest = np.zeros(dof_count)
+    kinematics = cable_kinematics(pose, at_rest, robot.base_points, robot.platform_points, robot.coordinates)
+    full_mass_matrix, full_bias = np.empty((6, 6)), np.empty(6)
+    rigid_body_terms_into(
+        float(total_mass), np.ones(3), robot.gravity, np.zeros(6), kinematics.rate_matrix,
+        kinematics.rate_matrix_dot, full_mass_matrix, full_bias,
+    )
+    mass_matrix, bias = np.empty((dof_count, dof_count)), np.empty(dof_count)
+    restrict_to_class_into(full_mass_matrix, full_bias, robot.coordinates, mass_matrix, bias)
+    zero_cable = np.zeros(cable_count)
+    tension, torque = np.empty(cable_count), np.empty(cable_count)
+    lower = np.maximum(min_tension, -robot.stall_torque / robot.drum_radius)
+    upper = robot.stall_torque / robot.drum_radius
+    realisable, binding_cable, binding_bound = True, -1, 0
+    if cable_count == dof_count:
+        realisable = motor_torque_command_into(
+            mass_matrix, bias, at_rest, kinematics.jacobian, zero_cable, zero_cable, robot.drum_radius,
+            robot.rotor_inertia, robot.viscous_friction, np.empty((dof_count, dof_count)),
+            np.empty(dof_count, dtype=np.int64), tension, torque,
+        )
+    else:
+        realisable, binding_cable, binding_bound = redundant_torque_command_into(
+            mass_matrix, bias, at_rest, kinematics.jacobian, zero_cable, zero_cable, robot.drum_radius,
+            robot.rotor_inertia, robot.viscous_friction, robot.stall_torque, robot.no_load_speed,
+            robot.cap_at_stall, float(min_tension), int(distribution_method),
+            np.ascontiguousarray(tension_weights, dtype=float), new_distribution_workspace(dof_count, cable_count),
+            np.empty(dof_count), np.empty(cable_count), np.empty(cable_count), np.empty(cable_count), tension, torque,
+        )
+    ratio = np.array([envelope_usage(t, -k1, k1) for t, k1 in zip(torque, robot.stall_torque)])
+    return StaticEquilibrium(
+        pose=pose,
+        total_mass=float(total_mass),
+        tension=tension,
+        torque=torque,
+        torque_ratio=ratio,
+        tension_lower=lower,
+        tension_upper=upper,
+        distributed=cable_count > dof_count,
+        realisable=bool(realisable),
+        binding_cable=int(binding_cable),
+        binding_bound=BOUND_NAMES[int(binding_bound)],
+        condition=jacobian_condition(kinematics.jacobian),
+    )

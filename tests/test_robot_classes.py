@@ -1,0 +1,275 @@
+"""Robot classes (point mass, planar, planar point, spatial with m ≥ n cables): their kinematics, dynamics, statics
+and closed loop against closed forms, finite differences and the 6-DOF model (MODEL.md §9–10, §12, §15)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from cablebot_cli.cli import app
+from cablebot_cli.jobs import statics_of
+from cablebot_cli.robot.classes import ROBOT_CLASSES
+from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
+from cablebot_cli.robot.kinematics import cable_kinematics
+from cablebot_cli.scenario import load_scenario
+from cablebot_cli.simulator import prepare, simulate
+from cablebot_cli.trajectories import circle_reference
+
+from conftest import REPOSITORY
+
+SCENARIOS = REPOSITORY / "scenarios"
+GRAVITY = 9.81
+RNG = np.random.default_rng(20261216)
+
+POINT_MASS_ANCHORS = np.array([[2.0, 1.5, 0.0], [-2.0, 1.5, 0.0], [-2.0, -1.5, 0.0], [2.0, -1.5, 0.0]])
+PLANAR_ANCHORS = np.array([[-1.0, 0.0, 0.0], [-0.9, 0.0, 0.0], [0.9, 0.0, 0.0], [1.0, 0.0, 0.0]])
+PLANAR_ATTACHMENTS = np.array([[-0.15, 0.0, 0.0], [0.15, 0.0, 0.0], [-0.15, 0.0, 0.0], [0.15, 0.0, 0.0]])
+CLASS_GEOMETRIES = {
+    "point_mass": (POINT_MASS_ANCHORS, np.zeros((4, 3)), np.array([0.3, -0.2, 1.4])),
+    "planar": (PLANAR_ANCHORS, PLANAR_ATTACHMENTS, np.array([0.1, 0.55, 0.2])),
+    "planar_point": (PLANAR_ANCHORS[[0, 2]], np.zeros((2, 3)), np.array([0.05, 0.5])),
+}
+
+
+def _coordinates(kind: str) -> np.ndarray:
+    return np.array(ROBOT_CLASSES[kind].coordinates)
+
+
+def _embedded(kind: str, values: np.ndarray) -> np.ndarray:
+    full = np.zeros(6)
+    full[_coordinates(kind)] = values
+    return full
+
+
+# --- S_j of each class: finite differences of the cable lengths, and the spatial columns ----------------------------
+
+
+@pytest.mark.parametrize("kind", sorted(CLASS_GEOMETRIES))
+def test_class_jacobian_matches_central_differences_in_its_own_coordinates(kind):
+    anchors, attachments, pose = CLASS_GEOMETRIES[kind]
+    coordinates = _coordinates(kind)
+    step = 1e-6  # central differences: truncation ~1e-12, round-off ~1e-10 (as for the spatial check 6)
+
+    def lengths(values):
+        return cable_kinematics(values, np.zeros(values.size), anchors, attachments, coordinates).lengths
+
+    numeric = np.column_stack([
+        (lengths(pose + step * unit) - lengths(pose - step * unit)) / (2 * step) for unit in np.eye(pose.size)
+    ])
+    analytic = cable_kinematics(pose, np.zeros(pose.size), anchors, attachments, coordinates).jacobian
+    assert analytic.shape == (len(anchors), pose.size)
+    np.testing.assert_allclose(analytic, numeric, atol=1e-8)
+
+
+@pytest.mark.parametrize("kind", sorted(CLASS_GEOMETRIES))
+def test_class_rate_term_is_the_second_derivative_of_the_cable_lengths(kind):
+    """Ṡ_jẊ = q̈ at Ẍ = 0: along X(t) = X + Ẋ t, q(t)'' at t = 0 by central differences (h = 1e-4, error ~1e-8)."""
+    anchors, attachments, pose = CLASS_GEOMETRIES[kind]
+    coordinates = _coordinates(kind)
+    velocity = RNG.uniform(-0.3, 0.3, pose.size)
+    step = 1e-4
+
+    def lengths(time):
+        return cable_kinematics(pose + velocity * time, velocity, anchors, attachments, coordinates).lengths
+
+    numeric = (lengths(step) - 2 * lengths(0.0) + lengths(-step)) / step**2
+    analytic = cable_kinematics(pose, velocity, anchors, attachments, coordinates).jacobian_rate_term
+    np.testing.assert_allclose(analytic, numeric, atol=1e-6)
+
+
+@pytest.mark.parametrize("kind", sorted(CLASS_GEOMETRIES))
+def test_class_dynamics_equal_the_six_dof_model_with_the_missing_coordinates_at_zero(kind):
+    """MODEL.md §9: drive the class's robot and the full 6-DOF model of the same geometry with the same torques
+    from the same in-class state; the 6-DOF model must not accelerate along the coordinates the class lacks, and
+    must accelerate along the others exactly as the class's model does (round-off, 1e-12 relative)."""
+    anchors, attachments, pose = CLASS_GEOMETRIES[kind]
+    coordinates = _coordinates(kind)
+    cable_count, dof_count = len(anchors), pose.size
+    velocity = RNG.uniform(-0.2, 0.2, dof_count)
+    torque = RNG.uniform(0.02, 0.2, cable_count)
+    inertia = np.array([0.011, 0.013, 0.017])
+    drum = (np.full(cable_count, 0.015), np.full(cable_count, 3.3e-6 * 50), np.full(cable_count, 1e-4))
+
+    def acceleration(class_coordinates, class_pose, class_velocity):
+        size = class_coordinates.size
+        kinematics = cable_kinematics(class_pose, class_velocity, anchors, attachments, class_coordinates)
+        full_matrix, full_bias = np.empty((6, 6)), np.empty(6)
+        full_velocity = np.zeros(6)
+        full_velocity[class_coordinates] = class_velocity
+        rigid_body_terms_into(1.7, inertia, GRAVITY, full_velocity, kinematics.rate_matrix,
+                              kinematics.rate_matrix_dot, full_matrix, full_bias)
+        mass_matrix, bias = np.empty((size, size)), np.empty(size)
+        restrict_to_class_into(full_matrix, full_bias, class_coordinates, mass_matrix, bias)
+        result = np.empty(size)
+        assert coupled_acceleration_into(
+            mass_matrix, bias, kinematics.jacobian, kinematics.jacobian_rate_term, kinematics.jacobian @ class_velocity,
+            torque, *drum, np.zeros(size), np.empty((size, size)), np.empty(cable_count), np.empty(cable_count), result,
+        )
+        return result
+
+    in_class = acceleration(coordinates, pose, velocity)
+    full = acceleration(np.arange(6), _embedded(kind, pose), _embedded(kind, velocity))
+    missing = np.setdiff1d(np.arange(6), coordinates)
+    np.testing.assert_allclose(full[missing], 0.0, atol=1e-12 * np.abs(full).max())
+    np.testing.assert_allclose(full[coordinates], in_class, rtol=1e-12, atol=1e-13)
+
+
+# --- Statics (MODEL.md §15 checks 18, 19, 21) -------------------------------------------------------------------------
+
+
+def _scenario(name: str, *overrides: str):
+    return load_scenario(SCENARIOS / name, list(overrides))
+
+
+def test_symmetric_four_cable_point_mass_holds_with_equal_closed_form_tensions():
+    """Check 18: anchors (±a, ±a, 0), mass m at (0, 0, z) at rest: every T_i = m g₀ √(2a² + z²)/(4z); for a = 0.5,
+    z = 0.6, m = 2 that is 7.58118 N. Tolerance 1e-9 relative (closed form)."""
+    a, z, mass = 0.5, 0.6, 2.0
+    anchors = [[a, a, 0.0], [-a, a, 0.0], [-a, -a, 0.0], [a, -a, 0.0]]
+    overrides = [f"robot.cables.{i}.base_point={anchor}" for i, anchor in enumerate(anchors)]
+    scenario = _scenario("camera_4cable_waypoints.yaml", *overrides, f"robot.platform.mass={mass}", "payload.mass=0")
+    equilibrium = statics_of(scenario, pose=(0.0, 0.0, z))
+    closed_form = mass * GRAVITY * math.sqrt(2 * a**2 + z**2) / (4 * z)
+    assert closed_form == pytest.approx(7.58118, abs=5e-6)
+    np.testing.assert_allclose(equilibrium.tension, closed_form, rtol=1e-9)
+    assert equilibrium.feasible
+
+
+@pytest.mark.parametrize(
+    "pose, expected",
+    [
+        ((0.0, 0.45), (3.77065, 6.21759, 3.77065)),
+        ((0.05, 0.45), (3.24713, 6.17895, 4.34589)),
+        ((0.0, 0.1), (1.70788, 10.2202, 1.70788)),
+    ],
+)
+def test_fig9_robot_statics_are_the_minimum_norm_tensions(pose, expected):
+    """Check 19 (MODEL.md §12 values, given to 6 digits): the quadratic distribution with no active bound is the
+    minimum-norm solution. Tolerance 1e-5 N, and 1e-9 relative against the pseudo-inverse computed here."""
+    scenario = _scenario("fig9_planar_point.yaml")
+    equilibrium = statics_of(scenario, pose=pose)
+    np.testing.assert_allclose(equilibrium.tension, expected, atol=1e-4 if max(expected) > 10 else 1e-5)
+    robot = prepare(scenario).robot
+    jacobian = cable_kinematics(np.array(pose), np.zeros(2), robot.base_points, robot.platform_points,
+                                robot.coordinates).jacobian
+    weight = np.array([0.0, -1.1 * GRAVITY])  # F = g on the left-hand side of Eq. 1, z down
+    np.testing.assert_allclose(equilibrium.tension, -np.linalg.pinv(jacobian.T) @ weight, rtol=1e-9)
+
+
+def test_eight_cable_robot_with_inactive_bounds_gets_the_pseudo_inverse_tensions():
+    """Check 21: at a tilted pose where every bound is inactive, T = −(S_jᵀ)⁺F to 1e-9 relative."""
+    scenario = _scenario("spatial_8cable_hold.yaml")
+    pose = (0.3, -0.2, 1.3, 0.05, -0.04, 0.1)
+    equilibrium = statics_of(scenario, pose=pose, payload=2.0)
+    robot = prepare(scenario).robot
+    jacobian = cable_kinematics(np.array(pose), np.zeros(6), robot.base_points, robot.platform_points).jacobian
+    weight = np.array([0.0, 0.0, -(5.0 + 2.0) * GRAVITY, 0.0, 0.0, 0.0])
+    minimum_norm = -np.linalg.pinv(jacobian.T) @ weight
+    assert np.all(minimum_norm > 0.0) and np.all(minimum_norm < equilibrium.tension_upper)
+    np.testing.assert_allclose(equilibrium.tension, minimum_norm, rtol=1e-9)
+    np.testing.assert_allclose(jacobian.T @ equilibrium.tension, -weight, atol=1e-9 * np.abs(weight).max())
+
+
+def test_icasbot_statics_through_the_class_code_are_part_one_check_7():
+    """m = n through the general code: the home-pose tensions of MODEL.md §7 check 7 (3.1200 N at z = 0.45)."""
+    equilibrium = statics_of(_scenario("icasbot_circle.yaml"), pose=(0, 0, 0.45, 0, 0, 0))
+    np.testing.assert_allclose(equilibrium.tension, 3.1200, rtol=1e-4)
+    np.testing.assert_allclose(equilibrium.torque, 0.046799, rtol=1e-4)
+    assert not equilibrium.distributed and equilibrium.feasible
+
+
+# --- Closed loop of each class ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", ["fig9_planar_point.yaml", "planar_4cable_circle.yaml"])
+def test_known_payload_circle_is_tracked_exactly_by_every_class(name):
+    """With the model's mass equal to the plant's and no disturbance the closed loop is Ẍ = a ([R7]), so tracking
+    is exact to the RK4 error of the reference (< 1e-6 m at dt = 1 ms, as in check 9); no cable pushes."""
+    run = simulate(_scenario(name, "simulation.duration=2.0"))
+    assert run.monitors.status == "completed"
+    assert run.monitors.max_position_error < 1e-6
+    assert run.monitors.min_tension.min() > 0.0
+
+
+def test_eight_cable_hold_settles_where_the_nominal_model_balances_the_payload():
+    """A payload unknown to the controller. In the boundary layer a = −k_p e at rest; the controller's torques
+    realise M̂a + ĝ, where M̂ = D̂ + S_jᵀ diag(J/r²) S_j includes the drum inertia it commands (J β̈_cmd), so
+    equilibrium with the true weight needs M̂(−k_p e) = −m_p g₀ ê_z: e = M̂⁻¹ m_p g₀ ê_z / k_p. (Neglecting the
+    drums gives m_p g₀/(m̂ k_p) = 1.47 cm; they lower it by 3 %, and couple z to yaw through the twisted cables.)
+    The distribution must realise the controller's force exactly for this to hold. Tolerance 1e-9 m: the run is
+    settled to e⁻⁶⁰ after 5 s and M̂ is evaluated at the final pose."""
+    scenario = _scenario("spatial_8cable_hold.yaml")
+    run = simulate(scenario)
+    prepared = prepare(scenario)
+    robot = prepared.robot
+    final_pose = run.recording.pose[-1]
+    kinematics = cable_kinematics(final_pose, np.zeros(6), robot.base_points, robot.platform_points)
+    model_matrix, model_bias = np.empty((6, 6)), np.empty(6)
+    rigid_body_terms_into(prepared.platform_mass, prepared.platform_inertia, GRAVITY, np.zeros(6),
+                          kinematics.rate_matrix, kinematics.rate_matrix_dot, model_matrix, model_bias)
+    reflected = kinematics.jacobian.T @ np.diag(robot.rotor_inertia / robot.drum_radius**2) @ kinematics.jacobian
+    stiffness = prepared.gains.stiffness
+    expected = np.linalg.solve(model_matrix + reflected, np.array([0, 0, 3.0 * GRAVITY, 0, 0, 0])) / stiffness
+    np.testing.assert_allclose(run.recording.error[-1], expected, atol=1e-9)
+    assert expected[2] == pytest.approx(3.0 * GRAVITY / (5.0 * 400.0), rel=0.05)
+    assert run.monitors.status == "completed" and run.monitors.min_tension.min() > 0.0
+
+
+def test_vertical_circle_runs_in_the_x_z_plane():
+    times = np.linspace(0.0, 8.0, 33)
+    reference = circle_reference(times, (0.0, 0.0, 0.45), 0.05, 8.0, plane="xz")
+    distance = np.hypot(reference.pose[:, 0], reference.pose[:, 2] - 0.45)
+    np.testing.assert_allclose(distance, 0.05, rtol=1e-12)
+    np.testing.assert_array_equal(reference.pose[:, 1], 0.0)
+
+
+# --- Bad input per class: exit 2, the field named, no file ---------------------------------------------------------
+
+runner = CliRunner()
+
+
+@pytest.mark.parametrize(
+    "name, overrides, field, expected",
+    [
+        ("camera_4cable_waypoints.yaml", ["robot.cables.2.platform_point=[0.1, 0, 0]"], "robot.cables[2].platform_point",
+         "expected [0, 0, 0] for a point_mass robot"),
+        ("planar_4cable_circle.yaml", ["robot.cables.1.base_point=[-0.9, 0.2, 0]"], "robot.cables[1].base_point",
+         "expected y = 0 for a planar robot"),
+        ("planar_4cable_circle.yaml", ["robot.kind=spatial"], "robot.cables",
+         "expected at least 6 cables for a spatial robot"),
+        ("fig9_planar_point.yaml", ["trajectory.plane=xy"], "trajectory.plane", "expected 'xz' for a planar_point robot"),
+        ("fig9_planar_point.yaml", ["simulation.initial_pose=[0.05, 0, 0.45]"], "simulation.initial_pose",
+         "expected 2 values (one per DOF of a planar_point robot: x, z), got 3"),
+        ("planar_4cable_circle.yaml", ["robot.platform.inertia=null"], "robot.platform.inertia",
+         "a planar robot rotates"),
+        ("camera_4cable_waypoints.yaml", ["controller.tension_weights=[1, 2, 3]"], "controller.tension_weights",
+         "expected 4 values (one per cable, in cable order), got 3"),
+        ("camera_4cable_waypoints.yaml",
+         [f"robot.cables.{i}.base_point=[{x}, 0, 0]" for i, x in enumerate((-2, -1, 1, 2))],
+         "robot.cables", "rank-deficient or ill-conditioned at the start pose"),
+    ],
+)
+def test_bad_class_input_exits_2_naming_the_field(name, overrides, field, expected, tmp_path):
+    output = tmp_path / "out.h5"
+    arguments = ["simulate", str(SCENARIOS / name), "-o", str(output), "-q"]
+    for override in overrides:
+        arguments += ["--set", override]
+    outcome = runner.invoke(app, arguments)
+    assert outcome.exit_code == 2, outcome.output
+    assert field in outcome.output and expected in outcome.output
+    assert "Traceback" not in outcome.output
+    assert not list(tmp_path.iterdir())
+
+
+def test_statics_command_prints_the_fig9_tensions():
+    outcome = runner.invoke(app, ["statics", str(SCENARIOS / "fig9_planar_point.yaml"), "--pose", "0, 0.45"])
+    assert outcome.exit_code == 0, outcome.output
+    assert "cable 2 tension" in outcome.output and "6.21759" in outcome.output and "holds" in outcome.output
+
+
+def test_statics_refuses_a_pose_of_the_wrong_length():
+    outcome = runner.invoke(app, ["statics", str(SCENARIOS / "fig9_planar_point.yaml"), "--pose", "0, 0, 0.45"])
+    assert outcome.exit_code == 2 and "expected 2 values (x, z)" in outcome.output
