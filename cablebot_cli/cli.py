@@ -273,6 +273,31 @@ def plot(
         typer.echo("wrote " + ", ".join(str(path) for path in paths))
 
 
+@app.command()
+def compare(
+    result_files: Annotated[
+        list[Path], typer.Argument(metavar="RESULT", help="Two or more result files (.h5).", show_default=False)
+    ],
+    output_dir: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Also write compare.csv, compare.md and overlay figures here.",
+                     show_default=False),
+    ] = None,
+    fmt: Annotated[str, typer.Option("--format", help="Figure format: png, svg or pdf.")] = "png",
+    force: Annotated[
+        bool, typer.Option("--force", help="Compare files of different robots or trajectories; overwrite outputs.")
+    ] = False,
+) -> None:
+    """Print the summary figures of several result files side by side, with their differences from the first."""
+    from cablebot_cli.compare import format_comparison, load_comparison, write_comparison
+
+    comparison = load_comparison(result_files, force=force)
+    typer.echo(format_comparison(comparison))
+    if output_dir is not None:
+        written = write_comparison(comparison, output_dir, fmt=fmt, force=force)
+        typer.echo("wrote " + ", ".join(str(path) for path in written))
+
+
 def main() -> None:
     """Entry point of the `cablebot` console script and of `python -m cablebot_cli`."""
     app(prog_name="cablebot")

@@ -1,0 +1,44 @@
+# Fig. 9, sliding mode without the disturbance (the reference pair of fig9_smc_disturbed).
+#
+# Assumptions (docs/model.md, "The Fig. 9 robot"): the paper gives no data for this robot, so it is a point mass
+# of 1.1 kg on three cables from (-0.59, 0, 0), (0, 0, 0) and (0.59, 0, 0) m with the ICaSbot motors, following the
+# Table 1 phase on a 0.05 m circle in the x-z plane about (0, 0.45) m. The controller knows the mass; the
+# disturbance, when there is one, is the figure's d = 0.5 sin(50 t) N m added to every motor's torque (two thirds
+# of the stall torque). Compare the pair with `cablebot compare` (README, "Comparisons").
+name: fig9_smc
+description: Fig. 9 robot, SMC (Table 2 gains, Phi = 1), no disturbance.
+robot:
+  kind: planar_point
+  frame_height: 1.2
+  gravity: 9.81
+  cables:
+    - {base_point: [-0.59, 0.0, 0.0], platform_point: [0.0, 0.0, 0.0]}
+    - {base_point: [0.0, 0.0, 0.0], platform_point: [0.0, 0.0, 0.0]}
+    - {base_point: [0.59, 0.0, 0.0], platform_point: [0.0, 0.0, 0.0]}
+  platform:
+    mass: 1.1
+  motors:
+    stall_torque: 0.75
+    no_load_speed: 286.47
+    drum_radius: 0.015
+    rotor_inertia: 3.30921e-6
+    viscous_friction: 1.0e-4
+controller:
+  law: smc
+  switching: sat
+  boundary_layer: 1.0
+  model_mass: known_payload
+  gains:
+    design: sliding
+    sliding_slope: 20.0
+    switching_gain: 200.0
+trajectory:
+  kind: circle
+  plane: xz
+  center: [0.0, 0.0, 0.45]
+  radius: 0.05
+  duration: 8.0
+simulation:
+  time_step: 0.001
+limits:
+  position_error: 0.1

@@ -1,0 +1,94 @@
+"""`cablebot compare`: the table equals each file's own summary, mismatched files are refused, and the overlay
+figures draw exactly the stored datasets."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from cablebot_cli.cli import app
+from cablebot_cli.compare import load_comparison
+from cablebot_cli.jobs import simulate_to_file
+from cablebot_cli.results import read_result
+from cablebot_cli.scenario import load_scenario
+
+from conftest import REPOSITORY
+
+SHORT = ["simulation.duration=0.5", "simulation.time_step=0.002"]
+runner = CliRunner()
+
+
+@pytest.fixture(scope="module")
+def fig9_pair(tmp_path_factory):
+    """Half a second of the Fig. 9 SMC and FL runs under the disturbance."""
+    directory = tmp_path_factory.mktemp("compare")
+    return [
+        simulate_to_file(load_scenario(REPOSITORY / "scenarios" / f"{name}.yaml", SHORT), directory / f"{name}.h5")
+        .result_path
+        for name in ("fig9_smc_disturbed", "fig9_fl_disturbed")
+    ]
+
+
+def test_the_table_holds_each_files_own_summary_and_the_differences(fig9_pair):
+    comparison = load_comparison(fig9_pair)
+    summaries = [{row.quantity: row.value for row in read_result(path).summary()} for path in fig9_pair]
+    assert comparison.labels == ("fig9_smc_disturbed", "fig9_fl_disturbed")
+    assert {row.quantity for row in comparison.rows} == set(summaries[0]) | set(summaries[1])
+    for row in comparison.rows:
+        assert row.values == tuple(summary.get(row.quantity) for summary in summaries)
+        first, second = row.values
+        if isinstance(first, float) and isinstance(second, float) and math.isfinite(first) and math.isfinite(second):
+            assert row.differences[1] == second - first
+
+
+def test_files_of_different_robots_are_refused_unless_forced(fig9_pair, tmp_path):
+    other = simulate_to_file(
+        load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml", SHORT), tmp_path / "icasbot.h5"
+    ).result_path
+    outcome = runner.invoke(app, ["compare", str(fig9_pair[0]), str(other), "-o", str(tmp_path / "out")])
+    assert outcome.exit_code == 2
+    assert "has another robot" in outcome.output and "--force" in outcome.output
+    assert not (tmp_path / "out").exists()
+    forced = runner.invoke(app, ["compare", str(fig9_pair[0]), str(other), "--force"])
+    assert forced.exit_code == 0, forced.output
+
+
+def test_one_file_is_not_a_comparison(fig9_pair):
+    outcome = runner.invoke(app, ["compare", str(fig9_pair[0])])
+    assert outcome.exit_code == 2 and "at least two result files" in outcome.output
+
+
+def test_the_overlay_figures_draw_the_stored_datasets(fig9_pair, tmp_path):
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.plots.compare_figures import figure_compare_error_norm, figure_compare_path, figure_compare_torques
+
+    comparison = load_comparison(fig9_pair)
+    runs = [read_result(path).run() for path in fig9_pair]
+    path_lines = {line.get_label(): line for line in figure_compare_path(comparison).axes[0].get_lines()}
+    for label, run in zip(comparison.labels, runs):
+        np.testing.assert_array_equal(path_lines[label].get_xdata(), run.recording.pose[:, 0])
+        np.testing.assert_array_equal(path_lines[label].get_ydata(), run.recording.pose[:, 1])
+    norm_lines = {line.get_label(): line for line in figure_compare_error_norm(comparison).axes[0].get_lines()}
+    for label, run in zip(comparison.labels, runs):
+        np.testing.assert_allclose(norm_lines[label].get_ydata(), np.linalg.norm(run.recording.error, axis=1))
+    torque_axes = [axes for axes in figure_compare_torques(comparison).axes if axes.get_visible()]
+    assert len(torque_axes) == 3  # one panel per motor of the 3-cable robot
+    for motor, axes in enumerate(torque_axes):
+        lines = {line.get_label(): line for line in axes.get_lines()}
+        for label, run in zip(comparison.labels, runs):
+            np.testing.assert_array_equal(lines[label].get_ydata(), run.recording.motor_torque[:, motor])
+
+
+def test_the_output_directory_gets_the_tables_and_figures_and_is_not_overwritten(fig9_pair, tmp_path):
+    pytest.importorskip("matplotlib")
+    directory = tmp_path / "out"
+    first = runner.invoke(app, ["compare", *map(str, fig9_pair), "-o", str(directory)])
+    assert first.exit_code == 0, first.output
+    assert sorted(path.name for path in directory.iterdir()) == [
+        "compare.csv", "compare.md", "compare_error_norm.png", "compare_path.png", "compare_torques.png"
+    ]
+    again = runner.invoke(app, ["compare", *map(str, fig9_pair), "-o", str(directory)])
+    assert again.exit_code == 2 and "--force" in again.output
