@@ -1,4 +1,4 @@
-"""The `cablebot` command line (DESIGN.md §3.1): parse the arguments, call the library, print, exit.
+"""The `cablebot` command line: parse the arguments, call the library, print, exit.
 
 A command is a few lines: load the scenario, call one library function, print its answer. The exit codes are
 applied once, for every command, by `_ExitCodeGroup`:
@@ -7,14 +7,17 @@ applied once, for every command, by `_ExitCodeGroup`:
 * 2 — invalid input: an `InputError` (printed as `error: <message>`) or a usage error;
 * 3 — `cablebot check`: a figure moved beyond its baseline tolerance;
 * 1 — an unexpected internal failure (printed as `internal error: <type>: <message>`; `--debug` re-raises
-  it to show the traceback).
+  it to show the traceback);
+* 130 / 143 — interrupted by SIGINT / SIGTERM (printed as `interrupted by SIGINT; ...`, saying whether the
+  output set was written).
 
-Library modules are imported inside the commands, so that `cablebot --help` and `cablebot validate` never
-load numba, scipy, h5py or python-control.
+Library modules are imported inside the commands, so that `cablebot --help` never loads numba, scipy, h5py or
+python-control (`validate` loads the kernel module: it runs the same checks as `simulate`, `preflight`).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -24,10 +27,13 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 from typer.core import TyperGroup
 
+from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
+from cablebot_cli.interrupts import Interrupted, abandoned_work, handling_interrupts
 
 if TYPE_CHECKING:
     from cablebot_cli.jobs import DlccJob, SimulationJob
+    from cablebot_cli.preflight import PreflightReport
     from cablebot_cli.scenario import Scenario
 
 EXIT_INTERNAL_ERROR = 1
@@ -39,8 +45,17 @@ class _ExitCodeGroup(TyperGroup):
     """The command group, turning the exceptions of any command into the documented exit codes."""
 
     def invoke(self, ctx: typer.Context) -> Any:
+        from cablebot_cli.output_set import commit_count
+
+        commits_before = commit_count()
         try:
-            return super().invoke(ctx)
+            with handling_interrupts():
+                return super().invoke(ctx)
+        except Interrupted as interruption:
+            wrote = commit_count() > commits_before
+            note = "the output set was written completely before it" if wrote else "no output written"
+            typer.echo(f"interrupted by {interruption.signal.name}; {note}", err=True)
+            raise typer.Exit(interruption.exit_code) from None
         except (typer.Exit, typer.Abort, typer.TyperException):
             raise  # normal exits and usage errors keep typer's handling and exit codes
         except InputError as error:
@@ -87,24 +102,39 @@ PlotOption = Annotated[
 ]
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"cablebot {__version__}")
+        raise typer.Exit()
+
+
 @app.callback()
 def _global_options(
     debug: Annotated[bool, typer.Option("--debug", help="Show the traceback of an internal error.")] = False,
+    version: Annotated[
+        bool, typer.Option("--version", callback=_print_version, is_eager=True, help="Print the version and exit.")
+    ] = False,
 ) -> None:
     """Closed-loop sliding-mode simulation and Dynamic Load Carrying Capacity of cable-suspended robots.
 
-    Exit codes: 0 success, 2 invalid input, 3 regression (check), 1 internal error.
+    Exit codes: 0 success, 2 invalid input, 3 regression (check), 1 internal error, 130 SIGINT, 143 SIGTERM.
     """
     # `debug` is read from the context by _ExitCodeGroup when a command fails.
 
 
 @app.command()
 def validate(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
-    """Check a scenario file against the schema and print a one-line summary of it."""
+    """Check a scenario file as `simulate` (and `dlcc`, with a dlcc section) would; print warnings and a summary."""
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
+    commands = ("simulate", "dlcc") if scenario.dlcc is not None else ("simulate",)
+    reports = [_preflight(scenario, command, scenario_file, quiet=True) for command in commands]
+    for warning in dict.fromkeys(warning for report in reports for warning in report.warnings):
+        typer.echo(f"warning: {scenario_file}: {warning}", err=True)
     typer.echo(f"ok: {scenario_file} ({_summary(scenario)})")
+    for command, report in zip(commands, reports):
+        typer.echo(f"  {command}: {report.work.describe()}")
 
 
 @app.command()
@@ -129,6 +159,25 @@ def schema(
 
 
 @app.command()
+def export(
+    result_file: Annotated[
+        Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
+    ],
+    csv_dir: Annotated[
+        Path, typer.Option("--csv", metavar="DIR", help="Directory for the CSV files (created).", show_default=False)
+    ],
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing CSV files.")] = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Write the time series of a result file as CSV: one wide table per run, with names and units in the header."""
+    from cablebot_cli.export import export_csv
+
+    paths = export_csv(result_file, csv_dir, force=force)
+    if not quiet:
+        typer.echo("wrote " + ", ".join(str(path) for path in paths))
+
+
+@app.command()
 def simulate(
     scenario_file: ScenarioArgument,
     output: OutputOption = None,
@@ -142,8 +191,9 @@ def simulate(
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
+    _preflight(scenario, "simulate", scenario_file, quiet)
     _announce_compile(quiet)
-    _report_job(simulate_to_file(scenario, output, force=force), quiet, plot, force)
+    _report_job(simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file)), quiet)
 
 
 @app.command()
@@ -173,10 +223,11 @@ def dlcc(
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
+    _preflight(scenario, "dlcc", scenario_file, quiet)
     _announce_compile(quiet)
     with _progress_bar(quiet) as progress:
-        job = dlcc_to_file(scenario, output, force=force, progress=progress)
-    _report_job(job, quiet, plot, force)
+        job = dlcc_to_file(scenario, output, force=force, progress=progress, plot=plot, source=str(scenario_file))
+    _report_job(job, quiet)
 
 
 @app.command()
@@ -243,7 +294,34 @@ def plot(
 
 def main() -> None:
     """Entry point of the `cablebot` console script and of `python -m cablebot_cli`."""
-    app(prog_name="cablebot")
+    with handling_interrupts():  # from the start: a signal during the imports is an interruption too
+        try:
+            app(prog_name="cablebot")
+        except SystemExit as exit:
+            if abandoned_work():
+                # An interrupted computation still runs in a worker thread, which the interpreter would wait
+                # for at exit; the output set is already rolled back, so end the process now.
+                sys.stdout.flush()
+                sys.stderr.flush()
+                os._exit(exit.code if isinstance(exit.code, int) else EXIT_INTERNAL_ERROR)
+            raise
+        except Interrupted as interruption:
+            typer.echo(f"interrupted by {interruption.signal.name}; no output written", err=True)
+            sys.exit(interruption.exit_code)
+
+
+def _preflight(scenario: Scenario, command: str, scenario_file: Path, quiet: bool) -> PreflightReport:
+    """Run the checks of `command` before any work; print its warnings, and its size when it is long."""
+    from cablebot_cli.budget import LONG_RUN_S
+    from cablebot_cli.preflight import preflight
+
+    report = preflight(scenario, command, str(scenario_file))
+    if not quiet:
+        for warning in report.warnings:
+            typer.echo(f"warning: {scenario_file}: {warning}", err=True)
+        if report.work.seconds > LONG_RUN_S:
+            typer.echo(f"{command}: {report.work.describe()} (estimated)", err=True)
+    return report
 
 
 def _summary(scenario: Scenario) -> str:
@@ -256,36 +334,29 @@ def _summary(scenario: Scenario) -> str:
     return summary
 
 
-def _refuse_to_overwrite(path: Path, force: bool) -> None:
-    """Raise `InputError` unless `path` may be written: it is not a directory, and it is new or `force` is set."""
+def _write_text(path: Path, text: str, force: bool) -> None:
+    """Write `text` to `path` (UTF-8) as a one-file output set, refusing to replace an existing file unless
+    `force` (and a directory in any case)."""
+    from cablebot_cli.output_set import OutputSet
+
     if path.is_dir():
         raise InputError(f"{path}: is a directory; expected an output file name")
     if path.exists() and not force:
         raise InputError(f"{path}: already exists; pass --force to overwrite it")
+    with OutputSet(path.parent, expected=[path], force=force) as output:
+        output.staged(path).write_text(text, encoding="utf-8")
 
 
-def _write_text(path: Path, text: str, force: bool) -> None:
-    """Write `text` to `path` (UTF-8), refusing to replace an existing file unless `force`."""
-    _refuse_to_overwrite(path, force)
-    try:
-        path.write_text(text, encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{path}: cannot write the file: {error.strerror}") from None
-
-
-def _report_job(job: SimulationJob | DlccJob, quiet: bool, plot: bool, force: bool) -> None:
-    """Print a job's summary table and the files it wrote; draw its figures when asked."""
+def _report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
+    """Print a job's summary table and the files it wrote."""
     from cablebot_cli.summary import format_table
 
-    if not quiet:
-        typer.echo(format_table(job.summary))
-        typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
-    if plot:
-        from cablebot_cli.plots import plot_result
-
-        figures = plot_result(job.result_path, force=force)
-        if not quiet:
-            typer.echo(f"wrote {len(figures)} figures in {figures[0].parent}" if figures else "no figures to draw")
+    if quiet:
+        return
+    typer.echo(format_table(job.summary))
+    typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+    if job.figures:
+        typer.echo(f"wrote {len(job.figures)} figures in {job.figures[0].parent}")
 
 
 def _announce_compile(quiet: bool) -> None:

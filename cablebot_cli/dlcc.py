@@ -1,4 +1,4 @@
-"""Dynamic Load Carrying Capacity: the heaviest payload for which every constraint holds (MODEL.md §6).
+"""Dynamic Load Carrying Capacity: the heaviest payload for which every constraint holds (docs/model.md §6).
 
 A trial is one closed-loop run at one payload that stops at its first violation: a motor's commanded torque
 outside its torque–speed envelope (Eq. 21–22), the position error outside its bound E (over the error window),
@@ -37,6 +37,10 @@ NON_MONOTONE_WARNING = (
     "again; the capacity reported is the first crossing (as the paper's linear search would find)"
 )
 BISECT_ASSUMPTION = "bisect assumes feasibility is monotone in the payload; it was not verified"
+BRACKET_STALLED_WARNING = (
+    "the payload bracket stopped shrinking at {width:.3g} kg (float resolution), above the tolerance "
+    "{tolerance:g} kg: the capacity is known to that width only"
+)
 
 
 @dataclass
@@ -65,7 +69,7 @@ def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None) -
     if settings is None:
         raise InputError("dlcc: the scenario has no dlcc section; add one (e.g. `dlcc: {method: grid}`) or use --set dlcc.method=grid")
     if settings.method == "exact":
-        _require_exact_conditions(scenario)
+        require_exact_conditions(scenario)
     started = time.perf_counter()
     prepared = prepare(scenario)
     log = _SearchLog(scenario.limits.position_error)
@@ -110,7 +114,7 @@ class _SearchOutcome:
 
 
 def _trial(run: Run, error_bound: float | None, search_round: int) -> Trial:
-    """Reduce a trial run to its search-history row (MODEL.md §6 `check`)."""
+    """Reduce a trial run to its search-history row (docs/model.md §6 `check`)."""
     monitors = run.monitors
     feasible = monitors.status == STATUS_COMPLETED
     error_ratio = math.nan if error_bound is None else monitors.max_position_error / error_bound
@@ -207,16 +211,25 @@ def _bisection(prepared: PreparedSimulation, log: _SearchLog, report: ProgressCa
     if high.feasible:
         return _bracketed_outcome(prepared, high, None, True, [BISECT_ASSUMPTION])
     search_round = 1
+    warnings = [BISECT_ASSUMPTION]
     while high.payload_mass - low.payload_mass > settings.tolerance:
-        (middle,) = log.record(_trial_runs(prepared, [0.5 * (low.payload_mass + high.payload_mass)]), search_round)
+        middle_payload = 0.5 * (low.payload_mass + high.payload_mass)
+        if not low.payload_mass < middle_payload < high.payload_mass:
+            warnings.append(_stalled(high.payload_mass - low.payload_mass, settings.tolerance))
+            break
+        (middle,) = log.record(_trial_runs(prepared, [middle_payload]), search_round)
         low, high = (middle, high) if middle.feasible else (low, middle)
         search_round += 1
         report(search_round, expected, "bisection")
-    return _bracketed_outcome(prepared, low, high, True, [BISECT_ASSUMPTION])
+    return _bracketed_outcome(prepared, low, high, True, warnings)
+
+
+def _stalled(width: float, tolerance: float) -> str:
+    return BRACKET_STALLED_WARNING.format(width=width, tolerance=tolerance)
 
 
 def _grid_refinement(prepared: PreparedSimulation, log: _SearchLog, report: ProgressCallback) -> _SearchOutcome:
-    """Batched grid refinement (MODEL.md §6 variant 1): B payloads per integration; each round keeps the interval
+    """Batched grid refinement (docs/model.md §6 variant 1): B payloads per integration; each round keeps the interval
     below the first infeasible point and tries B points inside it, until it is narrower than the tolerance."""
     settings = prepared.scenario.dlcc
     batch = settings.batch_size
@@ -226,6 +239,7 @@ def _grid_refinement(prepared: PreparedSimulation, log: _SearchLog, report: Prog
     feasible: Trial | None = None
     infeasible: Trial | None = None
     monotone = True
+    stalled: list[str] = []
     search_round = 0
     while True:
         trials = log.record(_trial_runs(prepared, grid), search_round)
@@ -248,12 +262,17 @@ def _grid_refinement(prepared: PreparedSimulation, log: _SearchLog, report: Prog
                 break  # the lightest payload of the range is infeasible
         if infeasible.payload_mass - feasible.payload_mass <= settings.tolerance:
             break
-        grid = np.linspace(feasible.payload_mass, infeasible.payload_mass, batch + 2)[1:-1]
+        grid = np.unique(np.linspace(feasible.payload_mass, infeasible.payload_mass, batch + 2)[1:-1])
+        grid = grid[(grid > feasible.payload_mass) & (grid < infeasible.payload_mass)]
+        if grid.size == 0:
+            stalled.append(_stalled(infeasible.payload_mass - feasible.payload_mass, settings.tolerance))
+            break
     report(expected, expected, "grid refinement")
-    return _bracketed_outcome(prepared, feasible, infeasible, monotone, [] if monotone else [NON_MONOTONE_WARNING])
+    warnings = ([] if monotone else [NON_MONOTONE_WARNING]) + stalled
+    return _bracketed_outcome(prepared, feasible, infeasible, monotone, warnings)
 
 
-def _require_exact_conditions(scenario: Scenario) -> None:
+def require_exact_conditions(scenario: Scenario) -> None:
     """`exact` needs the closed loop Ẍ = a: a controller that knows the payload, and no disturbance."""
     problems = []
     if scenario.controller.model_mass != "known_payload":
@@ -266,7 +285,7 @@ def _require_exact_conditions(scenario: Scenario) -> None:
         raise InputError(
             "dlcc.method: 'exact' applies only when the controller knows the payload, there is no disturbance and "
             "no minimum tension, "
-            "so that the motion does not depend on the payload (MODEL.md §6 variant 3); here "
+            "so that the motion does not depend on the payload (docs/model.md §6 variant 3); here "
             + " and ".join(problems)
             + ". Use method: grid."
         )
@@ -333,7 +352,7 @@ def _exact_search(prepared: PreparedSimulation, log: _SearchLog, report: Progres
 def _capacity_profile(base: Run, probe: Run) -> CapacityProfile:
     """The payload each sampled instant alone allows: with τ_c = τ₀ + m_p τ₁ (τ₁ from the two runs' difference)
     and an envelope that does not depend on m_p (the motion does not), motor i allows m_p ≤ (τ_u − τ₀)/τ₁ where
-    τ₁ > 0 and m_p ≤ (τ_l − τ₀)/τ₁ where τ₁ < 0 (MODEL.md §6 variant 3)."""
+    τ₁ > 0 and m_p ≤ (τ_l − τ₀)/τ₁ where τ₁ < 0 (docs/model.md §6 variant 3)."""
     base_recording, probe_recording = base.recording, probe.recording
     torque_per_kg = (probe_recording.motor_torque - base_recording.motor_torque) / (probe.payload_mass - base.payload_mass)
     torque_at_zero = base_recording.motor_torque - base.payload_mass * torque_per_kg

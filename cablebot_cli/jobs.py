@@ -1,20 +1,23 @@
 """The batch jobs behind the CLI commands, callable from a notebook too: scenario in, result files out.
 
-Each job runs the library on a validated `Scenario`, writes its HDF5 file and summary tables atomically, and
-returns what it wrote. Output paths default to `results/<scenario name>.h5` (simulation) and
+Each job runs the `preflight` checks, then the library on a validated `Scenario`, writes its HDF5 file, summary
+tables and (when asked) figures as one output set, and returns what it wrote. Long computations run through
+`run_interruptibly`, so that SIGINT and SIGTERM end them promptly. Output paths default to `results/<scenario name>.h5` (simulation) and
 `results/<scenario name>.dlcc.h5` (DLCC) under the current directory.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from cablebot_cli.controllers.design import design_gains
 from cablebot_cli.dlcc import ProgressCallback, find_dlcc
 from cablebot_cli.outcome import DlccResult, Run
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.files import refuse_overwrite
+from cablebot_cli.interrupts import run_interruptibly
+from cablebot_cli.output_set import OutputSet
+from cablebot_cli.preflight import preflight
 from cablebot_cli.results import write_dlcc, write_simulation
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.simulator import prepare, run_payloads
@@ -32,6 +35,7 @@ class SimulationJob:
     summary: list[SummaryRow]
     result_path: Path
     table_paths: tuple[Path, Path]
+    figures: list[Path] = field(default_factory=list)
 
 
 def _provenance(scenario: Scenario) -> dict:
@@ -54,27 +58,60 @@ def simulation_figures(scenario: Scenario) -> list[SummaryRow]:
     return simulation_summary(run, position_error_bound=scenario.limits.position_error)
 
 
-def simulate_to_file(scenario: Scenario, output: Path | None = None, *, force: bool = False) -> SimulationJob:
-    """Run `cablebot simulate`: one closed-loop run with the scenario's payload, written as DESIGN.md §3.3–3.4.
+def _planned_outputs(result_path: Path, kind: str, plot: bool) -> list[Path]:
+    """The files a job will write, known before it runs: the HDF5 file, its tables and, with `plot`, the
+    figures the kind can have (the figures of a DLCC file depend on its content; all of them are checked)."""
+    planned = [result_path, *summary_table_paths(result_path)]
+    if plot:
+        from cablebot_cli.plots import default_plot_directory, possible_views
 
-    Refuses (InputError) before any computation when an output exists and `force` is False.
+        directory = default_plot_directory(result_path)
+        planned += [directory / f"{view}.png" for view in possible_views(kind)]
+    return planned
+
+
+def _stage_figures(output: OutputSet, result_path: Path) -> list[Path]:
+    """Draw the figures of the staged result file into the staged `<stem>_plots/`; return their targets."""
+    from cablebot_cli.plots import default_plot_directory, plot_result
+
+    staged_result = output.staged(result_path)
+    directory = default_plot_directory(result_path)
+    staged = plot_result(staged_result, default_plot_directory(staged_result), force=True)
+    return [directory / path.name for path in staged]
+
+
+def simulate_to_file(
+    scenario: Scenario,
+    output: Path | None = None,
+    *,
+    force: bool = False,
+    plot: bool = False,
+    source: str | None = None,
+) -> SimulationJob:
+    """Run `cablebot simulate`: one closed-loop run with the scenario's payload, written as one output set (the
+    HDF5 file, its summary tables and, with `plot`, its figures; `cablebot_cli.output_set`).
+
+    Refuses (InputError) before any computation what `preflight` refuses, and an output that exists when
+    `force` is False. `source` names the scenario in messages (default: its name).
     """
+    preflight(scenario, "simulate", source or scenario.name)
     result_path = Path(output) if output is not None else default_output_path(scenario)
     table_paths = summary_table_paths(result_path)
-    refuse_overwrite([result_path, *table_paths], force=force)
-    prepared = prepare(scenario)
-    (run,) = run_payloads(prepared, [scenario.payload.mass], record=True)
-    summary = simulation_summary(run, position_error_bound=scenario.limits.position_error)
-    write_simulation(
-        result_path,
-        run,
-        gains=prepared.gains,
-        summary_rows=summary,
-        status=run.monitors.status,
-        force=force,
-        **_provenance(scenario),
-    )
-    return SimulationJob(run=run, summary=summary, result_path=result_path, table_paths=table_paths)
+    with OutputSet(result_path.parent, expected=_planned_outputs(result_path, "simulation", plot), force=force) as files:
+        prepared = run_interruptibly(lambda: prepare(scenario))
+        (run,) = run_interruptibly(lambda: run_payloads(prepared, [scenario.payload.mass], record=True))
+        summary = simulation_summary(run, position_error_bound=scenario.limits.position_error)
+        write_simulation(
+            result_path,
+            run,
+            gains=prepared.gains,
+            summary_rows=summary,
+            status=run.monitors.status,
+            output_set=files,
+            **_provenance(scenario),
+        )
+        figures = _stage_figures(files, result_path) if plot else []
+    return SimulationJob(run=run, summary=summary, result_path=result_path, table_paths=table_paths, figures=figures)
 
 
 @dataclass(frozen=True)
@@ -85,6 +122,7 @@ class DlccJob:
     summary: list[SummaryRow]
     result_path: Path
     table_paths: tuple[Path, Path]
+    figures: list[Path] = field(default_factory=list)
 
 
 def dlcc_figures(scenario: Scenario) -> list[SummaryRow]:
@@ -93,23 +131,29 @@ def dlcc_figures(scenario: Scenario) -> list[SummaryRow]:
 
 
 def dlcc_to_file(
-    scenario: Scenario, output: Path | None = None, *, force: bool = False, progress: ProgressCallback | None = None
+    scenario: Scenario,
+    output: Path | None = None,
+    *,
+    force: bool = False,
+    progress: ProgressCallback | None = None,
+    plot: bool = False,
+    source: str | None = None,
 ) -> DlccJob:
-    """Run `cablebot dlcc`: the DLCC search of the scenario's `dlcc` section, written as DESIGN.md §3.3–3.4.
-
-    Refuses (InputError) before any computation when an output exists and `force` is False.
-    """
+    """Run `cablebot dlcc`: the DLCC search of the scenario's `dlcc` section, written as one output set like
+    `simulate_to_file` (with the same up-front refusals)."""
+    preflight(scenario, "dlcc", source or scenario.name)
     result_path = Path(output) if output is not None else default_output_path(scenario, DLCC_SUFFIX)
     table_paths = summary_table_paths(result_path)
-    refuse_overwrite([result_path, *table_paths], force=force)
-    result = find_dlcc(scenario, progress=progress)
-    summary = dlcc_summary(result, position_error_bound=scenario.limits.position_error)
-    write_dlcc(
-        result_path,
-        result,
-        gains=design_gains(scenario.controller),
-        summary_rows=summary,
-        force=force,
-        **_provenance(scenario),
-    )
-    return DlccJob(result=result, summary=summary, result_path=result_path, table_paths=table_paths)
+    with OutputSet(result_path.parent, expected=_planned_outputs(result_path, "dlcc", plot), force=force) as files:
+        result = run_interruptibly(lambda: find_dlcc(scenario, progress=progress))
+        summary = dlcc_summary(result, position_error_bound=scenario.limits.position_error)
+        write_dlcc(
+            result_path,
+            result,
+            gains=design_gains(scenario.controller),
+            summary_rows=summary,
+            output_set=files,
+            **_provenance(scenario),
+        )
+        figures = _stage_figures(files, result_path) if plot else []
+    return DlccJob(result=result, summary=summary, result_path=result_path, table_paths=table_paths, figures=figures)

@@ -26,13 +26,13 @@ A simulation file adds, at its root:
   attribute `<quantity>` holds the value (float64, string or bool) and `<quantity>.unit` its unit
   ("" for dimensionless figures and text). `ResultFile.summary()` reads them back as `SummaryRow`s.
 
-Files are written to a temporary file beside the target and renamed onto it (`atomic_h5_file`), so an
-interrupted write never leaves a half-written file under the requested name.
+A result file and its summary tables are one output set (`cablebot_cli.output_set`): written in a private
+staging directory and committed together under a lock, the HDF5 file last, so that an interrupted or racing
+write never leaves a half-written file or a mixed set under the requested names.
 """
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -45,7 +45,9 @@ import numpy as np
 
 from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import StrPath, refuse_overwrite, temporary_path
+from cablebot_cli.files import StrPath
+from cablebot_cli.interrupts import raise_if_interrupted
+from cablebot_cli.output_set import OutputSet
 from cablebot_cli.outcome import DOF_NAMES, DlccResult, Monitors, Recording, Run
 from cablebot_cli.summary import SummaryRow, event_value_unit, summary_table_paths, write_summary_tables
 
@@ -74,23 +76,17 @@ _COMPRESSION = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
 def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
     """Yield a new, writable HDF5 file that appears at `path` only when the `with` block succeeds.
 
-    The file is created as `.<name>.tmp-<pid>` in the target's directory (created if missing), closed,
-    then renamed onto `path` with `os.replace`. If the block raises (or is interrupted), the temporary
-    file is removed and `path` is left as it was. Groups and attributes keep their creation order.
+    The file is written in a private staging directory beside the target and committed as an `OutputSet`
+    (locked existence check and rename). If the block raises (or is interrupted), nothing is left behind and
+    `path` is as it was. Groups and attributes keep their creation order.
 
     Raises InputError if `path` exists and `force` is False.
     """
     target = Path(path)
-    refuse_overwrite([target], force=force)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    temporary = temporary_path(target)
-    try:
-        with h5py.File(temporary, "w", track_order=True) as file:
+    with OutputSet(target.parent, expected=[target], force=force) as output:
+        with h5py.File(output.staged(target), "w", track_order=True) as file:
             yield file
-        os.replace(temporary, target)
-    except BaseException:
-        temporary.unlink(missing_ok=True)
-        raise
+        raise_if_interrupted()
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -367,6 +363,7 @@ def write_simulation(
     status: str,
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
+    output_set: OutputSet | None = None,
 ) -> Path:
     """Write the result of `cablebot simulate`: the HDF5 file and its CSV and Markdown summary tables.
 
@@ -382,8 +379,10 @@ def write_simulation(
     extra_root_attrs : further root attributes (e.g. library versions).
     force : replace existing outputs. Without it, InputError is raised before anything is written if
         the HDF5 file or either summary table exists.
+    output_set : stage the files into this `OutputSet` (whose owner commits it, e.g. with figures); by
+        default they form an output set of their own, committed before returning.
 
-    Every file is written to a temporary file and renamed; on failure no temporary file is left.
+    The files appear together or not at all (`cablebot_cli.output_set`); on failure nothing is left.
     Returns the HDF5 path.
     """
     return _write_result_file(
@@ -398,6 +397,7 @@ def write_simulation(
         summary_rows=summary_rows,
         extra_root_attrs=extra_root_attrs,
         force=force,
+        output_set=output_set,
     )
 
 
@@ -414,11 +414,21 @@ def _write_result_file(
     summary_rows: Sequence[SummaryRow],
     extra_root_attrs: Mapping[str, str | float | int] | None,
     force: bool,
+    output_set: OutputSet | None = None,
 ) -> Path:
-    """The part every result file shares: refuse to overwrite, then atomically the root attributes, the
-    kind-specific body, the gains and the summary, then the summary tables beside it."""
-    refuse_overwrite([target, *summary_table_paths(target)], force=force)
-    with atomic_h5_file(target, force=force) as file:
+    """The part every result file shares: the root attributes, the kind-specific body, the gains and the
+    summary, and the summary tables beside it, written into `output_set` (committed by its owner) or, without
+    one, into a new output set committed here (refusing existing outputs unless `force`)."""
+    if output_set is None:
+        with OutputSet(target.parent, expected=[target, *summary_table_paths(target)], force=force) as output:
+            _write_result_file(
+                target, kind=kind, status=status, write_body=write_body, scenario_name=scenario_name,
+                scenario_yaml=scenario_yaml, scenario_sha256=scenario_sha256, gains=gains,
+                summary_rows=summary_rows, extra_root_attrs=extra_root_attrs, force=force, output_set=output,
+            )
+        return target
+    staged = output_set.staged(target)
+    with h5py.File(staged, "w", track_order=True) as file:
         write_root_attributes(
             file,
             kind=kind,
@@ -431,7 +441,8 @@ def _write_result_file(
         write_body(file)
         write_gains_group(file, gains)
         write_summary_group(file, summary_rows)
-    write_summary_tables(target, summary_rows, force=force)
+    raise_if_interrupted()
+    write_summary_tables(staged, summary_rows, force=True)
     return target
 
 
@@ -514,6 +525,7 @@ def write_dlcc(
     summary_rows: Sequence[SummaryRow],
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
+    output_set: OutputSet | None = None,
 ) -> Path:
     """Write the result of `cablebot dlcc` (kind "dlcc", root status = the search outcome) and its summary
     tables, atomically, with the same refusal rules as `write_simulation`. Returns the HDF5 path."""
@@ -529,6 +541,7 @@ def write_dlcc(
         summary_rows=summary_rows,
         extra_root_attrs=extra_root_attrs,
         force=force,
+        output_set=output_set,
     )
 
 
@@ -647,6 +660,17 @@ def read_result(path: StrPath) -> ResultFile:
         raise InputError(f"{source}: no such result file")
     if not h5py.is_hdf5(source):
         raise InputError(f"{source} is not an HDF5 file")
+    try:
+        return _read_result_file(source)
+    except InputError:
+        raise
+    except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+        # h5py reports a truncated or damaged file as one of these, from wherever the damage is first read.
+        raise InputError(f"{source}: cannot read the result file (truncated or damaged HDF5?): {error}") from None
+
+
+def _read_result_file(source: Path) -> ResultFile:
+    """The body of `read_result`, letting h5py's errors through."""
     datasets: dict[str, np.ndarray] = {}
     dataset_attrs: dict[str, dict[str, Any]] = {}
     with h5py.File(source, "r") as file:

@@ -172,9 +172,10 @@ def test_validate_prints_a_summary(example_scenario_path):
     result = runner.invoke(app, ["validate", str(example_scenario_path), "--set", "dlcc.method=exact"])
 
     assert result.exit_code == 0, result.output
-    assert result.stdout == (
-        f"ok: {example_scenario_path} (scenario 'icasbot_circle', circle, smc/sat, 8.0 s, DLCC search: exact)\n"
-    )
+    first, *estimates = result.stdout.splitlines()
+    assert first == f"ok: {example_scenario_path} (scenario 'icasbot_circle', circle, smc/sat, 8.0 s, DLCC search: exact)"
+    assert [line.split(":")[0] for line in estimates] == ["  simulate", "  dlcc"]
+    assert "8000 steps, 1 run, about" in estimates[0]
 
 
 def test_a_usage_error_keeps_exit_code_2():
@@ -250,15 +251,21 @@ print(sorted(name for name in {HEAVY_MODULES!r} if name in sys.modules))
 """
 
 
-@pytest.mark.parametrize("arguments", [["--help"], ["validate", "{example}"]], ids=["help", "validate"])
-def test_help_and_validate_import_no_heavy_module(example_scenario_path, arguments):
+@pytest.mark.parametrize(
+    ("arguments", "allowed"),
+    [(["--help"], []), (["validate", "{example}"], ["numba", "scipy"])],
+    ids=["help", "validate"],
+)
+def test_help_imports_no_heavy_module_and_validate_no_writer(example_scenario_path, arguments, allowed):
+    """`--help` stays light; `validate` runs the kernel-side checks of `simulate` (one validation path), so it
+    may load numba (which loads scipy), but never h5py or python-control."""
     arguments = [argument.format(example=example_scenario_path) for argument in arguments]
 
     completed = subprocess.run(
         [sys.executable, "-c", IMPORTED_HEAVY_MODULES, *arguments], capture_output=True, text=True, check=True
     )
 
-    assert completed.stdout.splitlines()[-1] == "[]"
+    assert set(eval(completed.stdout.splitlines()[-1])) <= set(allowed)
 
 
 @pytest.mark.parametrize(

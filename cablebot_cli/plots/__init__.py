@@ -32,8 +32,10 @@ from cablebot_cli.plots.run_figures import (
     figure_tensions,
     figure_torques,
 )
-from cablebot_cli.plots.sources import has_recording
-from cablebot_cli.files import StrPath, refuse_overwrite
+from cablebot_cli.files import StrPath
+from cablebot_cli.interrupts import raise_if_interrupted
+from cablebot_cli.output_set import OutputSet
+from cablebot_cli.plots.sources import has_recording, recorded_run
 from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, read_result
 
 if TYPE_CHECKING:
@@ -53,6 +55,7 @@ __all__ = [
     "figure_tensions",
     "figure_torques",
     "plot_result",
+    "possible_views",
     "views",
 ]
 
@@ -66,6 +69,29 @@ _SIMULATION_VIEWS: dict[str, FigureMaker] = {
     "speeds": figure_speeds,
     "sliding_surfaces": figure_sliding_surfaces,
 }
+
+
+_DLCC_VIEWS = ("search", "binding_torque", "binding_error", "capacity_profile")
+
+
+def possible_views(kind: str) -> tuple[str, ...]:
+    """Every view a result file of this kind ("simulation" or "dlcc") can have, in display order."""
+    return tuple(_SIMULATION_VIEWS) if kind == "simulation" else _DLCC_VIEWS
+
+
+def _require_datasets(result: ResultFile) -> None:
+    """InputError naming the first dataset a view needs that the file lacks, before any figure is drawn."""
+    if result.kind == "simulation":
+        recorded_run(result, "")
+        return
+    for name in ("payload_mass", "feasible", "constraint", "torque_ratio", "error_ratio"):
+        if f"dlcc/history/{name}" not in result.datasets:
+            raise InputError(f"{result.path}: missing dataset 'dlcc/history/{name}'; is this a complete DLCC result?")
+    if "dlcc" not in result.group_attrs or "capacity" not in result.group_attrs["dlcc"]:
+        raise InputError(f"{result.path}: the 'dlcc' group has no 'capacity' attribute; is this a complete DLCC result?")
+    for group in (DLCC_LAST_FEASIBLE, DLCC_FIRST_INFEASIBLE):
+        if f"{group}/payload_mass" in result.datasets:
+            result.run(group)
 
 
 def views(result: ResultFile) -> dict[str, FigureMaker]:
@@ -102,7 +128,8 @@ def plot_result(
         the figures exists.
 
     Returns the paths written, in display order. Raises InputError for an unknown format, a missing
-    matplotlib, a file that is not a cablebot result (or of another layout version), or an existing figure.
+    matplotlib, a file that is not a cablebot result (or of another layout version, or lacking a dataset a view
+    needs), or an existing figure. The figures appear together or not at all (`cablebot_cli.output_set`).
     """
     if fmt not in FORMATS:
         raise InputError(f"unknown figure format {fmt!r}; expected one of {', '.join(FORMATS)}")
@@ -111,10 +138,16 @@ def plot_result(
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
     if directory.exists() and not directory.is_dir():
         raise InputError(f"{directory}: is a file; expected a directory for the figures")
+    _require_datasets(result)
     figure_makers = views(result)
     targets = [directory / f"{name}.{fmt}" for name in figure_makers]
-    refuse_overwrite(targets, force=force)
-    directory.mkdir(parents=True, exist_ok=True)
-    for target, make_figure in zip(targets, figure_makers.values()):
-        save_figure(make_figure(result), target, fmt)
+    with OutputSet(directory, expected=targets, force=force) as output:
+        for target, make_figure in zip(targets, figure_makers.values()):
+            try:
+                figure = make_figure(result)
+            except (KeyError, IndexError, ValueError) as error:
+                raise InputError(f"{path}: cannot draw the {target.stem} view: the file lacks or has malformed "
+                                 f"data ({type(error).__name__}: {error})") from None
+            save_figure(figure, output.staged(target), fmt)
+            raise_if_interrupted()
     return targets

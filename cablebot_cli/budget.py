@@ -1,0 +1,196 @@
+"""The size of a command before it starts: steps, memory and wall time, and a refusal when it cannot fit.
+
+Memory is dominated by two arrays whose size follows from the scenario alone:
+
+* the reference and disturbance sampled on the RK4 half-step grid, (2N + 1) rows of five (6,) float64 arrays
+  (X_d, Ẋ_d, Ẍ_d, torque and acceleration disturbance), allocated in full whatever `record_every` is, with
+  their temporaries: `GRID_BYTES_PER_STEP` per step N (measured peak of `simulator.prepare`);
+* the recorded trace of each recorded run, N / record_every + 2 samples of 55 float64 channels, with the
+  recording built from it: `RECORD_BYTES_PER_SAMPLE` per sample and recorded run (measured peak).
+
+Wall time is `SECONDS_PER_STEP` per step and payload on one core (6-cable robot, measured on the 2-core
+development machine: 7.4 µs for one payload, 3.6 µs per payload for batches of 2 and 8 on two cores).
+
+A command is refused (InputError naming the field and the largest value that fits) when its memory would exceed
+`MEMORY_FRACTION` of the memory available to the process (MemAvailable of /proc/meminfo, or the cgroup limit
+when that is lower). This module loads neither numba nor h5py: `validate` runs it too.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.scenario import Scenario
+
+GRID_BYTES_PER_STEP = 720.0
+"""Peak bytes per integration step of the half-step reference and disturbance grid (measured: 523–688 B)."""
+RECORD_BYTES_PER_SAMPLE = 720.0
+"""Peak bytes per recorded sample and recorded run: kernel trace (440 B) and the recording built from it."""
+TRIAL_BYTES = 2048.0
+"""Bytes per DLCC trial kept in the search history (a `Trial` and its row in the result file), generous."""
+SECONDS_PER_STEP = 7.5e-6
+"""Wall time of one RK4 step of one payload on one core, s (6-cable robot; see the module docstring)."""
+MEMORY_FRACTION = 0.5
+"""Share of the available memory a command may plan to use."""
+LONG_RUN_S = 10.0
+"""Estimated wall time above which a command says how long it expects to take, s."""
+_TRACE_EXTRA_SAMPLES = 2
+
+
+@dataclass(frozen=True)
+class WorkEstimate:
+    """What a command will cost, from the scenario alone."""
+
+    steps: float  # integration steps N of one run (float: it may be astronomically large)
+    kernel_runs: float  # payload runs integrated (DLCC: the expected search, worst case for linear)
+    recorded_runs: int  # runs kept with a full recording
+    samples: float  # recorded samples of each recorded run
+    memory_bytes: float  # planned peak memory
+    seconds: float  # estimated wall time of the integrations
+
+    def describe(self) -> str:
+        """"8000 steps, 1 run, about 60 MiB and 0.06 s"."""
+        runs = f"{self.kernel_runs:.0f} run{'s' if self.kernel_runs != 1 else ''}"
+        return f"{self.steps:.0f} steps, {runs}, about {format_bytes(self.memory_bytes)} and {format_seconds(self.seconds)}"
+
+
+def format_bytes(count: float) -> str:
+    for unit, size in (("TiB", 2.0**40), ("GiB", 2.0**30), ("MiB", 2.0**20), ("KiB", 2.0**10)):
+        if count >= size:
+            return f"{count / size:.3g} {unit}"
+    return f"{count:.0f} B"
+
+
+def format_seconds(seconds: float) -> str:
+    if seconds >= 86400:
+        return f"{seconds / 86400:.3g} days"
+    if seconds >= 3600:
+        return f"{seconds / 3600:.3g} h"
+    if seconds >= 60:
+        return f"{seconds / 60:.3g} min"
+    return f"{seconds:.2g} s"
+
+
+def _read_number(path: Path) -> float | None:
+    try:
+        text = path.read_text(encoding="ascii").strip()
+    except (OSError, UnicodeDecodeError):
+        return None
+    return float(text) if text.isdigit() else None
+
+
+def available_memory_bytes() -> float:
+    """Memory this process may still use, bytes: MemAvailable, capped by the cgroup (v2 or v1) limit."""
+    available = math.inf
+    try:
+        for line in Path("/proc/meminfo").read_text(encoding="ascii").splitlines():
+            if line.startswith("MemAvailable:"):
+                available = float(line.split()[1]) * 1024.0
+                break
+    except OSError:
+        pass
+    if math.isinf(available):
+        try:
+            available = float(os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+        except (OSError, ValueError):
+            available = 2.0**32  # no way to know: plan for a small machine
+    for limit_file, usage_file in (
+        ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current"),
+        ("/sys/fs/cgroup/memory/memory.limit_in_bytes", "/sys/fs/cgroup/memory/memory.usage_in_bytes"),
+    ):
+        limit, usage = _read_number(Path(limit_file)), _read_number(Path(usage_file))
+        if limit is not None and limit < 2.0**60:
+            available = min(available, limit - (usage or 0.0))
+    return max(available, 0.0)
+
+
+def _cores() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)
+
+
+def _duration_field(scenario: Scenario) -> str:
+    if scenario.simulation.duration is not None:
+        return "simulation.duration"
+    return "trajectory.waypoints" if scenario.trajectory.kind == "waypoints" else "trajectory.duration"
+
+
+def _dlcc_runs(scenario: Scenario, cores: int) -> tuple[float, float, int]:
+    """(payload runs, kernel calls of `cores` payloads, recorded runs) of the scenario's DLCC search."""
+    settings = scenario.dlcc
+    assert settings is not None
+    span = settings.payload_max - settings.payload_min
+    if settings.method == "linear":
+        runs = math.floor(span / settings.linear_search_step + 1e-9) + 1
+        return runs, math.ceil(runs / cores), 2
+    if settings.method == "bisect":
+        runs = 2 + math.ceil(math.log2(max(2.0, span / settings.tolerance)))
+        return runs, runs, 2
+    if settings.method == "exact":
+        return 4, 2, 4
+    batch = settings.batch_size
+    rounds = 1 + max(0, math.ceil(math.log(max(1.0, span / (batch - 1) / settings.tolerance)) / math.log(batch + 1)))
+    return rounds * batch, rounds * math.ceil(batch / cores), 2
+
+
+def estimate(scenario: Scenario, command: str) -> WorkEstimate:
+    """The cost of `command` ("simulate" or "dlcc"; "validate" estimates `simulate`) on `scenario`."""
+    time_step = scenario.simulation.time_step
+    steps = scenario.duration / time_step
+    samples = steps / scenario.simulation.record_every + _TRACE_EXTRA_SAMPLES
+    cores = _cores()
+    if command == "dlcc" and scenario.dlcc is not None:
+        runs, calls, recorded = _dlcc_runs(scenario, cores)
+        trials = runs * TRIAL_BYTES
+    else:
+        runs, calls, recorded, trials = 1.0, 1.0, 1, 0.0
+    memory = steps * GRID_BYTES_PER_STEP + recorded * samples * RECORD_BYTES_PER_SAMPLE + trials
+    return WorkEstimate(
+        steps=steps,
+        kernel_runs=runs,
+        recorded_runs=recorded,
+        samples=samples,
+        memory_bytes=memory,
+        seconds=steps * calls * SECONDS_PER_STEP,
+    )
+
+
+def check_fits(scenario: Scenario, command: str, source: str) -> WorkEstimate:
+    """The estimate of `command`, or InputError (naming `source`, the field and what would fit) when its memory
+    would exceed `MEMORY_FRACTION` of the available memory."""
+    work = estimate(scenario, command)
+    budget = MEMORY_FRACTION * available_memory_bytes()
+    if work.memory_bytes <= budget:
+        return work
+    have = f"this machine has {format_bytes(budget / MEMORY_FRACTION)} available (a run may plan to use half)"
+    time_step = scenario.simulation.time_step
+    grid_bytes = work.steps * GRID_BYTES_PER_STEP
+    if grid_bytes > 0.5 * budget or not math.isfinite(work.steps):
+        # The half-step grid alone does not fit: only fewer steps help.
+        steps_fitting = 0.5 * budget / (GRID_BYTES_PER_STEP + work.recorded_runs * RECORD_BYTES_PER_SAMPLE / scenario.simulation.record_every)
+        raise InputError(
+            f"{source}: {_duration_field(scenario)}: {scenario.duration:.6g} s at simulation.time_step = "
+            f"{time_step:g} s is {work.steps:.3g} integration steps, which need about "
+            f"{format_bytes(work.memory_bytes)} (the reference grid alone {format_bytes(grid_bytes)}); {have}. "
+            f"What fits: a duration of at most {steps_fitting * time_step:.3g} s at this time step, or a time_step "
+            f"of at least {scenario.duration / steps_fitting:.3g} s (the integration needs one step per time_step)"
+        )
+    if command == "dlcc" and work.kernel_runs * TRIAL_BYTES > 0.5 * budget:
+        field = "dlcc.step" if scenario.dlcc.method == "linear" else "dlcc.tolerance"
+        raise InputError(
+            f"{source}: {field}: the search would try about {work.kernel_runs:.3g} payloads, whose history needs "
+            f"{format_bytes(work.kernel_runs * TRIAL_BYTES)}; {have}. Use a larger {field}"
+        )
+    record_bytes = budget - grid_bytes
+    every_fitting = math.ceil(work.recorded_runs * work.steps * RECORD_BYTES_PER_SAMPLE / max(record_bytes, 1.0))
+    raise InputError(
+        f"{source}: simulation.record_every: recording every {scenario.simulation.record_every} step(s) of "
+        f"{work.steps:.3g} keeps {work.samples:.3g} samples per recorded run, which need about "
+        f"{format_bytes(work.memory_bytes)}; {have}. What fits: record_every of at least {every_fitting}"
+    )

@@ -1,0 +1,122 @@
+"""`cablebot export RESULT.h5 --csv DIR`: the time series of a result file as CSV tables.
+
+One wide table per run: a simulation file gives `<stem>.csv`; a DLCC file gives `history.csv` (one row per
+trial), `last_feasible.csv` and `first_infeasible.csv` (the recorded runs either side of the capacity) and, for
+`exact`, `profile.csv`. The header names each column with its unit, `pose x [m]`, `motor/torque motor 1 [N m]`;
+numbers are written with `repr` precision, so they read back exactly. The tables are one output set: they
+appear together or not at all, and existing ones are replaced only with `force`.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import re
+from pathlib import Path
+
+import numpy as np
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.files import StrPath
+from cablebot_cli.output_set import OutputSet
+from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, read_result
+
+_MIXED_UNITS = re.compile(r"^(?P<linear>.+?) \(x, y, z\), (?P<angular>.+?) \(roll, pitch, yaw\)$")
+_LINEAR_COLUMNS = frozenset({"x", "y", "z"})
+
+
+def _column_units(units: str, column: str) -> str:
+    """The unit of one column: a pose-like dataset states "m (x, y, z), rad (roll, pitch, yaw)"."""
+    mixed = _MIXED_UNITS.match(units)
+    if mixed is None:
+        return units
+    return mixed["linear"] if column in _LINEAR_COLUMNS else mixed["angular"]
+
+
+def _header(name: str, units: str) -> str:
+    return f"{name} [{units}]" if units and units != "n/a" else name
+
+
+def _table(result: ResultFile, paths: list[str], strip: str) -> str:
+    """CSV text of the datasets at `paths` (each (N,) or (N, k)) side by side; `strip` is the group prefix."""
+    header: list[str] = []
+    columns: list[np.ndarray] = []
+    for path in paths:
+        values = result.datasets[path]
+        attributes = result.dataset_attrs.get(path, {})
+        units = str(attributes.get("units", ""))
+        name = path[len(strip):] if path.startswith(strip) else path
+        if values.ndim == 1:
+            header.append(_header(name, units))
+            columns.append(values)
+            continue
+        names = [part.strip() for part in str(attributes.get("columns", "")).split(",")]
+        if len(names) != values.shape[1]:
+            names = [str(index + 1) for index in range(values.shape[1])]
+        for index, column in enumerate(names):
+            header.append(_header(f"{name} {column}", _column_units(units, column)))
+            columns.append(values[:, index])
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    for row in zip(*columns):
+        writer.writerow([repr(value.item()) if isinstance(value, np.generic) and value.dtype.kind == "f" else
+                         (value.item() if isinstance(value, np.generic) else value) for value in row])
+    return buffer.getvalue()
+
+
+_NOT_TIME_SERIES = ("monitors/", "controller/", "dlcc/", "payload_mass")
+
+
+def _run_series(result: ResultFile, group: str) -> list[str]:
+    """Paths of the time series of the run in `group` ("" for the file root), `time` first."""
+    prefix = f"{group}/" if group else ""
+    time_path = f"{prefix}time"
+    length = result.datasets[time_path].shape[0]
+    series = [
+        path for path, values in result.datasets.items()
+        if path.startswith(prefix) and path != time_path and not path[len(prefix):].startswith(_NOT_TIME_SERIES)
+        and values.ndim in (1, 2) and values.shape[0] == length
+    ]
+    return [time_path, *series]
+
+
+def _tables(result: ResultFile) -> dict[str, str]:
+    """File name → CSV text of every table a result file gives."""
+    if result.kind == "simulation":
+        if "time" not in result.datasets:
+            raise InputError(f"{result.path}: the run has no recorded time series to export")
+        return {f"{result.path.stem}.csv": _table(result, _run_series(result, ""), "")}
+    tables: dict[str, str] = {}
+    history = [path for path in result.datasets if path.startswith("dlcc/history/")]
+    if not history:
+        raise InputError(f"{result.path}: missing datasets 'dlcc/history/*'; is this a complete DLCC result?")
+    tables["history.csv"] = _table(result, history, "dlcc/history/")
+    for group in (DLCC_LAST_FEASIBLE, DLCC_FIRST_INFEASIBLE):
+        if f"{group}/time" in result.datasets:
+            tables[f"{group.rsplit('/', 1)[1]}.csv"] = _table(result, _run_series(result, group), f"{group}/")
+    profile = [path for path in result.datasets if path.startswith("dlcc/profile/")]
+    if profile:
+        tables["profile.csv"] = _table(result, profile, "dlcc/profile/")
+    return tables
+
+
+def export_csv(result_path: StrPath, directory: StrPath, *, force: bool = False) -> list[Path]:
+    """Write the CSV tables of the result file at `result_path` into `directory`; return their paths.
+
+    Raises InputError for a file that is not a cablebot result, one that lacks the time series, an existing
+    table without `force`, or a directory that cannot be written.
+    """
+    result = read_result(result_path)
+    try:
+        tables = _tables(result)
+    except (KeyError, IndexError, ValueError) as error:
+        raise InputError(f"{result.path}: malformed result file, cannot export it ({type(error).__name__}: {error})") from None
+    target_directory = Path(directory)
+    if target_directory.exists() and not target_directory.is_dir():
+        raise InputError(f"{target_directory}: is a file; expected a directory for the CSV files")
+    targets = [target_directory / name for name in tables]
+    with OutputSet(target_directory, expected=targets, force=force) as output:
+        for target, text in zip(targets, tables.values()):
+            output.staged(target).write_text(text, encoding="utf-8", newline="")
+    return targets

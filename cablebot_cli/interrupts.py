@@ -1,0 +1,105 @@
+"""SIGINT and SIGTERM: a prompt, documented end of a command (exit 130 and 143), never a half-written output.
+
+`handling_interrupts()` installs handlers that raise `Interrupted`. Two things would otherwise delay or lose it:
+
+* The compiled kernel holds its threads in native code, and the thread that waits for it cannot run a Python
+  signal handler until it returns. `run_interruptibly(work)` therefore runs long work in a worker thread while
+  the main thread waits in short slices, so the handler runs within a fraction of a second. The abandoned work
+  goes on in the background until the process ends (`abandoned_work()` tells `cli.main` to end it at once).
+* An exception raised while h5py is in a callback is printed as "Exception ignored in ..." and dropped. The
+  handler therefore also records the signal, and `raise_if_interrupted()` (called after each write) raises it
+  again.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import TypeVar
+
+Result = TypeVar("Result")
+
+EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
+"""Exit code of a command ended by each signal: 128 + the signal number, as shells report it."""
+_WAIT_SLICE_S = 0.1
+"""How long the main thread waits for the worker between chances to run a signal handler, s."""
+
+_pending: signal.Signals | None = None
+_abandoned = False
+
+
+class Interrupted(BaseException):
+    """The command was interrupted by a signal. A BaseException, so that `except Exception` lets it through."""
+
+    def __init__(self, signal_number: int) -> None:
+        self.signal = signal.Signals(signal_number)
+        super().__init__(f"interrupted by {self.signal.name}")
+
+    @property
+    def exit_code(self) -> int:
+        return EXIT_CODES.get(self.signal, 128 + int(self.signal))
+
+
+def _raise_interrupted(signal_number: int, _frame: object) -> None:
+    global _pending
+    _pending = signal.Signals(signal_number)
+    raise Interrupted(signal_number)
+
+
+@contextmanager
+def handling_interrupts() -> Iterator[None]:
+    """Raise `Interrupted` on SIGINT and SIGTERM inside the block (main thread only; a no-op elsewhere)."""
+    global _pending
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    _pending = None
+    previous = {number: signal.signal(number, _raise_interrupted) for number in EXIT_CODES}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+def raise_if_interrupted() -> None:
+    """Raise `Interrupted` when a signal arrived whose exception something swallowed (h5py callbacks)."""
+    if _pending is not None:
+        raise Interrupted(_pending)
+
+
+def abandoned_work() -> bool:
+    """Whether an interruption left work running in a background thread (then the process must end at once)."""
+    return _abandoned
+
+
+def run_interruptibly(work: Callable[[], Result]) -> Result:
+    """`work()` in a worker thread, waited for in short slices so that SIGINT/SIGTERM interrupt it promptly.
+
+    From a thread other than the main thread (where no signal handler runs) it simply calls `work()`.
+    """
+    global _abandoned
+    if threading.current_thread() is not threading.main_thread():
+        return work()
+    outcome: dict[str, object] = {}
+
+    def target() -> None:
+        try:
+            outcome["value"] = work()
+        except BaseException as error:  # handed to the main thread, re-raised there
+            outcome["error"] = error
+
+    worker = threading.Thread(target=target, name="cablebot-work", daemon=True)
+    worker.start()
+    try:
+        while worker.is_alive():
+            worker.join(_WAIT_SLICE_S)
+    except Interrupted:
+        _abandoned = True
+        raise
+    if "error" in outcome:
+        raise outcome["error"]  # type: ignore[misc]
+    raise_if_interrupted()
+    return outcome["value"]  # type: ignore[return-value]
