@@ -20,6 +20,7 @@ import difflib
 import hashlib
 import math
 import os
+import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -670,7 +671,25 @@ def load_scenario(path: str | os.PathLike, overrides: Sequence[str] = ()) -> Sce
     return _scenario_from_text(_read_text(source), str(source), overrides)
 
 
+MAX_SCENARIO_BYTES = 1 << 20
+"""Largest scenario file read, bytes (1 MiB; the shipped ones are about 2 kB)."""
+MAX_YAML_NODES = 50_000
+"""Most YAML nodes a document may expand to, counting every alias as a copy of what it names ("billion laughs")."""
+MAX_YAML_DEPTH = 64
+"""Deepest nesting of YAML collections a document may have."""
+_CONTROL_CHARACTERS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+"""Characters a scenario must not hold: C0 and C1 controls other than tab, line feed and carriage return."""
+
+
 def _read_text(path: Path) -> str:
+    try:
+        size = path.stat().st_size
+    except OSError:
+        size = 0  # let the read below report the problem
+    if size > MAX_SCENARIO_BYTES:
+        raise ScenarioError(
+            f"{path}: the file is {size} bytes; a scenario may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
+        )
     try:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:
@@ -704,11 +723,65 @@ def _scenario_from_text(text: str, source: str, overrides: Sequence[str]) -> Sce
 _DataPath = tuple[Union[str, int], ...]
 
 
+def _refuse_hostile_text(text: str, source: str) -> None:
+    """Refuse text too long to be a scenario, or holding control characters (named with their line)."""
+    if len(text) > MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{source}: the text has {len(text)} characters; a scenario may have at most {MAX_SCENARIO_BYTES}")
+    control = _CONTROL_CHARACTERS.search(text)
+    if control is not None:
+        line = text.count("\n", 0, control.start()) + 1
+        column = control.start() - (text.rfind("\n", 0, control.start()) + 1) + 1
+        raise ScenarioError(
+            f"{source}:{line}: expected printable text, found the control character U+{ord(control.group()):04X} "
+            f"at column {column}"
+        )
+
+
+def _refuse_explosive_nodes(root: yaml.Node, source: str) -> None:
+    """Refuse a document whose aliases expand it beyond `MAX_YAML_NODES` nodes, that nests deeper than
+    `MAX_YAML_DEPTH`, or whose aliases refer to themselves; counted on the node graph, without expanding it."""
+    expanded: dict[int, int] = {}
+
+    def count(node: yaml.Node, depth: int, open_nodes: frozenset[int]) -> int:
+        if id(node) in open_nodes:
+            raise ScenarioError(f"{source}:{node.start_mark.line + 1}: invalid YAML: an alias refers to itself")
+        if depth > MAX_YAML_DEPTH:
+            raise ScenarioError(
+                f"{source}:{node.start_mark.line + 1}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels"
+            )
+        if id(node) in expanded:
+            return expanded[id(node)]
+        if isinstance(node, yaml.MappingNode):
+            children = [child for pair in node.value for child in pair]
+        elif isinstance(node, yaml.SequenceNode):
+            children = list(node.value)
+        else:
+            children = []
+        inner = open_nodes | {id(node)}
+        total = 1 + sum(count(child, depth + 1, inner) for child in children)
+        if total > MAX_YAML_NODES:
+            raise ScenarioError(
+                f"{source}:{node.start_mark.line + 1}: invalid YAML: the document expands to more than "
+                f"{MAX_YAML_NODES} values (aliases repeating aliases?)"
+            )
+        expanded[id(node)] = total
+        return total
+
+    count(root, 0, frozenset())
+
+
 def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
-    """The data of a YAML document, and the 1-based line of every mapping key and sequence item in it."""
-    loader = NumberFriendlyYamlLoader(text)
+    """The data of a YAML document, and the 1-based line of every mapping key and sequence item in it.
+
+    Hostile documents are refused before they are built: see `_refuse_hostile_text` and
+    `_refuse_explosive_nodes`."""
+    _refuse_hostile_text(text, source)
+    loader = None
     try:
+        loader = NumberFriendlyYamlLoader(text)
         root = loader.get_single_node()
+        if root is not None:
+            _refuse_explosive_nodes(root, source)
         key_lines = _key_lines(root, source) if root is not None else {}
         data = loader.construct_document(root) if root is not None else None
     except yaml.MarkedYAMLError as error:
@@ -717,8 +790,11 @@ def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
         raise ScenarioError(f"{where}: invalid YAML: {error.problem or error.context}") from None
     except yaml.YAMLError as error:
         raise ScenarioError(f"{source}: invalid YAML: {error}") from None
+    except RecursionError:
+        raise ScenarioError(f"{source}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     return data, key_lines
 
 
@@ -815,10 +891,11 @@ def _parse_override(override: str, source: str) -> tuple[list[str], Any]:
             f"{source}: --set {override}: expected PATH=VALUE with a dotted PATH, e.g. payload.mass=2.0"
         )
     try:
-        return keys, yaml.load(value_text, Loader=NumberFriendlyYamlLoader)
-    except yaml.YAMLError as error:
-        problem = getattr(error, "problem", None) or error
+        value, _ = _parse_yaml(value_text, "")
+    except ScenarioError as error:
+        problem = str(error).split(": ", 1)[-1].removeprefix("invalid YAML: ")
         raise ScenarioError(f"{source}: --set {override}: expected a YAML value after '=': {problem}") from None
+    return keys, value
 
 
 def _list_index(key: str, items: list, path: list, override: str, source: str) -> int:
