@@ -39,6 +39,8 @@ MEMORY_FRACTION = 0.5
 LONG_RUN_S = 10.0
 """Estimated wall time above which a command says how long it expects to take, s."""
 _TRACE_EXTRA_SAMPLES = 2
+MAX_TIME_STEP_S = 0.05
+"""The schema's largest `simulation.time_step`, s."""
 
 
 @dataclass(frozen=True)
@@ -174,15 +176,23 @@ def check_fits(scenario: Scenario, command: str, source: str) -> WorkEstimate:
     if grid_bytes > 0.5 * budget or not math.isfinite(work.steps):
         # The half-step grid alone does not fit: only fewer steps help.
         steps_fitting = 0.5 * budget / (GRID_BYTES_PER_STEP + work.recorded_runs * RECORD_BYTES_PER_SAMPLE / scenario.simulation.record_every)
+        size = (
+            f"is {work.steps:.3g} integration steps, which need about {format_bytes(work.memory_bytes)} (the "
+            f"reference grid alone {format_bytes(grid_bytes)})" if math.isfinite(work.memory_bytes)
+            else "is more integration steps than can be counted"
+        )
+        fitting_step = scenario.duration / steps_fitting
+        alternative = (
+            f", or a time_step of at least {fitting_step:.3g} s" if fitting_step <= MAX_TIME_STEP_S else ""
+        )
         raise InputError(
             f"{source}: {_duration_field(scenario)}: {scenario.duration:.6g} s at simulation.time_step = "
-            f"{time_step:g} s is {work.steps:.3g} integration steps, which need about "
-            f"{format_bytes(work.memory_bytes)} (the reference grid alone {format_bytes(grid_bytes)}); {have}. "
-            f"What fits: a duration of at most {steps_fitting * time_step:.3g} s at this time step, or a time_step "
-            f"of at least {scenario.duration / steps_fitting:.3g} s (the integration needs one step per time_step)"
+            f"{time_step:g} s {size}; {have}. What fits: a duration of at most {steps_fitting * time_step:.3g} s "
+            f"at this time step{alternative} (the integration takes one step per time_step)"
         )
     if command == "dlcc" and work.kernel_runs * TRIAL_BYTES > 0.5 * budget:
-        field = "dlcc.step" if scenario.dlcc.method == "linear" else "dlcc.tolerance"
+        linear_step = scenario.dlcc.method == "linear" and scenario.dlcc.step is not None
+        field = "dlcc.step" if linear_step else "dlcc.tolerance"
         raise InputError(
             f"{source}: {field}: the search would try about {work.kernel_runs:.3g} payloads, whose history needs "
             f"{format_bytes(work.kernel_runs * TRIAL_BYTES)}; {have}. Use a larger {field}"

@@ -218,8 +218,13 @@ def read_baseline(path: Path) -> Baseline:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise InputError(f"{path}: cannot read the baseline: {error.strerror}") from None
+    except UnicodeDecodeError as error:
+        raise InputError(f"{path}: malformed baseline, expected UTF-8 text, found an undecodable byte at offset "
+                         f"{error.start}") from None
     try:
         document = yaml.load(text, Loader=NumberFriendlyYamlLoader)
+    except RecursionError:
+        raise InputError(f"{path}: malformed baseline, nested too deeply") from None
     except yaml.YAMLError as error:
         raise InputError(f"{path}: malformed baseline, not valid YAML: {' '.join(str(error).split())}") from None
     try:

@@ -1,0 +1,194 @@
+"""Output sets under races and signals: exactly one of two writers wins, an interrupted command exits 130/143
+promptly and leaves the complete old set or the complete new set, and what a killed writer leaves is cleaned up
+(or completed) by the next one. Real subprocesses, as a user or a batch scheduler runs them."""
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.output_set import STAGING_PREFIX, OutputSet, clean_debris
+from cablebot_cli.results import read_result
+from cablebot_cli.summary import read_summary_csv
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+CIRCLE = str(REPOSITORY / "scenarios" / "icasbot_circle.yaml")
+SHORT = ["--set", "trajectory.duration=0.5", "--set", "simulation.time_step=0.002"]
+LONG = ["--set", "trajectory.duration=150"]  # about 1 s of kernel time, then a 150 MB recording to write
+
+
+def cablebot(*arguments: str) -> subprocess.Popen:
+    return subprocess.Popen(
+        [sys.executable, "-m", "cablebot_cli", *arguments], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+
+
+def debris(directory: Path) -> list[str]:
+    return sorted(entry.name for entry in directory.iterdir() if entry.name.startswith("."))
+
+
+def assert_consistent_set(result_path: Path) -> None:
+    """The HDF5 file and its CSV table come from the same run."""
+    stored = {row.quantity: row.value for row in read_result(result_path).summary()}
+    tabled = {row.quantity: row.value for row in read_summary_csv(result_path.with_name(result_path.stem + ".summary.csv"))}
+    assert stored.keys() == tabled.keys()
+    for quantity, value in stored.items():
+        if quantity != "wall time":
+            assert tabled[quantity] == value or (value != value and tabled[quantity] != tabled[quantity]), quantity
+
+
+def wait_for(condition, timeout_s: float = 60.0) -> None:
+    deadline = time.perf_counter() + timeout_s
+    while not condition():
+        assert time.perf_counter() < deadline, "timed out"
+        time.sleep(0.005)
+
+
+def staging_directories(directory: Path) -> list[Path]:
+    return list(directory.glob(f"{STAGING_PREFIX}*"))
+
+
+def staged(directory: Path, name: str) -> bool:
+    return any((staging / name).exists() for staging in staging_directories(directory))
+
+
+@pytest.fixture(scope="module")
+def old_set(tmp_path_factory) -> Path:
+    """A short run's complete output set, made once; tests copy it."""
+    directory = tmp_path_factory.mktemp("old")
+    first = cablebot("simulate", CIRCLE, *SHORT, "-o", str(directory / "run.h5"), "-q")
+    assert first.wait(timeout=120) == 0, first.stderr.read()
+    return directory
+
+
+def copy_of(old_set: Path, tmp_path: Path) -> Path:
+    for name in ("run.h5", "run.summary.csv", "run.summary.md"):
+        shutil.copy2(old_set / name, tmp_path / name)
+    return tmp_path / "run.h5"
+
+
+def test_two_writers_without_force_exactly_one_wins(tmp_path):
+    for attempt in range(2):
+        target = tmp_path / f"race{attempt}.h5"
+        writers = [
+            cablebot("simulate", CIRCLE, *SHORT, "--set", f"payload.mass={mass}", "-o", str(target), "-q")
+            for mass in (0.0, 0.5)
+        ]
+        outcomes = [(writer.wait(timeout=120), writer.stderr.read()) for writer in writers]
+        assert sorted(code for code, _ in outcomes) == [0, 2], outcomes
+        assert "refusing to overwrite" in next(text for code, text in outcomes if code == 2)
+        assert_consistent_set(target)
+    assert debris(tmp_path) == []
+
+
+def test_threads_committing_one_target_one_wins_the_others_touch_nothing(tmp_path):
+    target = tmp_path / "one.txt"
+    results: list[str] = []
+
+    def write(text: str) -> None:
+        try:
+            with OutputSet(tmp_path, expected=[], force=False) as output:
+                output.staged(target).write_text(text, encoding="utf-8")
+                output.staged(tmp_path / "one.csv").write_text(text, encoding="utf-8")
+            results.append("won")
+        except InputError:
+            results.append("refused")
+
+    threads = [threading.Thread(target=write, args=(f"writer {number}",)) for number in range(8)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert sorted(results) == ["refused"] * 7 + ["won"]
+    assert target.read_text(encoding="utf-8") == (tmp_path / "one.csv").read_text(encoding="utf-8")
+    assert debris(tmp_path) == []
+
+
+MOMENTS = {
+    "starting": lambda directory: time.sleep(0.3) or True,  # imports, loading, checks
+    "integrating": lambda directory: bool(staging_directories(directory)),
+    "writing the HDF5 file": lambda directory: staged(directory, "run.h5"),
+    "writing the tables": lambda directory: staged(directory, "run.summary.csv"),
+}
+
+
+@pytest.mark.parametrize(
+    ("sent", "moment"),
+    [(signal.SIGINT, "starting"), (signal.SIGTERM, "starting"), (signal.SIGINT, "integrating"),
+     (signal.SIGTERM, "integrating"), (signal.SIGINT, "writing the HDF5 file"),
+     (signal.SIGTERM, "writing the HDF5 file"), (signal.SIGTERM, "writing the tables")],
+)
+def test_a_signal_ends_the_command_promptly_and_keeps_the_old_set(tmp_path, old_set, sent, moment):
+    target = copy_of(old_set, tmp_path)
+    before = read_result(target).attrs["created_utc"]
+
+    command = cablebot("simulate", CIRCLE, *LONG, "-o", str(target), "--force", "-q")
+    wait_for(lambda: MOMENTS[moment](tmp_path) or command.poll() is not None)
+    command.send_signal(sent)
+    sent_at = time.perf_counter()
+    code = command.wait(timeout=60)
+    message = command.stderr.read()
+    if moment == "writing the tables" and code == 0:
+        pytest.skip("the tables were written before the signal arrived")  # a race the test cannot pin down
+    assert code == {signal.SIGINT: 130, signal.SIGTERM: 143}[sent], message
+    assert time.perf_counter() - sent_at < 3.0
+    assert message.count("\n") == 1 and f"interrupted by {sent.name}" in message, message
+    assert "Traceback" not in message and "Exception ignored" not in message
+    now = read_result(target).attrs["created_utc"]
+    assert now == before or "written completely" in message
+    assert_consistent_set(target)
+    assert debris(tmp_path) == []
+
+
+def test_sigkill_leaves_a_staging_directory_that_the_next_run_removes(tmp_path, old_set):
+    target = copy_of(old_set, tmp_path)
+    before = read_result(target).attrs["created_utc"]
+    command = cablebot("simulate", CIRCLE, *LONG, "-o", str(target), "--force", "-q")
+    wait_for(lambda: staged(tmp_path, "run.h5"))
+    command.kill()
+    command.wait(timeout=30)
+    assert read_result(target).attrs["created_utc"] == before
+    assert_consistent_set(target)
+    assert len(staging_directories(tmp_path)) == 1
+
+    again = cablebot("simulate", CIRCLE, *SHORT, "-o", str(tmp_path / "other.h5"), "-q")
+    assert again.wait(timeout=120) == 0, again.stderr.read()
+    assert debris(tmp_path) == []
+
+
+def _dead_pid() -> int:
+    process = subprocess.Popen([sys.executable, "-c", "pass"])
+    process.wait()
+    return process.pid
+
+
+def test_a_commit_cut_short_is_completed_by_the_next_writer(tmp_path):
+    """A writer killed between its renames left a COMMIT list: the next writer rolls the set forward."""
+    staging = tmp_path / f"{STAGING_PREFIX}{_dead_pid()}-abc"
+    staging.mkdir()
+    (staging / "run.summary.csv").write_text("new table", encoding="utf-8")
+    (staging / "run.h5").write_text("new data", encoding="utf-8")
+    (staging / "COMMIT").write_text("run.summary.csv\nrun.h5\n", encoding="utf-8")
+    (tmp_path / "run.summary.csv").write_text("old table", encoding="utf-8")
+    legacy = tmp_path / f".run.h5.tmp-{_dead_pid()}"
+    legacy.write_text("half", encoding="utf-8")
+
+    clean_debris(tmp_path)
+
+    assert (tmp_path / "run.summary.csv").read_text(encoding="utf-8") == "new table"
+    assert (tmp_path / "run.h5").read_text(encoding="utf-8") == "new data"
+    assert debris(tmp_path) == []
+
+
+def test_staging_of_a_live_process_is_left_alone(tmp_path):
+    staging = tmp_path / f"{STAGING_PREFIX}{os.getpid()}-live"
+    staging.mkdir()
+    clean_debris(tmp_path)
+    assert staging.is_dir()
