@@ -2,7 +2,7 @@
 
 These plain containers are the hand-over between the simulator (which fills them) and the results
 layer (which writes them to HDF5 and summary tables). They hold numbers only, in SI units and frame F
-of MODEL.md §1.1 (origin at the base centroid, z down); they know nothing of files or the CLI.
+of docs/model.md §1.1 (origin at the base centroid, z down); they know nothing of files or the CLI.
 
 Shapes: N recorded samples, 6 DOFs (x, y, z [m], ψ, θ, φ [rad]), 6 motors/cables.
 """
@@ -13,8 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cablebot_cli.reprs import compact_repr
+
 DOF_NAMES: tuple[str, ...] = ("x", "y", "z", "roll", "pitch", "yaw")
-"""Generalised coordinates X = (x, y, z, ψ, θ, φ), MODEL.md §1.1."""
+"""Generalised coordinates X = (x, y, z, ψ, θ, φ), docs/model.md §1.1."""
 
 STATUS_COMPLETED = "completed"
 """The run reached the end of its time span without stopping."""
@@ -37,12 +39,14 @@ DIVERGENCE_STATUSES: frozenset[str] = frozenset(
 )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Recording:
     """Full time series of one run (one payload), sampled every `record_every` steps.
 
     All arrays have N rows; the last sample is where the run ended (t_f, or the step at which it stopped).
     """
+
+    __repr__ = compact_repr
 
     time: np.ndarray  # (N,) s
     pose: np.ndarray  # (N,6) X in frame F: m, rad
@@ -62,15 +66,17 @@ class Recording:
     jacobian_condition: np.ndarray  # (N,) ∞-norm condition number ‖S_j‖∞‖S_j⁻¹‖∞ (= 1-norm one of S_jᵀ)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Monitors:
-    """The verdict of one run, reduced at every integration step inside the kernel (MODEL.md §6 `check`).
+    """The verdict of one run, reduced at every integration step inside the kernel (docs/model.md §6 `check`).
 
     `status` is a value of STATUS_CODES. When the run stopped or first violated a constraint,
     `event_time`/`event_index`/`event_value` say when, on which motor (torque, tension) or DOF (error),
     and the offending value (torque ratio, error in m, tension in N, z in m, condition number, |θ| in rad).
     Before any event they are NaN / −1.
     """
+
+    __repr__ = compact_repr
 
     status: str
     stopped: bool  # True when the integration ended before t_f
@@ -94,18 +100,22 @@ class Monitors:
     max_condition: float  # max over t of the ∞-norm condition number of S_j
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Run:
     """One closed-loop run: the payload it carried, its monitors, and its recording when one was kept."""
+
+    __repr__ = compact_repr
 
     payload_mass: float  # kg
     monitors: Monitors
     recording: Recording | None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Trial:
-    """One payload tried by a DLCC search (MODEL.md §6 `check`), reduced to what the search history keeps."""
+    """One payload tried by a DLCC search (docs/model.md §6 `check`), reduced to what the search history keeps."""
+
+    __repr__ = compact_repr
 
     payload_mass: float  # kg
     feasible: bool
@@ -119,18 +129,22 @@ class Trial:
     search_round: int  # 0-based round (grid, bisect, exact) or batch of increments (linear) that tried it
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class CapacityProfile:
-    """The paper's "DLCC at each time" (MODEL.md §6 variant 3): the payload each instant alone would allow."""
+    """The paper's "DLCC at each time" (docs/model.md §6 variant 3): the payload each instant alone would allow."""
+
+    __repr__ = compact_repr
 
     time: np.ndarray  # (N,) s
     capacity: np.ndarray  # (N,) kg; +inf where no motor constrains the payload at that instant
     binding_motor: np.ndarray  # (N,) int, 0-based motor that sets the capacity at that instant, −1 when none
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class DlccResult:
     """The answer of a DLCC search, with what it cost and the runs either side of the capacity."""
+
+    __repr__ = compact_repr
 
     method: str  # grid | linear | bisect | exact
     outcome: str  # "found" | "feasible_over_range" | "infeasible_at_minimum"

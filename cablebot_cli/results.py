@@ -450,6 +450,13 @@ def _write_result_file(
 # DLCC result (DESIGN.md §3.3 `dlcc/`, §3.4)
 # ---------------------------------------------------------------------------------------------------
 
+BINDING_INDEX_CONVENTION = (
+    "1-based, as tables name them: motor number (torque_limit), cable number (min_tension) or DOF number "
+    "1..6 = x, y, z, roll, pitch, yaw (error_bound); 0 when none. The index datasets (history/index, "
+    "monitors/event_index, profile/binding_motor) are 0-based, as their descriptions say."
+)
+"""The `dlcc/binding_index.convention` attribute: how `dlcc/binding_index` numbers what binds."""
+
 DLCC_LAST_FEASIBLE = "dlcc/last_feasible"
 DLCC_FIRST_INFEASIBLE = "dlcc/first_infeasible"
 
@@ -481,7 +488,8 @@ def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
         "payload_min": float(result.payload_min),
         "payload_max": float(result.payload_max),
         "binding_constraint": binding.constraint if binding else "none",
-        "binding_index": int(binding.index) if binding else -1,
+        "binding_index": int(binding.index) + 1 if binding and binding.index >= 0 else 0,
+        "binding_index.convention": BINDING_INDEX_CONVENTION,
         "binding_time": float(binding.time) if binding else float("nan"),
         "binding_payload": float(binding.payload_mass) if binding else float("nan"),
         "monotone": bool(result.monotone),

@@ -142,7 +142,8 @@ def test_the_dlcc_file_holds_the_history_the_answer_and_the_runs_either_side(tmp
     assert stored.kind == "dlcc" and stored.attrs["status"] == "found"
     answer = stored.group_attrs["dlcc"]
     assert answer["capacity"] == job.result.capacity and answer["method"] == "exact"
-    assert answer["binding_index"] == 1
+    assert answer["binding_index"] == 2  # motor 2, 1-based as the table says (README: circle torque DLCC)
+    assert "1-based" in answer["binding_index.convention"]
     np.testing.assert_array_equal(stored.datasets["dlcc/history/payload_mass"], [t.payload_mass for t in job.result.trials])
     np.testing.assert_array_equal(stored.datasets["dlcc/history/feasible"], [t.feasible for t in job.result.trials])
     for name in ("payload_mass", "torque_ratio", "time"):

@@ -139,8 +139,8 @@ def _neighbour_runs(result: ResultFile) -> list[tuple[str, Run, Recording]]:
 def _saturating_motor(result: ResultFile, binding_run: Run) -> int:
     """The 0-based motor to show: the binding one when torque binds, else the one closest to its envelope."""
     answer = _answer(result)
-    if answer["binding_constraint"] == "torque_limit" and answer["binding_index"] >= 0:
-        return int(answer["binding_index"])
+    if answer["binding_constraint"] == "torque_limit" and answer["binding_index"] >= 1:
+        return int(answer["binding_index"]) - 1  # the attribute is 1-based (results.BINDING_INDEX_CONVENTION)
     return int(np.argmax(binding_run.monitors.max_torque_ratio))
 
 
