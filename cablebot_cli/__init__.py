@@ -4,6 +4,8 @@ The public API is loaded on first use, so that `import cablebot_cli` (and `cable
 
 * `load_scenario(path, overrides=())` → a validated `Scenario` (`cablebot_cli.scenario`);
 * `simulate(scenario, record=True)` → a `Run` (`cablebot_cli.simulator`);
+* `prepare(scenario)` and `run_payloads(prepared, payload_masses, record=...)` → one `Run` per payload, in one
+  batched kernel call (`cablebot_cli.simulator`);
 * `find_dlcc(scenario, progress=None)` → a `DlccResult` (`cablebot_cli.dlcc`);
 * `design_gains(controller)` → a `GainSet` (`cablebot_cli.controllers.design`);
 * `read_result(path)` → a `ResultFile` (`cablebot_cli.results`).
@@ -16,6 +18,8 @@ __version__ = "0.1.0"
 _PUBLIC_API = {
     "load_scenario": "cablebot_cli.scenario",
     "simulate": "cablebot_cli.simulator",
+    "prepare": "cablebot_cli.simulator",
+    "run_payloads": "cablebot_cli.simulator",
     "find_dlcc": "cablebot_cli.dlcc",
     "design_gains": "cablebot_cli.controllers.design",
     "read_result": "cablebot_cli.results",

@@ -1,4 +1,4 @@
-"""The two kinds of failure the CLI distinguishes (DESIGN.md §3.1 exit codes).
+"""The two kinds of failure the CLI distinguishes.
 
 `InputError` is the user's to fix (exit code 2): its message is one short paragraph that names the file,
 the line or field path, and what was expected. Anything else that escapes is an internal failure (exit 1).

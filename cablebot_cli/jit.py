@@ -1,4 +1,4 @@
-"""The one place that sets how the physics is compiled (numba, DESIGN.md §4).
+"""The one place that sets how the physics is compiled (numba).
 
 `cache=True` keeps the machine code on disk, so only the first run after an install or an edit pays the
 compile. numba checks a cached function only against its own source file, not against the functions it calls

@@ -1,7 +1,7 @@
 """Named robots a scenario can select with `robot: <name>` instead of spelling out the geometry.
 
 A preset is the raw mapping a scenario file would hold under `robot:` (plain lists and floats, SI units,
-frame F of MODEL.md §1.1: origin at the base centroid, z down). `scenario.load_scenario` copies it into
+frame F of docs/model.md §1.1: origin at the base centroid, z down). `scenario.load_scenario` copies it into
 the file's data before applying `--set` overrides and validating, so a preset is never a second source
 of defaults: anything it leaves out takes the schema's default.
 """
@@ -23,7 +23,7 @@ def _circumradius(half_side_m: float) -> float:
 
 
 def _icasbot_robot() -> dict:
-    """The ICaSbot of MODEL.md §2–3 as a raw `robot` mapping.
+    """The ICaSbot of docs/model.md §2–3 as a raw `robot` mapping.
 
     Geometry [R4]: a = 0.59 m and b = 0.085 m are half side lengths, so the vertices lie on circles of
     radius 2a/√3 (base) and 2b/√3 (platform). Layout [A1]: a 3-3 octahedral arrangement in which two cables

@@ -1,4 +1,4 @@
-"""Result files: the HDF5 layout of DESIGN.md §3.3, its writers and its reader (the tables are in `summary`).
+"""Result files: the HDF5 layout (README, Outputs), its writers and its reader (the tables are in `summary`).
 
 Everything here takes plain values (a `Run`, a gains object, text) and knows nothing of the scenario
 schema, the simulator kernel or the CLI.
@@ -154,7 +154,7 @@ _RECORDING_SPECS: tuple[_DatasetSpec, ...] = (
     _DatasetSpec("cable/jacobian_condition", "jacobian_condition", _DIMENSIONLESS,
                  "infinity-norm condition number of the cable Jacobian S_j = dq/dX"),
 )
-"""Recording field → dataset of a run group (DESIGN.md §3.3)."""
+"""Recording field → dataset of a run group."""
 
 _MONITOR_SPECS: tuple[_DatasetSpec, ...] = (
     _DatasetSpec("monitors/status", "status", _NOT_A_QUANTITY,
@@ -249,7 +249,7 @@ def _write_monitors(group: h5py.Group, monitors: Monitors) -> None:
 
 
 def _write_recording(group: h5py.Group, recording: Recording) -> None:
-    """Write every Recording time series into `group` at its DESIGN.md §3.3 path, gzip-compressed."""
+    """Write every Recording time series into `group` at its layout path, gzip-compressed."""
     for spec in _RECORDING_SPECS:
         values = np.asarray(getattr(recording, spec.field))
         _write_spec(group, spec, values, units=spec.units, compress=True)
@@ -327,7 +327,7 @@ def write_root_attributes(
     status: str,
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
 ) -> None:
-    """Write the root attributes of DESIGN.md §3.3 (plus `scenario_name`, `layout_version` and extras).
+    """Write the root attributes (README, Outputs) (plus `scenario_name`, `layout_version` and extras).
 
     `created_utc` is the current UTC time in ISO 8601. Raises ValueError if `kind` is unknown or an
     extra attribute would replace a standard one.
@@ -447,7 +447,7 @@ def _write_result_file(
 
 
 # ---------------------------------------------------------------------------------------------------
-# DLCC result (DESIGN.md §3.3 `dlcc/`, §3.4)
+# DLCC result (`dlcc/`)
 # ---------------------------------------------------------------------------------------------------
 
 BINDING_INDEX_CONVENTION = (

@@ -1,7 +1,7 @@
 """The scenario file: a pydantic schema of the YAML, and the loader that turns a file into a `Scenario`.
 
 A `Scenario` is frozen, fully validated and in SI units; it is the only thing that crosses from input to
-computation (DESIGN.md §2). Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of MODEL.md §1.1: origin at
+computation. Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of docs/model.md §1.1: origin at
 the base centroid, z pointing DOWN from the base plane [R1], so the floor lies at z = robot.frame_height.
 
 Typing is strict: a number must be written as a number (not "0.5", not true), NaN and ±inf are rejected,
@@ -21,6 +21,7 @@ import hashlib
 import math
 import os
 import re
+import sys
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -310,7 +311,7 @@ class SlidingGains(_Section):
 
 
 class LinearGains(_Section):
-    """The gains of the linear law a = Ẍ_d − k_d ė − k_p e given directly (MODEL.md §4.2)."""
+    """The gains of the linear law a = Ẍ_d − k_d ė − k_p e given directly (docs/model.md §4.2)."""
 
     design: Literal["linear"] = Field("linear", description="Selects gains given as stiffness k_p and damping k_d.")
     stiffness: PositivePerDof = Field(description="Stiffness k_p, 1/s²; one value or one per DOF.")
@@ -344,7 +345,7 @@ class Controller(_Section):
     law: Literal["smc", "lqr"] = Field(
         "smc",
         description="smc: the sliding-mode law of Eq. 12; lqr: the linear law a = Ẍ_d − k_d ė − k_p e "
-        "(MODEL.md §4.2, point-to-point control).",
+        "(docs/model.md §4.2, point-to-point control).",
     )
     switching: Literal["sat", "paper", "sign"] = Field(
         "sat",
@@ -376,12 +377,12 @@ class CircleTrajectory(_Section):
 
 
 class SetPointTrajectory(_Section):
-    """Point-to-point regulation (MODEL.md §5): start at rest at `start`, constant reference `target`."""
+    """Point-to-point regulation (docs/model.md §5): start at rest at `start`, constant reference `target`."""
 
     kind: Literal["set_point"] = Field("set_point", description="Selects point-to-point regulation.")
     start: Pose = Field(description="Initial pose X(0) in frame F (z down [R1]): x, y, z in m, ψ, θ, φ in rad.")
     target: Pose = Field(description="Constant reference pose X_d in frame F: x, y, z in m, ψ, θ, φ in rad.")
-    duration: PositiveFloat = Field(description="Simulated time, s (MODEL.md §5 uses 15 s).")
+    duration: PositiveFloat = Field(description="Simulated time, s (docs/model.md §5 uses 15 s).")
 
     def _key_poses(self) -> Iterator[tuple[tuple[str, ...], tuple[float, ...]]]:
         yield ("start",), self.start
@@ -449,7 +450,7 @@ class MotorTorqueDisturbance(_Section):
 
 
 class AccelerationDisturbance(_Section):
-    """A sinusoidal acceleration A_j sin(ω_j t + φ_j) added to each DOF (MODEL.md §7 check 16)."""
+    """A sinusoidal acceleration A_j sin(ω_j t + φ_j) added to each DOF (docs/model.md §7 check 16)."""
 
     kind: Literal["acceleration"] = Field("acceleration", description="Selects a sinusoidal acceleration per DOF.")
     amplitude: PerDof = Field(
@@ -508,7 +509,7 @@ class Limits(_Section):
     )
     max_pitch: Annotated[FiniteFloat, Field(gt=0, lt=math.pi / 2)] = Field(
         math.radians(80.0),
-        description="Pitch |θ| at or beyond which the Euler coordinates count as singular, rad (MODEL.md §1.1; "
+        description="Pitch |θ| at or beyond which the Euler coordinates count as singular, rad (docs/model.md §1.1; "
         "default 80°).",
     )
 
@@ -535,7 +536,7 @@ class Limits(_Section):
 
 
 class Dlcc(_Section):
-    """A Dynamic Load Carrying Capacity search over the payload mass (MODEL.md §6)."""
+    """A Dynamic Load Carrying Capacity search over the payload mass (docs/model.md §6)."""
 
     method: Literal["grid", "linear", "bisect", "exact"] = Field(
         "grid",
@@ -737,6 +738,30 @@ def _refuse_hostile_text(text: str, source: str) -> None:
         )
 
 
+_BRACKETS = re.compile(r"[\[\]{}\n#]")
+
+
+def _refuse_deep_flow_nesting(text: str, source: str) -> None:
+    """Refuse `[[[[...]]]]`-style nesting deeper than `MAX_YAML_DEPTH` before the parser sees it (PyYAML's
+    scanner takes time quadratic in the flow depth). Brackets in comments are skipped; brackets inside quoted
+    strings are counted, which errs towards refusing only absurd files."""
+    depth, line, in_comment = 0, 1, False
+    for match in _BRACKETS.finditer(text):
+        character = match.group()
+        if character == "\n":
+            line, in_comment = line + 1, False
+        elif in_comment:
+            continue
+        elif character == "#":
+            in_comment = True
+        elif character in "[{":
+            depth += 1
+            if depth > MAX_YAML_DEPTH:
+                raise ScenarioError(f"{source}:{line}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels")
+        else:
+            depth = max(0, depth - 1)
+
+
 def _refuse_explosive_nodes(root: yaml.Node, source: str) -> None:
     """Refuse a document whose aliases expand it beyond `MAX_YAML_NODES` nodes, that nests deeper than
     `MAX_YAML_DEPTH`, or whose aliases refer to themselves; counted on the node graph, without expanding it."""
@@ -776,7 +801,12 @@ def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
     Hostile documents are refused before they are built: see `_refuse_hostile_text` and
     `_refuse_explosive_nodes`."""
     _refuse_hostile_text(text, source)
+    _refuse_deep_flow_nesting(text, source)
     loader = None
+    recursion_limit = sys.getrecursionlimit()
+    # The YAML composer recurses once per nesting level; a tight limit turns a 100 000-deep document into a
+    # prompt RecursionError instead of seconds of recursion (the depth is then refused below).
+    sys.setrecursionlimit(min(recursion_limit, _stack_depth() + _PARSER_STACK_HEADROOM))
     try:
         loader = NumberFriendlyYamlLoader(text)
         root = loader.get_single_node()
@@ -792,10 +822,26 @@ def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
         raise ScenarioError(f"{source}: invalid YAML: {error}") from None
     except RecursionError:
         raise ScenarioError(f"{source}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels") from None
+    except ValueError as error:
+        # A number PyYAML cannot convert, e.g. an integer of more than 4300 digits.
+        raise ScenarioError(f"{source}: invalid YAML: {error}") from None
     finally:
+        sys.setrecursionlimit(recursion_limit)
         if loader is not None:
             loader.dispose()
     return data, key_lines
+
+
+_PARSER_STACK_HEADROOM = 1000
+"""Stack frames the YAML parser may use beyond the caller's: ample for `MAX_YAML_DEPTH` levels."""
+
+
+def _stack_depth() -> int:
+    """Frames on the current thread's stack."""
+    frame, depth = sys._getframe(), 0
+    while frame is not None:
+        frame, depth = frame.f_back, depth + 1
+    return depth
 
 
 def _key_lines(node: yaml.Node, source: str, path: _DataPath = (), open_nodes: frozenset = frozenset()) -> dict:
@@ -1015,6 +1061,8 @@ def _describe_value(value: Any) -> str:
         return f"{str(value).lower()} (a boolean)"
     if isinstance(value, str):
         return f"{value!r} (a string)"
+    if isinstance(value, int) and abs(value) >= 10**40:
+        return f"an integer of {len(str(abs(value)))} digits (too large for a float)"
     if isinstance(value, (int, float)):
         return repr(value)
     if isinstance(value, list):

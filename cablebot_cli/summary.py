@@ -1,4 +1,4 @@
-"""The summary table of a run or a DLCC search (DESIGN.md §3.4): its rows, its terminal, CSV and Markdown forms.
+"""The summary table of a run or a DLCC search: its rows, its terminal, CSV and Markdown forms.
 
 Rows are built from the monitors alone (no recording needed) and name motors and cables 1-based, for people.
 """
@@ -129,7 +129,7 @@ def _cable_rows(monitors: Monitors) -> list[SummaryRow]:
 
 
 def simulation_summary(run: Run, *, position_error_bound: float | None) -> list[SummaryRow]:
-    """The summary table of one simulation run (DESIGN.md §3.4), from its monitors alone.
+    """The summary table of one simulation run, from its monitors alone.
 
     Parameters
     ----------
@@ -262,7 +262,7 @@ def describe_trial(trial: Trial) -> str:
 
 
 def dlcc_summary(result: DlccResult, *, position_error_bound: float | None) -> list[SummaryRow]:
-    """The summary table of a DLCC search (DESIGN.md §3.4): capacity, binding constraint, the margins of every
+    """The summary table of a DLCC search: capacity, binding constraint, the margins of every
     constraint at the capacity (from the run there), and the search cost."""
     rows = [
         SummaryRow("DLCC", float(result.capacity), "kg"),

@@ -1,7 +1,7 @@
-"""Reference trajectories X_d(t), Ẋ_d(t), Ẍ_d(t) (MODEL.md §5).
+"""Reference trajectories X_d(t), Ẋ_d(t), Ẍ_d(t) (docs/model.md §5).
 
 Every reference is a pure function of an array of times t [s]. It returns the pose X_d = (x, y, z [m],
-ψ, θ, φ [rad]) in frame F of MODEL.md §1.1 (origin at the base centroid, z down) and its first and second
+ψ, θ, φ [rad]) in frame F of docs/model.md §1.1 (origin at the base centroid, z down) and its first and second
 time derivatives. Times of any shape are accepted; the outputs add a trailing axis of 6.
 Outside its time range a reference holds its first or last pose at rest.
 """
@@ -36,7 +36,7 @@ def _bang_bang_phase(
     """Rest-to-rest phase with constant angular acceleration for the first half, deceleration for the second.
 
     With α = 4·total/T²: ϑ = αt²/2 for 0 ≤ t ≤ T/2 and ϑ = total − α(T − t)²/2 for T/2 < t ≤ T; ϑ = 0 before
-    and ϑ = total after, at rest. For T = 8 s and total = 2π this is MODEL.md §5's ϑ = πt²/16 and
+    and ϑ = total after, at rest. For T = 8 s and total = 2π this is docs/model.md §5's ϑ = πt²/16 and
     2π − π(8 − t)²/16.
 
     Returns
@@ -64,7 +64,7 @@ def _bang_bang_phase(
 def circle_reference(
     times: ArrayLike, center: ArrayLike, radius: float, duration: float
 ) -> ReferenceSamples:
-    """One horizontal circle, rest to rest, zero orientation (Table 1, MODEL.md §5).
+    """One horizontal circle, rest to rest, zero orientation (Table 1, docs/model.md §5).
 
     x = c_x + ρ cos ϑ, y = c_y + ρ sin ϑ, z = c_z, with the phase ϑ going from 0 to 2π under constant angular
     acceleration for the first half of `duration` and constant deceleration for the second half. The path
@@ -106,7 +106,7 @@ def circle_reference(
 
 
 def set_point_reference(times: ArrayLike, target: ArrayLike) -> ReferenceSamples:
-    """A constant set point X_d = target, Ẋ_d = Ẍ_d = 0 (point-to-point regulation, MODEL.md §5).
+    """A constant set point X_d = target, Ẋ_d = Ẍ_d = 0 (point-to-point regulation, docs/model.md §5).
 
     Parameters
     ----------
@@ -136,7 +136,7 @@ def _quintic_blend(fraction: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.nda
 def waypoint_reference(
     times: ArrayLike, waypoint_times: ArrayLike, waypoint_poses: ArrayLike
 ) -> ReferenceSamples:
-    """Rest-to-rest quintic segments through waypoints (MODEL.md §5, point-to-point moves).
+    """Rest-to-rest quintic segments through waypoints (docs/model.md §5, point-to-point moves).
 
     Between waypoints j and j+1, X_d = P_j + s(τ)(P_{j+1} − P_j) with τ = (t − t_j)/(t_{j+1} − t_j) and
     s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, so velocity and acceleration are zero at every waypoint and the peak speed of a

@@ -1,10 +1,10 @@
 # ICaSbot on the Table 1 circle under the paper's Eq. 23 disturbance, d_i = 0.5 sin(5t) N·m on every motor.
 #
-# Reproduces: §5 of the paper (disturbance rejection) with the Table 2 gains λ = 20, k = 200.
-# Spec choices (MODEL.md): the disturbance acts on the motor torque, on top of the commanded torque, and the
+# Reproduces: Section 5 of the paper (disturbance rejection) with the Table 2 gains λ = 20, k = 200.
+# Spec choices (docs/model.md): the disturbance acts on the motor torque, on top of the commanded torque, and the
 # torque envelope bounds only the commanded part [R6]; 0.5 N·m is 67% of the stall torque on every motor, a
-# net force of about 10× the platform weight (MODEL.md §8 item 8). With the default boundary layer Φ = 10 the
-# platform leaves the workspace (MODEL.md §7 check 16: try `--set controller.boundary_layer=10.0`); the paper's
+# net force of about 10× the platform weight (docs/model.md §8 item 8). With the default boundary layer Φ = 10 the
+# platform leaves the workspace (docs/model.md §7 check 16: try `--set controller.boundary_layer=10.0`); the paper's
 # "disturbance filtered, acceptable error" holds with a thin layer, Φ = 1, used here: ‖e‖ ≤ 0.026 m, T > 0.
 # The reading as an acceleration disturbance is `--set disturbance.kind=acceleration` (‖e‖ ≤ 2 mm).
 # Otherwise as icasbot_circle.yaml: [R1] z down, [R4]/[A1] geometry, [R5] inertia, [A2] friction, [R8] sat.

@@ -1,9 +1,9 @@
 # DLCC of the ICaSbot on the Table 1 circle when the controller does not know the payload, E = 0.1 m.
 #
-# Reproduces: the paper's circle DLCC (§5, "DLCC ≈ 4.7 kg"), which needs an error bound the paper does not give.
+# Reproduces: the paper's circle DLCC (its Section 5, "DLCC ≈ 4.7 kg"), which needs an error bound the paper does not give.
 # With the controller's model the platform alone (model_mass: nominal), the payload sags the platform inside the
 # boundary layer, so the error bound binds long before the torque: DLCC(E) = 0.456 / 2.098 / 3.905 / 4.593 kg
-# for E = 0.01 / 0.05 / 0.10 / 0.12 m (MODEL.md §7 check 14); the paper's 4.7 kg corresponds to E ≈ 0.123 m.
+# for E = 0.01 / 0.05 / 0.10 / 0.12 m (docs/model.md §7 check 14); the paper's 4.7 kg corresponds to E ≈ 0.123 m.
 # Spec choices: Table 2 gains λ = 20, k = 200 with `sat` switching, Φ = 10 [R8]; the error bound is on the
 # Euclidean norm of the translational error over the whole run (window `all`); the torque envelope is the
 # linear DC-motor line [R6]; geometry and parameters as icasbot_circle.yaml ([R1], [R4], [A1], [R5], [A2]).

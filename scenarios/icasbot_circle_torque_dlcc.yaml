@@ -1,10 +1,10 @@
 # DLCC of the ICaSbot on the Table 1 circle limited by the motors' torque alone (the controller knows the payload).
 #
-# Reproduces: MODEL.md §7 check 13: with a known payload and no disturbance the closed loop is exactly Ẍ = a,
-# the motion does not depend on the payload and every torque is affine in it, so the closed form of MODEL.md §6
+# Reproduces: docs/model.md §7 check 13: with a known payload and no disturbance the closed loop is exactly Ẍ = a,
+# the motion does not depend on the payload and every torque is affine in it, so the closed form of docs/model.md §6
 # (variant 3, method `exact`) gives the capacity from one pair of runs: 14.656 kg, binding on motor 2 at t ≈ 1.90 s.
 # This is not the paper's 4.7 kg: no geometry compatible with the paper's Table 5 makes the torque bind there
-# (MODEL.md §2); the paper's figure needs an error bound (see icasbot_circle_dlcc.yaml).
+# (docs/model.md §2); the paper's figure needs an error bound (see icasbot_circle_dlcc.yaml).
 # Spec choices: no error bound (torque only); the linear torque–speed line without the stall cap [R6]; Table 2
 # gains with `sat` switching [R8]; geometry and parameters as icasbot_circle.yaml. Also reports the paper's
 # "DLCC at each time" profile.

@@ -1,7 +1,7 @@
 # ICaSbot point-to-point move, upward from (0.05, 0, 0.45) to (0, 0, 0.1) m, with the paper's Eq. 24 gains.
 #
-# Reproduces: §6 of the paper (Table 3 boundary conditions, Table 4 motors, 4 kg added mass) with the LQR gains
-# of Eq. 24. Spec choices (MODEL.md): Eq. 24 comes from r = 0.1 and Q_x = Q_ψ = Q_θ = Q_φ = diag(10, 10),
+# Reproduces: Section 6 of the paper (Table 3 boundary conditions, Table 4 motors, 4 kg added mass) with the LQR gains
+# of Eq. 24. Spec choices (docs/model.md): Eq. 24 comes from r = 0.1 and Q_x = Q_ψ = Q_θ = Q_φ = diag(10, 10),
 # Q_y = diag(10, 50), Q_z = diag(700, 500) [R10]; point-to-point control is the LQR law a = Ẍ_d − k_d ė − k_p e,
 # which the optimal SMC equals in every band (§4.2); the controller knows the payload, so the regulation path is
 # the LQR-optimal response of the error double integrators (§8 item 1) and settles in 3.3 s (§7 check 15).

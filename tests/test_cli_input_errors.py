@@ -1,4 +1,4 @@
-"""The CLI's input-error contract (DESIGN.md §3.1–3.2): exit code 2 and one short message that names the file,
+"""The CLI's input-error contract: exit code 2 and one short message that names the file,
 the line or `--set` override, the field path and what was expected; no traceback. Also the other exit codes,
 the `validate` and `schema` commands, and the lazy imports."""
 

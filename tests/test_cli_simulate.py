@@ -1,4 +1,4 @@
-"""`cablebot simulate` and `cablebot gains` end to end, as a user runs them (DESIGN.md §3.1, §3.3)."""
+"""`cablebot simulate` and `cablebot gains` end to end, as a user runs them."""
 
 import numpy as np
 from typer.testing import CliRunner
@@ -40,7 +40,7 @@ def test_the_result_echoes_every_resolved_choice_and_the_software_versions(tmp_p
 
 
 def test_gains_prints_the_eq24_design_and_refuses_a_complex_mapping():
-    """MODEL.md §7 check 3 through the CLI (k_d of z = 71.8842), and check 2: Table 3's x weights (Q = R = 1) have
+    """docs/model.md §7 check 3 through the CLI (k_d of z = 71.8842), and check 2: Table 3's x weights (Q = R = 1) have
     no real Eq. 20 roots, an input error for the smc law."""
     printed = CliRunner().invoke(app, ["gains", "scenarios/icasbot_p2p.yaml"])
     assert printed.exit_code == 0 and "71.8842" in printed.output and "83.666" in printed.output
@@ -51,7 +51,7 @@ def test_gains_prints_the_eq24_design_and_refuses_a_complex_mapping():
 
 
 def test_the_package_exposes_its_api_lazily():
-    """DESIGN.md §2: load_scenario, simulate, find_dlcc, design_gains from the package, without importing numba
+    """load_scenario, simulate, find_dlcc, design_gains from the package, without importing numba
     until one of them is used."""
     import subprocess
     import sys

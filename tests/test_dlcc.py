@@ -1,6 +1,6 @@
-"""The DLCC search against MODEL.md §7 checks 10–14, the agreement of its methods, and its contracts.
+"""The DLCC search against docs/model.md §7 checks 10–14, the agreement of its methods, and its contracts.
 
-Expected capacities are the reference prototype's (MODEL.md §7), to its stated tolerance of 0.01 kg.
+Expected capacities are the reference prototype's (docs/model.md §7), to its stated tolerance of 0.01 kg.
 """
 
 import math
@@ -21,13 +21,13 @@ CIRCLE = "scenarios/icasbot_circle_dlcc.yaml"
 CIRCLE_TORQUE = "scenarios/icasbot_circle_torque_dlcc.yaml"
 P2P_TABLE3 = "scenarios/icasbot_p2p_table3_dlcc.yaml"
 P2P_EQ24 = "scenarios/icasbot_p2p_eq24_dlcc.yaml"
-CAPACITY_TOLERANCE = 0.01  # kg, MODEL.md §7 checks 10–14
+CAPACITY_TOLERANCE = 0.01  # kg, docs/model.md §7 checks 10–14
 
 
 def test_holding_still_near_the_base_gives_the_static_closed_form():
-    """Check 10: at (0, 0, 0.1) at rest each motor needs τ = r (m + m_p) g₀ √(z² + d_h²)/(6z) (MODEL.md §2), so
+    """Check 10: at (0, 0, 0.1) at rest each motor needs τ = r (m + m_p) g₀ √(z² + d_h²)/(6z) (docs/model.md §2), so
     the stall torque allows m_p = 6 z τ_s/(r g₀ √(z² + d_h²)) − m = 3.636 kg. The exact search must agree to 1e-3
-    (MODEL.md: closed form, tolerance 1e-3; the speed term vanishes at rest)."""
+    (docs/model.md: closed form, tolerance 1e-3; the speed term vanishes at rest)."""
     preset = ROBOT_PRESETS["icasbot"]
     motor, height = preset["motors"], 0.1
     base_radius, platform_radius = 2 * 0.59 / math.sqrt(3), 2 * 0.085 / math.sqrt(3)
@@ -113,7 +113,7 @@ def test_exact_agrees_with_grid_on_the_known_payload_circle():
 
 
 def test_paper_switching_makes_feasibility_non_monotone_and_says_so():
-    """MODEL.md §6 case (b): the discontinuous Eq. 19 chatters; with dt = 2 ms a payload above the first
+    """docs/model.md §6 case (b): the discontinuous Eq. 19 chatters; with dt = 2 ms a payload above the first
     infeasible one is feasible again. The grid keeps the first crossing and warns."""
     chattering = ["controller.switching=paper", "simulation.time_step=0.002", "limits.position_error=null",
                   "dlcc.payload_min=5.0", "dlcc.payload_max=6.5", "dlcc.batch_size=16"]

@@ -1,4 +1,4 @@
-"""Tests of the result files: HDF5 layout (DESIGN.md §3.3), summary tables (§3.4), safety and the reader."""
+"""Tests of the result files: HDF5 layout, summary tables (§3.4), safety and the reader."""
 
 from __future__ import annotations
 
@@ -136,7 +136,7 @@ def write(path: Path, run: Run, gains: FakeGains, **overrides) -> Path:
 
 
 def expected_recording_datasets(recording: Recording) -> dict[str, np.ndarray]:
-    """DESIGN.md §3.3 path → the array that must be stored there."""
+    """Layout path → the array that must be stored there."""
     return {
         "time": recording.time,
         "pose": recording.pose,

@@ -72,7 +72,7 @@ def test_the_shipped_example_loads_with_its_values(example_scenario_path):
 def test_icasbot_preset_is_the_model_geometry(minimal_path):
     robot = load_scenario(minimal_path).robot
 
-    # MODEL.md §2 table; cables 1..6 = V1–P2, V1–P3, V2–P3, V2–P1, V3–P1, V3–P2.
+    # docs/model.md §2 table; cables 1..6 = V1–P2, V1–P3, V2–P3, V2–P1, V3–P1, V3–P2.
     v1, v2, v3 = (0, 0.681273, 0), (-0.59, -0.340637, 0), (0.59, -0.340637, 0)
     p1, p2, p3 = (0, -0.098150, 0), (0.085, 0.049075, 0), (-0.085, 0.049075, 0)
     expected_pairs = [(v1, p2), (v1, p3), (v2, p3), (v2, p1), (v3, p1), (v3, p2)]

@@ -1,5 +1,5 @@
 """Figures of a DLCC search file, like the paper's Figs. 10–11 and 16–18: the search history, the binding run's
-saturating torque and its error, and the per-time capacity profile (MODEL.md §6).
+saturating torque and its error, and the per-time capacity profile (docs/model.md §6).
 
 Each `figure_*` function takes a read DLCC result file and returns a new matplotlib Figure.
 """
