@@ -39,6 +39,9 @@ MEMORY_FRACTION = 0.5
 LONG_RUN_S = 10.0
 """Estimated wall time above which a command says how long it expects to take, s."""
 _TRACE_EXTRA_SAMPLES = 2
+_GRID_SHARE = 0.8
+"""When the half-step grid alone takes more than this share of the budget, fewer steps are the remedy; below it,
+a sparser recording (`record_every`) is."""
 MAX_TIME_STEP_S = 0.05
 """The schema's largest `simulation.time_step`, s."""
 
@@ -173,9 +176,9 @@ def check_fits(scenario: Scenario, command: str, source: str) -> WorkEstimate:
     have = f"this machine has {format_bytes(budget / MEMORY_FRACTION)} available (a run may plan to use half)"
     time_step = scenario.simulation.time_step
     grid_bytes = work.steps * GRID_BYTES_PER_STEP
-    if grid_bytes > 0.5 * budget or not math.isfinite(work.steps):
-        # The half-step grid alone does not fit: only fewer steps help.
-        steps_fitting = 0.5 * budget / (GRID_BYTES_PER_STEP + work.recorded_runs * RECORD_BYTES_PER_SAMPLE / scenario.simulation.record_every)
+    if grid_bytes > _GRID_SHARE * budget or not math.isfinite(work.steps):
+        # The half-step grid alone (nearly) fills the budget: only fewer steps help.
+        steps_fitting = _GRID_SHARE * budget / (GRID_BYTES_PER_STEP + work.recorded_runs * RECORD_BYTES_PER_SAMPLE / scenario.simulation.record_every)
         size = (
             f"is {work.steps:.3g} integration steps, which need about {format_bytes(work.memory_bytes)} (the "
             f"reference grid alone {format_bytes(grid_bytes)})" if math.isfinite(work.memory_bytes)
@@ -197,8 +200,8 @@ def check_fits(scenario: Scenario, command: str, source: str) -> WorkEstimate:
             f"{source}: {field}: the search would try about {work.kernel_runs:.3g} payloads, whose history needs "
             f"{format_bytes(work.kernel_runs * TRIAL_BYTES)}; {have}. Use a larger {field}"
         )
-    record_bytes = budget - grid_bytes
-    every_fitting = math.ceil(work.recorded_runs * work.steps * RECORD_BYTES_PER_SAMPLE / max(record_bytes, 1.0))
+    samples_fitting = (budget - grid_bytes) / (work.recorded_runs * RECORD_BYTES_PER_SAMPLE) - _TRACE_EXTRA_SAMPLES
+    every_fitting = math.ceil(work.steps / max(samples_fitting, 1.0))
     raise InputError(
         f"{source}: simulation.record_every: recording every {scenario.simulation.record_every} step(s) of "
         f"{work.steps:.3g} keeps {work.samples:.3g} samples per recorded run, which need about "

@@ -203,7 +203,12 @@ def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) ->
     from cablebot_cli.scenario import load_scenario
 
     scenario = load_scenario(scenario_file, overrides or ())
-    typer.echo(_gain_table(design_gains(scenario.controller), scenario))
+    try:
+        gain_set = design_gains(scenario.controller)
+    except InputError as error:
+        field = "" if str(error).startswith("controller.") else "controller.gains: "
+        raise InputError(f"{scenario_file}: {field}{error}") from None
+    typer.echo(_gain_table(gain_set, scenario))
 
 
 @app.command()

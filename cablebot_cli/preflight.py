@@ -76,7 +76,11 @@ def _model_checks(scenario: Scenario) -> None:
     from cablebot_cli.simulator import _check_start, _step_count, reference_samples, robot_arrays, start_pose
 
     _step_count(scenario.duration, scenario.simulation.time_step)
-    design_gains(scenario.controller)
+    try:
+        design_gains(scenario.controller)
+    except InputError as error:
+        # Some gain-mapping refusals name the quantity but not the scenario field it comes from.
+        raise error if str(error).startswith("controller.") else InputError(f"controller.gains: {error}") from None
     robot = robot_arrays(scenario)
     _check_start(scenario, robot, start_pose(scenario, reference_samples(scenario, np.zeros(1))))
 

@@ -1,0 +1,263 @@
+"""Input the user is at fault for is exit 2, checked before any computation, naming the path or field; one
+validation path for `validate`, `simulate` and `dlcc`; size estimates and their refusals; plausibility warnings;
+DLCC searches that stop when their bracket stops shrinking; `--version`, short reprs, `export`."""
+
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from cablebot_cli import budget
+from cablebot_cli.cli import app
+from cablebot_cli.dlcc import find_dlcc
+from cablebot_cli.scenario import load_scenario
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+SCENARIOS = REPOSITORY / "scenarios"
+CIRCLE = str(SCENARIOS / "icasbot_circle.yaml")
+SHORT = ["--set", "trajectory.duration=0.5", "--set", "simulation.time_step=0.002"]
+runner = CliRunner()
+
+
+def assert_input_error(result, *fragments):
+    assert result.exit_code == 2, result.output
+    assert result.stderr.startswith("error: ") and result.stderr.count("\n") == 1, result.stderr
+    assert "Traceback" not in result.output
+    for fragment in fragments:
+        assert fragment in result.stderr, result.stderr
+
+
+@pytest.fixture(scope="module")
+def result_file(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("result") / "run.h5"
+    assert runner.invoke(app, ["simulate", CIRCLE, *SHORT, "-o", str(path), "-q"]).exit_code == 0
+    return path
+
+
+# ---- output paths ----------------------------------------------------------------------------------------
+
+
+def test_an_output_that_is_a_directory(tmp_path):
+    assert_input_error(runner.invoke(app, ["simulate", CIRCLE, *SHORT, "-o", str(tmp_path)]), "is a directory")
+
+
+def test_an_output_below_a_file(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x", encoding="utf-8")
+    result = runner.invoke(app, ["simulate", CIRCLE, *SHORT, "-o", str(blocker / "run.h5")])
+    assert_input_error(result, f"{blocker}", "is a file, not a directory")
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root may write into read-only directories")
+def test_an_output_in_a_read_only_directory(tmp_path):
+    locked = tmp_path / "locked"
+    locked.mkdir(mode=0o555)
+    result = runner.invoke(app, ["simulate", CIRCLE, *SHORT, "-o", str(locked / "run.h5")])
+    assert_input_error(result, f"{locked}", "permission denied")
+
+
+def test_an_output_in_a_missing_directory_is_created(tmp_path):
+    output = tmp_path / "new" / "deeper" / "run.h5"
+    assert runner.invoke(app, ["simulate", CIRCLE, *SHORT, "-o", str(output), "-q"]).exit_code == 0
+    assert output.is_file()
+
+
+def test_names_too_long_for_the_file_system(tmp_path):
+    long_output = tmp_path / ("a" * 250 + ".h5")
+    assert_input_error(runner.invoke(app, ["simulate", CIRCLE, *SHORT, "-o", str(long_output)]), "longer than the file system allows")
+    long_name = ["--set", f"name={'n' * 300}"]
+    result = runner.invoke(app, ["simulate", CIRCLE, *SHORT, *long_name], catch_exceptions=False)
+    assert_input_error(result, "longer than the file system allows", "scenario `name`")
+
+
+# ---- result files given to plot and export -----------------------------------------------------------------
+
+
+def test_a_truncated_result_file(tmp_path, result_file):
+    truncated = tmp_path / "truncated.h5"
+    truncated.write_bytes(result_file.read_bytes()[:4000])
+    for command in (["plot", str(truncated), "-o", str(tmp_path / "figures")], ["export", str(truncated), "--csv", str(tmp_path / "csv")]):
+        assert_input_error(runner.invoke(app, command), f"{truncated}", "truncated or damaged")
+    assert not (tmp_path / "figures").exists() and not (tmp_path / "csv").exists()
+
+
+def test_a_foreign_hdf5_file(tmp_path):
+    foreign = tmp_path / "foreign.h5"
+    with h5py.File(foreign, "w") as file:
+        file["x"] = 1
+    assert_input_error(runner.invoke(app, ["plot", str(foreign)]), "not a cablebot result")
+    assert_input_error(runner.invoke(app, ["export", str(foreign), "--csv", str(tmp_path / "csv")]), "not a cablebot result")
+
+
+def test_a_result_with_a_missing_dataset_draws_nothing(tmp_path, result_file):
+    pytest.importorskip("matplotlib")
+    damaged = tmp_path / "damaged.h5"
+    damaged.write_bytes(result_file.read_bytes())
+    with h5py.File(damaged, "a") as file:
+        del file["cable/tension"]
+    figures = tmp_path / "figures"
+    assert_input_error(runner.invoke(app, ["plot", str(damaged), "-o", str(figures)]), "missing dataset 'cable/tension'")
+    assert not figures.exists() or not any(figures.iterdir())
+
+
+def test_a_non_utf8_baseline(tmp_path):
+    baseline = tmp_path / "baseline"
+    baseline.mkdir()
+    (baseline / "icasbot_circle.yaml").write_bytes(b"simulate:\n  status: {value: \xff}\n")
+    result = runner.invoke(app, ["check", CIRCLE, "--baseline", str(baseline), "-q"])
+    assert_input_error(result, "icasbot_circle.yaml", "expected UTF-8")
+
+
+def test_control_characters_are_named_with_their_line(tmp_path):
+    scenario = tmp_path / "nul.yaml"
+    scenario.write_text("name: ok\nrobot: icasbot\ndescription: a\x00b\n", encoding="utf-8")
+    assert_input_error(runner.invoke(app, ["validate", str(scenario)]), f"{scenario}:3:", "U+0000")
+
+
+# ---- one validation path ---------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("scenario", sorted(SCENARIOS.glob("*.yaml")), ids=lambda path: path.stem)
+def test_validate_accepts_every_shipped_scenario_without_warnings(scenario):
+    result = runner.invoke(app, ["validate", str(scenario)])
+    assert result.exit_code == 0, result.output
+    assert result.stderr == ""
+
+
+REFUSALS = [
+    ("simulate", ["--set", "simulation.duration=8.0005"], "simulation.time_step", "whole number of time steps"),
+    ("simulate", ["--set", "simulation.initial_pose=[0, 0, 0.000001, 0, 0, 0]"], "robot.cables", "ill-conditioned"),
+    ("simulate", ["--set", "controller.gains.switching_gain=0"], "controller.gains", "switching gain"),
+    ("simulate", ["--set", "controller.switching=sign", "--set", "controller.law=lqr"], "controller.gains", "lqr law"),
+    ("dlcc", ["--set", "dlcc.method=exact", "--set", "controller.model_mass=nominal"], "dlcc.method", "'exact'"),
+    ("dlcc", ["--set", "dlcc.method=exact", "--set", "controller.model_mass=known_payload", "--set",
+              "disturbance.kind=motor_torque"], "dlcc.method", "disturbance.kind"),
+    ("dlcc", ["--set", "dlcc.method=linear", "--set", "dlcc.tolerance=1e-300"], "dlcc.tolerance", "Use a larger dlcc.tolerance"),
+    ("simulate", ["--set", "simulation.duration=1e5"], "simulation.duration", "What fits"),
+]
+
+
+@pytest.mark.parametrize(("command", "overrides", "field", "words"), REFUSALS, ids=[case[2] + ":" + case[3] for case in REFUSALS])
+def test_validate_refuses_what_the_command_refuses_with_the_same_message(tmp_path, command, overrides, field, words):
+    output = tmp_path / "out" / "run.h5"
+    refused = runner.invoke(app, [command, CIRCLE, *overrides, "-o", str(output)])
+    validated = runner.invoke(app, ["validate", CIRCLE, *overrides])
+    assert_input_error(refused, f"error: {CIRCLE}: {field}: ", words)
+    assert validated.stderr == refused.stderr
+    assert validated.exit_code == 2
+    assert not output.parent.exists()
+
+
+def test_dlcc_without_a_dlcc_section(tmp_path):
+    result = runner.invoke(app, ["dlcc", CIRCLE, "-o", str(tmp_path / "x.h5")])
+    assert_input_error(result, f"{CIRCLE}: dlcc: the scenario has no dlcc section")
+
+
+# ---- size of a run ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("overrides", "field"),
+    [(["simulation.duration=1e5"], "simulation.duration"), (["simulation.time_step=1e-9"], "trajectory.duration"),
+     (["simulation.duration=1e308"], "simulation.duration"), (["simulation.duration=1e300", "simulation.record_every=1000000"], "simulation.duration")],
+)
+def test_runs_too_large_for_the_machine_are_refused_up_front(overrides, field):
+    arguments = [argument for override in overrides for argument in ("--set", override)]
+    for command in ("validate", "simulate"):
+        assert_input_error(runner.invoke(app, [command, CIRCLE, *arguments]), f"{CIRCLE}: {field}: ", "What fits: a duration of at most")
+
+
+def test_a_recording_too_large_names_record_every(monkeypatch):
+    scenario = load_scenario(CIRCLE, ["simulation.duration=1000"])  # 1e6 steps
+    grid = scenario.duration / scenario.simulation.time_step * budget.GRID_BYTES_PER_STEP
+    monkeypatch.setattr(budget, "available_memory_bytes", lambda: 3.0 * grid)  # budget 1.5 grid: the grid fits, not the trace
+    with pytest.raises(Exception) as refusal:
+        budget.check_fits(scenario, "simulate", "file.yaml")
+    assert "file.yaml: simulation.record_every:" in str(refusal.value) and "record_every of at least" in str(refusal.value)
+    fitting = int(str(refusal.value).rsplit(" ", 1)[1])
+    budget.check_fits(load_scenario(CIRCLE, ["simulation.duration=1000", f"simulation.record_every={fitting}"]), "simulate", "f")
+
+
+def test_the_estimate_counts_steps_runs_memory_and_time():
+    work = budget.estimate(load_scenario(SCENARIOS / "icasbot_circle_dlcc.yaml"), "dlcc")
+    assert work.steps == 8000 and work.kernel_runs >= 8 and work.recorded_runs == 2
+    assert 1e6 < work.memory_bytes < 1e8 and 0 < work.seconds < 10
+    assert "8000 steps" in work.describe()
+
+
+# ---- warnings ---------------------------------------------------------------------------------------------
+
+
+WARNINGS = [
+    (["robot.frame_height=1200", "trajectory.center=[0, 0, 450]"], "robot.frame_height", "millimetres"),
+    (["simulation.initial_pose=[0.05, 0, 0.45, 0, 0, 30]"], "simulation.initial_pose", "degrees"),
+    (["controller.switching=sign"], "simulation.time_step", "switching: sign"),
+    (["trajectory.center=[0.9, 0, 0.45]"], "trajectory.center", "outside every cable exit point"),
+    ([f"robot.cables.{cable}.base_point=[{x}, {y}, 1.2]" for cable, (x, y) in enumerate(
+        [(0, 0.681273), (0, 0.681273), (-0.59, -0.340637), (-0.59, -0.340637), (0.59, -0.340637), (0.59, -0.340637)])],
+     "robot.cables", "z-up frame"),
+]
+
+
+@pytest.mark.parametrize(("overrides", "field", "words"), WARNINGS, ids=[case[1] for case in WARNINGS])
+def test_implausible_values_are_warned_about_without_changing_the_exit_code(overrides, field, words):
+    arguments = [argument for override in overrides for argument in ("--set", override)]
+    result = runner.invoke(app, ["validate", CIRCLE, *arguments])
+    warnings = [line for line in result.stderr.splitlines() if line.startswith(f"warning: {CIRCLE}: {field}: ")]
+    assert warnings and words in warnings[0], result.stderr
+    assert result.exit_code in (0, 2)
+    if result.exit_code == 2:  # warned and then refused by a check of its own: both said
+        assert "error: " in result.stderr
+
+
+def test_simulate_warns_too_and_still_succeeds(tmp_path):
+    result = runner.invoke(app, ["simulate", CIRCLE, *SHORT, "--set", "controller.switching=sign", "-o", str(tmp_path / "r.h5")])
+    assert result.exit_code == 0, result.output
+    assert result.stderr.startswith(f"warning: {CIRCLE}: simulation.time_step: ")
+
+
+# ---- DLCC searches stop when their bracket stops shrinking ------------------------------------------------
+
+
+@pytest.mark.parametrize("method", ["bisect", "grid"])
+def test_a_tolerance_below_the_float_spacing_ends(method):
+    scenario = load_scenario(
+        SCENARIOS / "icasbot_circle_torque_dlcc.yaml",
+        [f"dlcc.method={method}", "dlcc.tolerance=1e-300", "simulation.time_step=0.005", "controller.model_mass=nominal"],
+    )
+    result = find_dlcc(scenario)
+    assert any("stopped shrinking" in warning for warning in result.warnings), result.warnings
+    bracket = result.binding.payload_mass - result.capacity
+    assert 0 < bracket <= 4 * np.spacing(result.capacity)
+
+
+# ---- first hour -------------------------------------------------------------------------------------------
+
+
+def test_version():
+    from cablebot_cli import __version__
+
+    result = runner.invoke(app, ["--version"])
+    assert result.exit_code == 0 and result.stdout == f"cablebot {__version__}\n"
+
+
+def test_result_objects_print_briefly(result_file):
+    from cablebot_cli.results import read_result
+
+    text = repr(read_result(result_file).run())
+    assert len(text) < 3000 and "array(shape=(251, 6), dtype=float64)" in text and "status='completed'" in text
+
+
+def test_export_writes_one_wide_table_with_units_and_refuses_to_overwrite(tmp_path, result_file):
+    directory = tmp_path / "csv"
+    assert runner.invoke(app, ["export", str(result_file), "--csv", str(directory), "-q"]).exit_code == 0
+    lines = (directory / "run.csv").read_text(encoding="utf-8").splitlines()
+    header = lines[0].split(",")
+    assert header[0] == "time [s]" and "pose x [m]" in header and "pose roll [rad]" in header
+    assert "motor/torque motor 1 [N m]" in header and "cable/tension cable 6 [N]" in header
+    assert len(lines) == 1 + 251
+    assert_input_error(runner.invoke(app, ["export", str(result_file), "--csv", str(directory)]), "refusing to overwrite")
+    assert runner.invoke(app, ["export", str(result_file), "--csv", str(directory), "--force", "-q"]).exit_code == 0
