@@ -347,7 +347,19 @@ def _load_scenarios(paths: Sequence[Path]) -> dict[Path, Scenario]:
     for first, second in zip(ordered, ordered[1:]):
         if first.stem == second.stem:
             raise InputError(f"{first} and {second} would share the baseline {first.stem}.yaml; rename one of them")
-    return {path: load_scenario(path) for path in ordered}
+    scenarios = {path: load_scenario(path) for path in ordered}
+    for path, scenario in scenarios.items():
+        _preflight_both(path, scenario)
+    return scenarios
+
+
+def _preflight_both(path: Path, scenario: Scenario) -> None:
+    """The checks `simulate` (and `dlcc`, with a dlcc section) make, before any worker starts."""
+    from cablebot_cli.preflight import preflight
+
+    preflight(scenario, "simulate", str(path))
+    if scenario.dlcc is not None:
+        preflight(scenario, "dlcc", str(path))
 
 
 def _refuse_orphan_baselines(scenario_paths: Sequence[Path], baseline_dir: Path) -> None:
