@@ -187,6 +187,7 @@ class OutputSet:
         self.force = force
         self.staging: Path | None = None
         self.committed: list[Path] = []
+        self._created: list[Path] = []  # directories __enter__ created, removed again by `discard`
 
     def _relative(self, target: Path) -> Path:
         """`target` relative to the set's directory (ValueError when it lies elsewhere)."""
@@ -200,6 +201,7 @@ class OutputSet:
 
     def __enter__(self) -> OutputSet:
         self.check()
+        self._created = [path for path in (self.directory, *self.directory.parents) if not path.exists()]
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
         except OSError as error:
@@ -238,6 +240,11 @@ class OutputSet:
         if self.staging is not None:
             shutil.rmtree(self.staging, ignore_errors=True)
             self.staging = None
+        for directory in self._created:  # innermost first; only if still empty (another writer may use it)
+            try:
+                directory.rmdir()
+            except OSError:
+                break
 
     def __exit__(
         self, kind: type[BaseException] | None, error: BaseException | None, traceback: TracebackType | None

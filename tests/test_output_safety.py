@@ -192,3 +192,12 @@ def test_staging_of_a_live_process_is_left_alone(tmp_path):
     staging.mkdir()
     clean_debris(tmp_path)
     assert staging.is_dir()
+
+
+def test_a_discarded_set_removes_the_directories_it_created(tmp_path):
+    target = tmp_path / "new" / "deeper" / "run.h5"
+    with pytest.raises(RuntimeError):
+        with OutputSet(target.parent, expected=[target]) as output:
+            output.staged(target).write_text("partial", encoding="utf-8")
+            raise RuntimeError("the computation failed")
+    assert list(tmp_path.iterdir()) == []
