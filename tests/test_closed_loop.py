@@ -1,4 +1,4 @@
-"""The closed loop against docs/model.md §7 checks 9, 14 (errors), 15 and 16, and the simulator's contracts.
+"""The closed loop against MODEL.md §7 checks 9, 14 (errors), 15 and 16, and the simulator's contracts.
 
 All runs go through `simulator.simulate`/`run_payloads`, the functions `cablebot simulate` uses.
 """
@@ -101,7 +101,7 @@ def test_torque_disturbance_with_a_thin_boundary_layer_is_rejected():
 def test_acceleration_disturbance_gives_the_linear_steady_state_amplitude():
     """Check 16, acceleration reading: in the band each DOF is ë + k_d ė + k_p e = d(t), so the steady error
     amplitude is A/|k_p − ω² + j k_d ω| = 0.5/|375 + 200j| = 1.18 mm per DOF, √3× that for the three in-phase
-    translations: 2.04 mm (docs/model.md rounds to "≤ 2 mm"). The start transient may add a little: 5%."""
+    translations: 2.04 mm (MODEL.md rounds to "≤ 2 mm"). The start transient may add a little: 5%."""
     monitors = simulate(load_scenario(DISTURBED, ["disturbance.kind=acceleration", "controller.boundary_layer=10.0"])).monitors
     steady_amplitude = np.sqrt(3) * 0.5 / abs(400 - 25 + 1j * 40 * 5)
     assert monitors.max_position_error == pytest.approx(steady_amplitude, rel=0.05)
