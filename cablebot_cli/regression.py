@@ -37,9 +37,9 @@ from typing import Any, Literal
 import yaml
 
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import NumberFriendlyYamlLoader, atomic_write_text
+from cablebot_cli.files import atomic_write_text
 from cablebot_cli.summary import SummaryRow
-from cablebot_cli.scenario import Scenario, load_scenario
+from cablebot_cli.scenario import Scenario, load_scenario, read_yaml_document
 
 DEFAULT_SCENARIO_DIRECTORY = Path("scenarios")
 
@@ -222,11 +222,10 @@ def read_baseline(path: Path) -> Baseline:
         raise InputError(f"{path}: malformed baseline, expected UTF-8 text, found an undecodable byte at offset "
                          f"{error.start}") from None
     try:
-        document = yaml.load(text, Loader=NumberFriendlyYamlLoader)
-    except RecursionError:
-        raise InputError(f"{path}: malformed baseline, nested too deeply") from None
-    except yaml.YAMLError as error:
-        raise InputError(f"{path}: malformed baseline, not valid YAML: {' '.join(str(error).split())}") from None
+        document = read_yaml_document(text, str(path))
+    except InputError as error:
+        where, _, problem = str(error).partition(": ")
+        raise InputError(f"{where}: malformed baseline, {problem}") from None
     try:
         return _parse_baseline(document)
     except ValueError as error:

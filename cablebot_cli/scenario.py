@@ -724,6 +724,12 @@ def _scenario_from_text(text: str, source: str, overrides: Sequence[str]) -> Sce
 _DataPath = tuple[Union[str, int], ...]
 
 
+def read_yaml_document(text: str, source: str) -> Any:
+    """The data of one YAML document, refusing hostile text like a scenario file (ScenarioError naming
+    `source`): for YAML that is not a scenario, such as a baseline or a result file's `scenario_yaml`."""
+    return _parse_yaml(text, source)[0]
+
+
 def _refuse_hostile_text(text: str, source: str) -> None:
     """Refuse text too long to be a scenario, or holding control characters (named with their line)."""
     if len(text) > MAX_SCENARIO_BYTES:

@@ -7,6 +7,7 @@ scenario has a `dlcc:` section, so these tests do not depend on the DLCC search 
 
 import itertools
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -181,7 +182,7 @@ def test_a_baseline_without_a_scenario_is_an_input_error(tmp_path, baselines, mo
 @pytest.mark.parametrize(
     "text, problem",
     [
-        ("simulate: {status: [completed\n", "not valid YAML"),
+        ("simulate: {status: [completed\n", "invalid YAML"),
         ("- simulate\n", "expected a mapping of command (simulate, dlcc) to figures, found ['simulate'] (a list)"),
         ("simulat: {}\n", "unknown command 'simulat'; expected simulate or dlcc"),
         ("simulate: {status: {value: completed}}\n", "simulate.status: missing key 'unit'"),
@@ -196,7 +197,7 @@ def test_a_malformed_baseline_is_an_input_error_naming_the_file(baselines, scena
     path.write_text(text, encoding="utf-8")
     result = check("--baseline", baselines, "--jobs", 1, scenario)
     assert result.exit_code == 2, result.output
-    assert result.stderr.startswith(f"error: {path}: malformed baseline")
+    assert re.match(rf"error: {re.escape(str(path))}(:\d+)?: malformed baseline", result.stderr), result.stderr
     assert problem in result.stderr
 
 

@@ -393,7 +393,7 @@ def test_failed_write_leaves_no_file_and_no_temporary(tmp_path, run, gains, monk
     with pytest.raises(RuntimeError, match="simulated"):
         write(tmp_path / "out" / "run.h5", run, gains)
 
-    assert list((tmp_path / "out").iterdir()) == []
+    assert not (tmp_path / "out").exists()  # the directory the write created is gone with its staging
 
 
 def test_failed_forced_write_keeps_the_previous_file(tmp_path, run, gains, monkeypatch):

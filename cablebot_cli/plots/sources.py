@@ -5,11 +5,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import yaml
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Recording, Run
 from cablebot_cli.results import ResultFile
+from cablebot_cli.scenario import read_yaml_document
 
 
 @dataclass(frozen=True)
@@ -32,8 +32,10 @@ class ErrorBound:
 
 def error_bound(result: ResultFile) -> ErrorBound | None:
     """The error bound of the resolved scenario stored in the file (`limits.position_error`), None without one."""
-    scenario = yaml.safe_load(result.attrs.get("scenario_yaml") or "") or {}
-    limits = scenario.get("limits") or {}
+    scenario = read_yaml_document(str(result.attrs.get("scenario_yaml") or ""), f"{result.path} (scenario_yaml)")
+    limits = (scenario.get("limits") if isinstance(scenario, dict) else None) or {}
+    if not isinstance(limits, dict):
+        raise InputError(f"{result.path}: the scenario_yaml attribute has no limits mapping")
     bound = limits.get("position_error")
     if bound is None:
         return None
