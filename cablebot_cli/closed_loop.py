@@ -1,13 +1,13 @@
 """The compiled closed loop: plant + controller + monitors, integrated by fixed-step RK4 over a batch of payloads.
 
-This is the hot path (DESIGN.md §4). Everything that does not depend on the state — the reference X_d, Ẋ_d, Ẍ_d
+This is the hot path. Everything that does not depend on the state — the reference X_d, Ẋ_d, Ẍ_d
 and the disturbances — arrives pre-sampled on the half-step grid t_j = j·dt/2 (j = 0 … 2n), so that the RK4
 stages of step k read rows 2k (t_k), 2k+1 (t_k + dt/2) and 2k+2 (t_k + dt). The controller and the plant share one
-kinematics evaluation per stage. Monitors reduce inside the loop (MODEL.md §6 `check`), so a DLCC trial needs no
+kinematics evaluation per stage. Monitors reduce inside the loop (docs/model.md §6 `check`), so a DLCC trial needs no
 time series and stops at its first violation; a recording run fills a preallocated trace.
 
-Sizes: n DOFs (the robot class's coordinates of X, MODEL.md §9) and m ≥ n cables. With m = n the controller
-solves S_jᵀT = −F directly (Part I); with m > n the tension distribution chooses T (MODEL.md §10).
+Sizes: n DOFs (the robot class's coordinates of X, docs/model.md §9) and m ≥ n cables. With m = n the controller
+solves S_jᵀT = −F directly (Part I); with m > n the tension distribution chooses T (docs/model.md §10).
 
 Batch axis: element b carries payload b (its own plant mass/inertia and controller model mass/inertia);
 slices of the batch run in parallel on the cores.
@@ -58,7 +58,7 @@ cable) or 1 wide; `_record_sample` writes them in this order and `trace_channel`
 
 
 class RobotArrays(NamedTuple):
-    """The robot in SI units, frame F (MODEL.md §1–3, §9): n DOFs, m cables. Per-motor quantities are (m,)."""
+    """The robot in SI units, frame F (docs/model.md §1–3, §9): n DOFs, m cables. Per-motor quantities are (m,)."""
 
     coordinates: np.ndarray  # (n,) int, indices into X = (x, y, z, ψ, θ, φ) of the class's DOFs
     translational_count: int  # the first this many DOFs are positions [m], the rest angles [rad]
@@ -77,7 +77,7 @@ class RobotArrays(NamedTuple):
 
 
 class ControllerArrays(NamedTuple):
-    """Control law, switching mode, per-DOF gains (n,) (MODEL.md §4) and the tension distribution (§10)."""
+    """Control law, switching mode, per-DOF gains (n,) (docs/model.md §4) and the tension distribution (§10)."""
 
     law: int  # smc.LAW_*
     switching_mode: int  # smc.SWITCHING_*
@@ -91,7 +91,7 @@ class ControllerArrays(NamedTuple):
 
 
 class LimitArrays(NamedTuple):
-    """Constraints and divergence monitors (MODEL.md §6). Absent bounds are +inf (or −inf for min_tension)."""
+    """Constraints and divergence monitors (docs/model.md §6). Absent bounds are +inf (or −inf for min_tension)."""
 
     position_error_bound: float  # E on ‖e_xyz‖ [m]
     dof_error_bound: np.ndarray  # (n,) bounds on |e_j| [m, rad]
@@ -444,7 +444,7 @@ def _integrate_one(
     record_every: int,
     out: BatchOutput,
 ) -> None:
-    """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of MODEL.md §6 at every step."""
+    """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of docs/model.md §6 at every step."""
     dof_count = robot.coordinates.shape[0]
     cable_count = robot.base_points.shape[0]
     state_size = 2 * dof_count
@@ -558,7 +558,7 @@ def _integrate_one(
             if tension[motor] < 0.0 and first_slack_step < 0:
                 first_slack_step = step
 
-        # Constraints (MODEL.md §6, §10): the first violation is the run's event.
+        # Constraints (docs/model.md §6, §10): the first violation is the run's event.
         violation = STATUS_COMPLETED
         violation_index = -1
         violation_value = np.nan

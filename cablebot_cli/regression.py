@@ -37,9 +37,9 @@ from typing import Any, Literal
 import yaml
 
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import NumberFriendlyYamlLoader, atomic_write_text
+from cablebot_cli.files import atomic_write_text
 from cablebot_cli.summary import SummaryRow
-from cablebot_cli.scenario import Scenario, load_scenario
+from cablebot_cli.scenario import Scenario, load_scenario, read_yaml_document
 
 DEFAULT_SCENARIO_DIRECTORY = Path("scenarios")
 
@@ -218,10 +218,14 @@ def read_baseline(path: Path) -> Baseline:
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise InputError(f"{path}: cannot read the baseline: {error.strerror}") from None
+    except UnicodeDecodeError as error:
+        raise InputError(f"{path}: malformed baseline, expected UTF-8 text, found an undecodable byte at offset "
+                         f"{error.start}") from None
     try:
-        document = yaml.load(text, Loader=NumberFriendlyYamlLoader)
-    except yaml.YAMLError as error:
-        raise InputError(f"{path}: malformed baseline, not valid YAML: {' '.join(str(error).split())}") from None
+        document = read_yaml_document(text, str(path))
+    except InputError as error:
+        where, _, problem = str(error).partition(": ")
+        raise InputError(f"{where}: malformed baseline, {problem}") from None
     try:
         return _parse_baseline(document)
     except ValueError as error:
@@ -342,7 +346,19 @@ def _load_scenarios(paths: Sequence[Path]) -> dict[Path, Scenario]:
     for first, second in zip(ordered, ordered[1:]):
         if first.stem == second.stem:
             raise InputError(f"{first} and {second} would share the baseline {first.stem}.yaml; rename one of them")
-    return {path: load_scenario(path) for path in ordered}
+    scenarios = {path: load_scenario(path) for path in ordered}
+    for path, scenario in scenarios.items():
+        _preflight_both(path, scenario)
+    return scenarios
+
+
+def _preflight_both(path: Path, scenario: Scenario) -> None:
+    """The checks `simulate` (and `dlcc`, with a dlcc section) make, before any worker starts."""
+    from cablebot_cli.preflight import preflight
+
+    preflight(scenario, "simulate", str(path))
+    if scenario.dlcc is not None:
+        preflight(scenario, "dlcc", str(path))
 
 
 def _refuse_orphan_baselines(scenario_paths: Sequence[Path], baseline_dir: Path) -> None:

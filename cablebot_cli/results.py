@@ -1,4 +1,4 @@
-"""Result files: the HDF5 layout of DESIGN.md §3.3, its writers and its reader (the tables are in `summary`).
+"""Result files: the HDF5 layout (README, Outputs), its writers and its reader (the tables are in `summary`).
 
 Everything here takes plain values (a `Run`, a gains object, text) and knows nothing of the scenario
 schema, the simulator kernel or the CLI.
@@ -31,13 +31,13 @@ A simulation file adds, at its root:
   attribute `<quantity>` holds the value (float64, string or bool) and `<quantity>.unit` its unit
   ("" for dimensionless figures and text). `ResultFile.summary()` reads them back as `SummaryRow`s.
 
-Files are written to a temporary file beside the target and renamed onto it (`atomic_h5_file`), so an
-interrupted write never leaves a half-written file under the requested name.
+A result file and its summary tables are one output set (`cablebot_cli.output_set`): written in a private
+staging directory and committed together under a lock, the HDF5 file last, so that an interrupted or racing
+write never leaves a half-written file or a mixed set under the requested names.
 """
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -50,7 +50,9 @@ import numpy as np
 
 from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import StrPath, refuse_overwrite, temporary_path
+from cablebot_cli.files import StrPath
+from cablebot_cli.interrupts import raise_if_interrupted
+from cablebot_cli.output_set import OutputSet
 from cablebot_cli.outcome import DOF_NAMES, DlccResult, Monitors, Recording, Run
 from cablebot_cli.summary import SummaryRow, event_value_unit, summary_table_paths, write_summary_tables
 
@@ -84,23 +86,17 @@ _COMPRESSION = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
 def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
     """Yield a new, writable HDF5 file that appears at `path` only when the `with` block succeeds.
 
-    The file is created as `.<name>.tmp-<pid>` in the target's directory (created if missing), closed,
-    then renamed onto `path` with `os.replace`. If the block raises (or is interrupted), the temporary
-    file is removed and `path` is left as it was. Groups and attributes keep their creation order.
+    The file is written in a private staging directory beside the target and committed as an `OutputSet`
+    (locked existence check and rename). If the block raises (or is interrupted), nothing is left behind and
+    `path` is as it was. Groups and attributes keep their creation order.
 
     Raises InputError if `path` exists and `force` is False.
     """
     target = Path(path)
-    refuse_overwrite([target], force=force)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    temporary = temporary_path(target)
-    try:
-        with h5py.File(temporary, "w", track_order=True) as file:
+    with OutputSet(target.parent, expected=[target], force=force) as output:
+        with h5py.File(output.staged(target), "w", track_order=True) as file:
             yield file
-        os.replace(temporary, target)
-    except BaseException:
-        temporary.unlink(missing_ok=True)
-        raise
+        raise_if_interrupted()
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -178,7 +174,7 @@ _RECORDING_SPECS: tuple[_DatasetSpec, ...] = (
                  "condition number of the cable Jacobian S_j = dq/dX (infinity norm when square, "
                  "sqrt of the 1-norm one of S_j^T S_j with more cables than DOFs)"),
 )
-"""Recording field → dataset of a run group (DESIGN.md §3.3)."""
+"""Recording field → dataset of a run group."""
 
 _MONITOR_SPECS: tuple[_DatasetSpec, ...] = (
     _DatasetSpec("monitors/status", "status", _NOT_A_QUANTITY,
@@ -298,7 +294,7 @@ def _write_monitors(group: h5py.Group, monitors: Monitors) -> None:
 
 
 def _write_recording(group: h5py.Group, recording: Recording, dof_names: Sequence[str]) -> None:
-    """Write every Recording time series into `group` at its DESIGN.md §3.3 path, gzip-compressed."""
+    """Write every Recording time series into `group` at its layout path, gzip-compressed."""
     for spec in _RECORDING_SPECS:
         values = np.asarray(getattr(recording, spec.field))
         _write_spec(group, spec, values, units=spec.units, compress=True, dof_names=dof_names, scales=group,
@@ -384,7 +380,7 @@ def write_root_attributes(
     status: str,
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
 ) -> None:
-    """Write the root attributes of DESIGN.md §3.3 (plus `scenario_name`, `layout_version` and extras).
+    """Write the root attributes (README, Outputs) (plus `scenario_name`, `layout_version` and extras).
 
     `created_utc` is the current UTC time in ISO 8601. Raises ValueError if `kind` is unknown or an
     extra attribute would replace a standard one.
@@ -420,6 +416,7 @@ def write_simulation(
     status: str,
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
+    output_set: OutputSet | None = None,
 ) -> Path:
     """Write the result of `cablebot simulate`: the HDF5 file and its CSV and Markdown summary tables.
 
@@ -435,8 +432,10 @@ def write_simulation(
     extra_root_attrs : further root attributes (e.g. library versions).
     force : replace existing outputs. Without it, InputError is raised before anything is written if
         the HDF5 file or either summary table exists.
+    output_set : stage the files into this `OutputSet` (whose owner commits it, e.g. with figures); by
+        default they form an output set of their own, committed before returning.
 
-    Every file is written to a temporary file and renamed; on failure no temporary file is left.
+    The files appear together or not at all (`cablebot_cli.output_set`); on failure nothing is left.
     Returns the HDF5 path.
     """
     return _write_result_file(
@@ -453,6 +452,7 @@ def write_simulation(
         force=force,
         dof_names=run.monitors.dof_names,
         cable_count=run.monitors.min_tension.size,
+        output_set=output_set,
     )
 
 
@@ -471,11 +471,21 @@ def _write_result_file(
     force: bool,
     dof_names: Sequence[str],
     cable_count: int,
+    output_set: OutputSet | None = None,
 ) -> Path:
-    """The part every result file shares: refuse to overwrite, then atomically the root attributes, the
-    kind-specific body, the gains and the summary, then the summary tables beside it."""
-    refuse_overwrite([target, *summary_table_paths(target)], force=force)
-    with atomic_h5_file(target, force=force) as file:
+    """The part every result file shares: the root attributes, the kind-specific body, the gains and the
+    summary, and the summary tables beside it, written into `output_set` (committed by its owner) or, without
+    one, into a new output set committed here (refusing existing outputs unless `force`)."""
+    if output_set is None:
+        with OutputSet(target.parent, expected=[target, *summary_table_paths(target)], force=force) as output:
+            _write_result_file(
+                target, kind=kind, status=status, write_body=write_body, scenario_name=scenario_name,
+                scenario_yaml=scenario_yaml, scenario_sha256=scenario_sha256, gains=gains,
+                summary_rows=summary_rows, extra_root_attrs=extra_root_attrs, force=force, output_set=output,
+            )
+        return target
+    staged = output_set.staged(target)
+    with h5py.File(staged, "w", track_order=True) as file:
         write_root_attributes(
             file,
             kind=kind,
@@ -490,13 +500,21 @@ def _write_result_file(
             _write_axis_scales(file, dof_names, cable_count)
         write_gains_group(file, gains, dof_names)
         write_summary_group(file, summary_rows)
-    write_summary_tables(target, summary_rows, force=force)
+    raise_if_interrupted()
+    write_summary_tables(staged, summary_rows, force=True)
     return target
 
 
 # ---------------------------------------------------------------------------------------------------
-# DLCC result (DESIGN.md §3.3 `dlcc/`, §3.4)
+# DLCC result (`dlcc/`)
 # ---------------------------------------------------------------------------------------------------
+
+BINDING_INDEX_CONVENTION = (
+    "1-based, as tables name them: motor number (torque_limit), cable number (min_tension) or DOF number "
+    "1..6 = x, y, z, roll, pitch, yaw (error_bound); 0 when none. The index datasets (history/index, "
+    "monitors/event_index, profile/binding_motor) are 0-based, as their descriptions say."
+)
+"""The `dlcc/binding_index.convention` attribute: how `dlcc/binding_index` numbers what binds."""
 
 DLCC_LAST_FEASIBLE = "dlcc/last_feasible"
 DLCC_FIRST_INFEASIBLE = "dlcc/first_infeasible"
@@ -529,7 +547,8 @@ def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
         "payload_min": float(result.payload_min),
         "payload_max": float(result.payload_max),
         "binding_constraint": binding.constraint if binding else "none",
-        "binding_index": int(binding.index) if binding else -1,
+        "binding_index": int(binding.index) + 1 if binding and binding.index >= 0 else 0,
+        "binding_index.convention": BINDING_INDEX_CONVENTION,
         "binding_time": float(binding.time) if binding else float("nan"),
         "binding_payload": float(binding.payload_mass) if binding else float("nan"),
         "monotone": bool(result.monotone),
@@ -580,6 +599,7 @@ def write_dlcc(
     cable_count: int,
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
+    output_set: OutputSet | None = None,
 ) -> Path:
     """Write the result of `cablebot dlcc` (kind "dlcc", root status = the search outcome) and its summary
     tables, atomically, with the same refusal rules as `write_simulation`; `dof_names` and `cable_count` label
@@ -598,6 +618,7 @@ def write_dlcc(
         force=force,
         dof_names=dof_names,
         cable_count=cable_count,
+        output_set=output_set,
     )
 
 
@@ -724,6 +745,17 @@ def read_result(path: StrPath) -> ResultFile:
         raise InputError(f"{source}: no such result file")
     if not h5py.is_hdf5(source):
         raise InputError(f"{source} is not an HDF5 file")
+    try:
+        return _read_result_file(source)
+    except InputError:
+        raise
+    except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+        # h5py reports a truncated or damaged file as one of these, from wherever the damage is first read.
+        raise InputError(f"{source}: cannot read the result file (truncated or damaged HDF5?): {error}") from None
+
+
+def _read_result_file(source: Path) -> ResultFile:
+    """The body of `read_result`, letting h5py's errors through."""
     datasets: dict[str, np.ndarray] = {}
     dataset_attrs: dict[str, dict[str, Any]] = {}
     with h5py.File(source, "r") as file:

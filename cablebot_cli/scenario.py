@@ -1,7 +1,7 @@
 """The scenario file: a pydantic schema of the YAML, and the loader that turns a file into a `Scenario`.
 
 A `Scenario` is frozen, fully validated and in SI units; it is the only thing that crosses from input to
-computation (DESIGN.md §2). Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of MODEL.md §1.1: origin at
+computation. Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of docs/model.md §1.1: origin at
 the base centroid, z pointing DOWN from the base plane [R1], so the floor lies at z = robot.frame_height.
 
 Typing is strict: a number must be written as a number (not "0.5", not true), NaN and ±inf are rejected,
@@ -20,6 +20,8 @@ import difflib
 import hashlib
 import math
 import os
+import re
+import sys
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -386,7 +388,7 @@ class SlidingGains(_Section):
 
 
 class LinearGains(_Section):
-    """The gains of the linear law a = Ẍ_d − k_d ė − k_p e given directly (MODEL.md §4.2)."""
+    """The gains of the linear law a = Ẍ_d − k_d ė − k_p e given directly (docs/model.md §4.2)."""
 
     design: Literal["linear"] = Field("linear", description="Selects gains given as stiffness k_p and damping k_d.")
     stiffness: PositivePerDof = Field(description="Stiffness k_p, 1/s²; one value or one per DOF.")
@@ -420,7 +422,7 @@ class Controller(_Section):
     law: Literal["smc", "lqr"] = Field(
         "smc",
         description="smc: the sliding-mode law of Eq. 12; lqr: feedback linearisation, the linear law "
-        "a = Ẍ_d − k_d ė − k_p e with the same computed-torque map (MODEL.md §4.2; the SMC equals it inside its "
+        "a = Ẍ_d − k_d ė − k_p e with the same computed-torque map (docs/model.md §4.2; the SMC equals it inside its "
         "boundary layer), used for point-to-point control and as the paper's comparison controller.",
     )
     switching: Literal["sat", "paper", "sign"] = Field(
@@ -471,7 +473,7 @@ class CircleTrajectory(_Section):
 
 
 class SetPointTrajectory(_Section):
-    """Point-to-point regulation (MODEL.md §5): start at rest at `start`, constant reference `target`."""
+    """Point-to-point regulation (docs/model.md §5): start at rest at `start`, constant reference `target`."""
 
     kind: Literal["set_point"] = Field("set_point", description="Selects point-to-point regulation.")
     start: Pose = Field(
@@ -479,7 +481,7 @@ class SetPointTrajectory(_Section):
         "x, y, z in m, ψ, θ, φ in rad)."
     )
     target: Pose = Field(description="Constant reference pose X_d in frame F, one value per DOF of the robot class.")
-    duration: PositiveFloat = Field(description="Simulated time, s (MODEL.md §5 uses 15 s).")
+    duration: PositiveFloat = Field(description="Simulated time, s (docs/model.md §5 uses 15 s).")
 
     def _key_poses(self) -> Iterator[tuple[tuple[str, ...], tuple[float, ...]]]:
         yield ("start",), self.start
@@ -551,7 +553,7 @@ class MotorTorqueDisturbance(_Section):
 
 
 class AccelerationDisturbance(_Section):
-    """A sinusoidal acceleration A_j sin(ω_j t + φ_j) added to each DOF (MODEL.md §7 check 16)."""
+    """A sinusoidal acceleration A_j sin(ω_j t + φ_j) added to each DOF (docs/model.md §7 check 16)."""
 
     kind: Literal["acceleration"] = Field("acceleration", description="Selects a sinusoidal acceleration per DOF.")
     per_dof_fields: ClassVar[tuple[str, ...]] = ("amplitude", "frequency", "phase")
@@ -614,7 +616,7 @@ class Limits(_Section):
     )
     max_pitch: Annotated[FiniteFloat, Field(gt=0, lt=math.pi / 2)] = Field(
         math.radians(80.0),
-        description="Pitch |θ| at or beyond which the Euler coordinates count as singular, rad (MODEL.md §1.1; "
+        description="Pitch |θ| at or beyond which the Euler coordinates count as singular, rad (docs/model.md §1.1; "
         "default 80°).",
     )
 
@@ -641,7 +643,7 @@ class Limits(_Section):
 
 
 class Dlcc(_Section):
-    """A Dynamic Load Carrying Capacity search over the payload mass (MODEL.md §6)."""
+    """A Dynamic Load Carrying Capacity search over the payload mass (docs/model.md §6)."""
 
     method: Literal["grid", "linear", "bisect", "exact"] = Field(
         "grid",
@@ -834,7 +836,25 @@ def load_scenario(path: str | os.PathLike, overrides: Sequence[str] = ()) -> Sce
     return _scenario_from_text(_read_text(source), str(source), overrides)
 
 
+MAX_SCENARIO_BYTES = 1 << 20
+"""Largest scenario file read, bytes (1 MiB; the shipped ones are about 2 kB)."""
+MAX_YAML_NODES = 50_000
+"""Most YAML nodes a document may expand to, counting every alias as a copy of what it names ("billion laughs")."""
+MAX_YAML_DEPTH = 64
+"""Deepest nesting of YAML collections a document may have."""
+_CONTROL_CHARACTERS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+"""Characters a scenario must not hold: C0 and C1 controls other than tab, line feed and carriage return."""
+
+
 def _read_text(path: Path) -> str:
+    try:
+        size = path.stat().st_size
+    except OSError:
+        size = 0  # let the read below report the problem
+    if size > MAX_SCENARIO_BYTES:
+        raise ScenarioError(
+            f"{path}: the file is {size} bytes; a scenario may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
+        )
     try:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:
@@ -868,11 +888,100 @@ def _scenario_from_text(text: str, source: str, overrides: Sequence[str]) -> Sce
 _DataPath = tuple[Union[str, int], ...]
 
 
+def read_yaml_document(text: str, source: str) -> Any:
+    """The data of one YAML document, refusing hostile text like a scenario file (ScenarioError naming
+    `source`): for YAML that is not a scenario, such as a baseline or a result file's `scenario_yaml`."""
+    return _parse_yaml(text, source)[0]
+
+
+def _refuse_hostile_text(text: str, source: str) -> None:
+    """Refuse text too long to be a scenario, or holding control characters (named with their line)."""
+    if len(text) > MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{source}: the text has {len(text)} characters; a scenario may have at most {MAX_SCENARIO_BYTES}")
+    control = _CONTROL_CHARACTERS.search(text)
+    if control is not None:
+        line = text.count("\n", 0, control.start()) + 1
+        column = control.start() - (text.rfind("\n", 0, control.start()) + 1) + 1
+        raise ScenarioError(
+            f"{source}:{line}: expected printable text, found the control character U+{ord(control.group()):04X} "
+            f"at column {column}"
+        )
+
+
+_BRACKETS = re.compile(r"[\[\]{}\n#]")
+
+
+def _refuse_deep_flow_nesting(text: str, source: str) -> None:
+    """Refuse `[[[[...]]]]`-style nesting deeper than `MAX_YAML_DEPTH` before the parser sees it (PyYAML's
+    scanner takes time quadratic in the flow depth). Brackets in comments are skipped; brackets inside quoted
+    strings are counted, which errs towards refusing only absurd files."""
+    depth, line, in_comment = 0, 1, False
+    for match in _BRACKETS.finditer(text):
+        character = match.group()
+        if character == "\n":
+            line, in_comment = line + 1, False
+        elif in_comment:
+            continue
+        elif character == "#":
+            in_comment = True
+        elif character in "[{":
+            depth += 1
+            if depth > MAX_YAML_DEPTH:
+                raise ScenarioError(f"{source}:{line}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels")
+        else:
+            depth = max(0, depth - 1)
+
+
+def _refuse_explosive_nodes(root: yaml.Node, source: str) -> None:
+    """Refuse a document whose aliases expand it beyond `MAX_YAML_NODES` nodes, that nests deeper than
+    `MAX_YAML_DEPTH`, or whose aliases refer to themselves; counted on the node graph, without expanding it."""
+    expanded: dict[int, int] = {}
+
+    def count(node: yaml.Node, depth: int, open_nodes: frozenset[int]) -> int:
+        if id(node) in open_nodes:
+            raise ScenarioError(f"{source}:{node.start_mark.line + 1}: invalid YAML: an alias refers to itself")
+        if depth > MAX_YAML_DEPTH:
+            raise ScenarioError(
+                f"{source}:{node.start_mark.line + 1}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels"
+            )
+        if id(node) in expanded:
+            return expanded[id(node)]
+        if isinstance(node, yaml.MappingNode):
+            children = [child for pair in node.value for child in pair]
+        elif isinstance(node, yaml.SequenceNode):
+            children = list(node.value)
+        else:
+            children = []
+        inner = open_nodes | {id(node)}
+        total = 1 + sum(count(child, depth + 1, inner) for child in children)
+        if total > MAX_YAML_NODES:
+            raise ScenarioError(
+                f"{source}:{node.start_mark.line + 1}: invalid YAML: the document expands to more than "
+                f"{MAX_YAML_NODES} values (aliases repeating aliases?)"
+            )
+        expanded[id(node)] = total
+        return total
+
+    count(root, 0, frozenset())
+
+
 def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
-    """The data of a YAML document, and the 1-based line of every mapping key and sequence item in it."""
-    loader = NumberFriendlyYamlLoader(text)
+    """The data of a YAML document, and the 1-based line of every mapping key and sequence item in it.
+
+    Hostile documents are refused before they are built: see `_refuse_hostile_text` and
+    `_refuse_explosive_nodes`."""
+    _refuse_hostile_text(text, source)
+    _refuse_deep_flow_nesting(text, source)
+    loader = None
+    recursion_limit = sys.getrecursionlimit()
+    # The YAML composer recurses once per nesting level; a tight limit turns a 100 000-deep document into a
+    # prompt RecursionError instead of seconds of recursion (the depth is then refused below).
+    sys.setrecursionlimit(min(recursion_limit, _stack_depth() + _PARSER_STACK_HEADROOM))
     try:
+        loader = NumberFriendlyYamlLoader(text)
         root = loader.get_single_node()
+        if root is not None:
+            _refuse_explosive_nodes(root, source)
         key_lines = _key_lines(root, source) if root is not None else {}
         data = loader.construct_document(root) if root is not None else None
     except yaml.MarkedYAMLError as error:
@@ -881,9 +990,28 @@ def _parse_yaml(text: str, source: str) -> tuple[Any, dict[_DataPath, int]]:
         raise ScenarioError(f"{where}: invalid YAML: {error.problem or error.context}") from None
     except yaml.YAMLError as error:
         raise ScenarioError(f"{source}: invalid YAML: {error}") from None
+    except RecursionError:
+        raise ScenarioError(f"{source}: invalid YAML: nested deeper than {MAX_YAML_DEPTH} levels") from None
+    except ValueError as error:
+        # A number PyYAML cannot convert, e.g. an integer of more than 4300 digits.
+        raise ScenarioError(f"{source}: invalid YAML: {error}") from None
     finally:
-        loader.dispose()
+        sys.setrecursionlimit(recursion_limit)
+        if loader is not None:
+            loader.dispose()
     return data, key_lines
+
+
+_PARSER_STACK_HEADROOM = 1000
+"""Stack frames the YAML parser may use beyond the caller's: ample for `MAX_YAML_DEPTH` levels."""
+
+
+def _stack_depth() -> int:
+    """Frames on the current thread's stack."""
+    frame, depth = sys._getframe(), 0
+    while frame is not None:
+        frame, depth = frame.f_back, depth + 1
+    return depth
 
 
 def _key_lines(node: yaml.Node, source: str, path: _DataPath = (), open_nodes: frozenset = frozenset()) -> dict:
@@ -979,10 +1107,11 @@ def _parse_override(override: str, source: str) -> tuple[list[str], Any]:
             f"{source}: --set {override}: expected PATH=VALUE with a dotted PATH, e.g. payload.mass=2.0"
         )
     try:
-        return keys, yaml.load(value_text, Loader=NumberFriendlyYamlLoader)
-    except yaml.YAMLError as error:
-        problem = getattr(error, "problem", None) or error
+        value, _ = _parse_yaml(value_text, "")
+    except ScenarioError as error:
+        problem = str(error).split(": ", 1)[-1].removeprefix("invalid YAML: ")
         raise ScenarioError(f"{source}: --set {override}: expected a YAML value after '=': {problem}") from None
+    return keys, value
 
 
 def _list_index(key: str, items: list, path: list, override: str, source: str) -> int:
@@ -1102,6 +1231,8 @@ def _describe_value(value: Any) -> str:
         return f"{str(value).lower()} (a boolean)"
     if isinstance(value, str):
         return f"{value!r} (a string)"
+    if isinstance(value, int) and abs(value) >= 10**40:
+        return f"an integer of {len(str(abs(value)))} digits (too large for a float)"
     if isinstance(value, (int, float)):
         return repr(value)
     if isinstance(value, list):

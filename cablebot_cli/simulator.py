@@ -1,4 +1,4 @@
-"""Closed-loop simulation of a scenario: from the validated `Scenario` to `Run` results (DESIGN.md §2).
+"""Closed-loop simulation of a scenario: from the validated `Scenario` to `Run` results.
 
 `prepare` turns a scenario into the compiled kernel's inputs once (robot arrays, gains, limits, and the
 reference and disturbance sampled on the half-step grid); `run_payloads` integrates any batch of payloads with
@@ -163,7 +163,7 @@ def run_payloads(
 
 def reference_samples(scenario: Scenario, times: np.ndarray) -> ReferenceSamples:
     """X_d, Ẋ_d, Ẍ_d of the scenario's trajectory at `times` (k,), each (k, n) for the robot class's n DOFs,
-    frame F (MODEL.md §5). The trajectories are defined on the full X; a class keeps its coordinates' columns."""
+    frame F (docs/model.md §5). The trajectories are defined on the full X; a class keeps its coordinates' columns."""
     trajectory = scenario.trajectory
     coordinates = list(scenario.robot_class.coordinates)
     if trajectory.kind == "circle":

@@ -2,7 +2,7 @@
 
 At rest (Ẋ = 0, a = 0) the controller's law reduces to statics: the generalised force it must balance is the
 weight, F = g = (0, 0, −(m + m_p) g₀, 0, 0, 0) restricted to the class's DOFs, and the tensions satisfy
-S_jᵀT = −F (MODEL.md §1.2, §9–10). This module evaluates exactly the kernel's torque command at that state — the
+S_jᵀT = −F (docs/model.md §1.2, §9–10). This module evaluates exactly the kernel's torque command at that state — the
 direct solve when m = n, the tension distribution with its bounds when m > n — so `cablebot statics` and the
 closed loop can never disagree about a pose. At rest the envelope is ±stall torque and τ = r T.
 """

@@ -1,4 +1,4 @@
-"""Tests of the result files: HDF5 layout (DESIGN.md §3.3), summary tables (§3.4), safety and the reader."""
+"""Tests of the result files: HDF5 layout, summary tables (§3.4), safety and the reader."""
 
 from __future__ import annotations
 
@@ -138,7 +138,7 @@ def write(path: Path, run: Run, gains: FakeGains, **overrides) -> Path:
 
 
 def expected_recording_datasets(recording: Recording) -> dict[str, np.ndarray]:
-    """DESIGN.md §3.3 path → the array that must be stored there."""
+    """Layout path → the array that must be stored there."""
     return {
         "time": recording.time,
         "pose": recording.pose,
@@ -395,7 +395,7 @@ def test_failed_write_leaves_no_file_and_no_temporary(tmp_path, run, gains, monk
     with pytest.raises(RuntimeError, match="simulated"):
         write(tmp_path / "out" / "run.h5", run, gains)
 
-    assert list((tmp_path / "out").iterdir()) == []
+    assert not (tmp_path / "out").exists()  # the directory the write created is gone with its staging
 
 
 def test_failed_forced_write_keeps_the_previous_file(tmp_path, run, gains, monkeypatch):

@@ -1,4 +1,4 @@
-"""From the scenario's controller section to the gains the control law runs with (MODEL.md §4.2).
+"""From the scenario's controller section to the gains the control law runs with (docs/model.md §4.2).
 
 The `smc` law needs (λ, k); the `lqr` law needs (k_p, k_d). Gains may be given as either pair or designed by
 LQR; the other pair follows from the in-band mapping of Eq. 20 with the switching function's band slope σ'.

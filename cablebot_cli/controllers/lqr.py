@@ -1,7 +1,7 @@
-"""LQR design of the error-system gains and their mapping to sliding-mode gains (MODEL.md §4.2).
+"""LQR design of the error-system gains and their mapping to sliding-mode gains (docs/model.md §4.2).
 
 The tracking error e = X − X_d of each of the n DOFs of the robot class (six for a spatial platform: x, y, z [m],
-ψ, θ, φ [rad], frame F of MODEL.md §1.1) is a double integrator driven by the virtual acceleration u = ë (Eq. 17,
+ψ, θ, φ [rad], frame F of docs/model.md §1.1) is a double integrator driven by the virtual acceleration u = ë (Eq. 17,
 corrected in [R9]). With block-diagonal Q and diagonal R the 2n-state LQR (Eq. 14–16) decouples into n 2-state
 problems, each giving the law u = −k_p e − k_d ė. The paper prints K_F = −[k_p, k_d]; this module returns the
 positive gains. Per-DOF arrays below are (n,); the spatial DOF names are used where none are given.
@@ -32,7 +32,7 @@ PAPER_SWITCHING_SLOPE = 0.1
 """In-band slope of the paper's switching function, Eq. 19 (σ = 0.1 s), s/m; = 1/Φ for `sat` with Φ = 10."""
 
 DISCRIMINANT_CLAMP_RELATIVE = 1e-9
-"""A mapping discriminant k_d² − 4k_p in [−1e-9·k_d², 0) is rounding, clamped to 0 (MODEL.md §4.2)."""
+"""A mapping discriminant k_d² − 4k_p in [−1e-9·k_d², 0) is rounding, clamped to 0 (docs/model.md §4.2)."""
 
 
 class GainMappingError(InputError):
@@ -40,7 +40,7 @@ class GainMappingError(InputError):
 
 
 class ErrorSystemLqr(NamedTuple):
-    """Solution of the 12-state error-system LQR, state order [e₁, ė₁, …, e₆, ė₆] (MODEL.md [R9])."""
+    """Solution of the 12-state error-system LQR, state order [e₁, ė₁, …, e₆, ė₆] (docs/model.md [R9])."""
 
     gain_matrix: np.ndarray
     """(6, 12) K with u = −K x; the paper's K_F = −K (Eq. 16)."""
@@ -94,7 +94,7 @@ def _dof_vector(values: ArrayLike, quantity: str, allow_zero: bool) -> np.ndarra
 def solve_error_system_lqr(
     position_weight: ArrayLike, velocity_weight: ArrayLike, input_weight: ArrayLike
 ) -> ErrorSystemLqr:
-    """Solve the 12-state error-system LQR with one `control.lqr` call (Eq. 14–16, MODEL.md §4.2).
+    """Solve the 12-state error-system LQR with one `control.lqr` call (Eq. 14–16, docs/model.md §4.2).
 
     Parameters
     ----------
@@ -135,7 +135,7 @@ def solve_error_system_lqr(
 def design_linear_gains(
     position_weight: ArrayLike, velocity_weight: ArrayLike, input_weight: ArrayLike
 ) -> tuple[np.ndarray, np.ndarray]:
-    """LQR gains of the law u = −k_p e − k_d ė for each DOF (Eq. 16, MODEL.md §4.2).
+    """LQR gains of the law u = −k_p e − k_d ė for each DOF (Eq. 16, docs/model.md §4.2).
 
     Parameters are those of `solve_error_system_lqr`. Each DOF's gains are the diagonal 1×2 block of the
     12-state gain matrix; the off-diagonal blocks vanish because Q and R are block-diagonal ([R9]).
@@ -157,7 +157,7 @@ def design_linear_gains(
 def double_integrator_gains_closed_form(
     q1: ArrayLike, q2: ArrayLike, r: ArrayLike
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Closed-form LQR gains of ë = u with Q = diag(q1, q2), R = r (MODEL.md §4.2).
+    """Closed-form LQR gains of ë = u with Q = diag(q1, q2), R = r (docs/model.md §4.2).
 
     k_p = √(q1/r), k_d = √(q2/r + 2√(q1/r)). Vectorised: the inputs broadcast against each other.
 
@@ -218,7 +218,7 @@ def _mapping_failure_message(
 def sliding_gains_from_linear(
     stiffness: ArrayLike, damping: ArrayLike, switching_slope: float, dof_names: tuple[str, ...] = DOF_NAMES
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Sliding-mode gains equivalent in the boundary layer to u = −k_p e − k_d ė (Eq. 20, MODEL.md §4.2).
+    """Sliding-mode gains equivalent in the boundary layer to u = −k_p e − k_d ė (Eq. 20, docs/model.md §4.2).
 
     Solves σ'kλ = k_p and σ'k + λ = k_d: λ and σ'k are the roots of x² − k_d x + k_p = 0, and λ is taken
     as the larger root. A discriminant k_d² − 4k_p within 1e-9·k_d² below zero is clamped to zero
@@ -289,7 +289,7 @@ def linear_gains_from_sliding(
 
 @dataclass(frozen=True, eq=False)
 class GainSet:
-    """Controller gains of the n DOFs, in the units of the module docstring (MODEL.md §4.2); arrays are (n,).
+    """Controller gains of the n DOFs, in the units of the module docstring (docs/model.md §4.2); arrays are (n,).
 
     Attributes
     ----------

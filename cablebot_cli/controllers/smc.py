@@ -1,8 +1,8 @@
-"""The optimal sliding-mode control law (MODEL.md §4.1, Eq. 5–12 as corrected, Eq. 19 switching [R8]).
+"""The optimal sliding-mode control law (docs/model.md §4.1, Eq. 5–12 as corrected, Eq. 19 switching [R8]).
 
 e = X − X_d, ė = Ẋ − Ẋ_d, s = ė + Λe (Λ = diag(λ_i), λ_i > 0).
 Commanded acceleration (Eq. 10):  a = Ẍ_d − Λė − K σ(s)          (law `smc`)
-                                 a = Ẍ_d − k_d ė − k_p e          (law `lqr`, MODEL.md §4.2: the LQR law
+                                 a = Ẍ_d − k_d ė − k_p e          (law `lqr`, docs/model.md §4.2: the LQR law
                                                                    that the SMC equals in every band)
 Motor torque (Eq. 12 [R7]): the cable tensions that realise a under the controller's model, S_jᵀT̂ = −(D̂a + ĉ + ĝ)
 (solved directly when m = n, by the tension distribution when m > n), turned into drum torques with the
@@ -66,7 +66,7 @@ def commanded_acceleration_into(
     surface: np.ndarray,
     command: np.ndarray,
 ) -> None:
-    """Fill the sliding surface s (n,) and the commanded acceleration a (n,) (Eq. 5–10; MODEL.md §4.1–4.2).
+    """Fill the sliding surface s (n,) and the commanded acceleration a (n,) (Eq. 5–10; docs/model.md §4.1–4.2).
 
     Gains are (n,) per DOF: λ [1/s], k [m/s² or rad/s²], k_p [1/s²], k_d [1/s]. For the `lqr` law (feedback
     linearisation) the surface is reported with λ = k_d, the paper's out-of-band mapping (Eq. 20).
@@ -174,7 +174,7 @@ def redundant_torque_command_into(
     tension: np.ndarray,
     torque: np.ndarray,
 ) -> tuple:
-    """Eq. 12 for more cables than DOFs (m > n, MODEL.md §10 [R11]): the tensions T (m,) with S_jᵀT = −F,
+    """Eq. 12 for more cables than DOFs (m > n, docs/model.md §10 [R11]): the tensions T (m,) with S_jᵀT = −F,
     F = D̂a + ĉ + ĝ (n,), from the tension distribution, and the motor torques τ_c (m,) [N·m] that produce them.
 
     Each tension is bounded so that a feasible answer keeps every motor inside its torque–speed envelope at its

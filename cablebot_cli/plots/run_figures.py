@@ -3,7 +3,7 @@ sliding surfaces.
 
 Each `figure_*` function takes a read result file and the group of the run ("" for a simulation file, or e.g.
 "dlcc/first_infeasible" inside a DLCC file) and returns a new matplotlib Figure. Quantities are in frame F of
-MODEL.md §1.1 (origin at the base centroid, z down) and SI units.
+docs/model.md §1.1 (origin at the base centroid, z down) and SI units.
 """
 
 from __future__ import annotations

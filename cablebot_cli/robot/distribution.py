@@ -1,4 +1,4 @@
-"""Tension distribution for robots with more cables than DOFs (MODEL.md §10 [R11]).
+"""Tension distribution for robots with more cables than DOFs (docs/model.md §10 [R11]).
 
 The controller wants a generalized force F (n,) [N, N·m] and needs cable tensions T (m,) [N], m ≥ n, with
 

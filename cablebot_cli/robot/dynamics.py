@@ -1,4 +1,4 @@
-"""Rigid-body terms of the platform and the coupled cable/drum equations of motion (MODEL.md §1.2, §1.5).
+"""Rigid-body terms of the platform and the coupled cable/drum equations of motion (docs/model.md §1.2, §1.5).
 
 Eq. 1 (corrected [R2]):  D(X) Ẍ + c(X, Ẋ) + g = −S_jᵀ T, in frame F with z down, so that gravity is +m g₀ ê_z.
 The functions fill caller-owned buffers; they are the single implementation used by both the controller's
@@ -23,12 +23,12 @@ def rigid_body_terms_into(
     mass_matrix: np.ndarray,
     bias: np.ndarray,
 ) -> None:
-    """Fill D(X) (6×6) and the bias c(X, Ẋ) + g (6,) of Eq. 1 (MODEL.md §1.2, [R2]).
+    """Fill D(X) (6×6) and the bias c(X, Ẋ) + g (6,) of Eq. 1 (docs/model.md §1.2, [R2]).
 
     D = blkdiag(m I₃, Pᵀ I_b P);  c = [0₃ ; Pᵀ(I_b Ṗ Θ̇ + (PΘ̇) × I_b (PΘ̇))];  g = [0, 0, −m g₀, 0, 0, 0].
 
     These are the terms of the full spatial model; `restrict_to_class_into` keeps a robot class's rows and
-    columns (MODEL.md §9).
+    columns (docs/model.md §9).
 
     Parameters
     ----------
@@ -78,7 +78,7 @@ def restrict_to_class_into(
     full_mass_matrix: np.ndarray, full_bias: np.ndarray, coordinates: np.ndarray, mass_matrix: np.ndarray, bias: np.ndarray
 ) -> None:
     """Keep the rows and columns `coordinates` (n,) of the spatial D (6×6) and c + g (6,): a class's D (n×n)
-    and bias (n,) (MODEL.md §9). Exact because the class's geometry exerts nothing along the other coordinates."""
+    and bias (n,) (docs/model.md §9). Exact because the class's geometry exerts nothing along the other coordinates."""
     for i in range(coordinates.shape[0]):
         bias[i] = full_bias[coordinates[i]]
         for j in range(coordinates.shape[0]):
@@ -102,7 +102,7 @@ def coupled_acceleration_into(
     drum_load: np.ndarray,
     acceleration: np.ndarray,
 ) -> bool:
-    """Solve the coupled platform + drum equations for Ẍ given the motor torques (MODEL.md §1.5).
+    """Solve the coupled platform + drum equations for Ẍ given the motor torques (docs/model.md §1.5).
 
     With the drum equation of `motors.cable_tension`, T = τ/r + (J/r²)(S_jẌ + Ṡ_jẊ) + (c/r²) q̇, Eq. 1 becomes
 
@@ -110,7 +110,7 @@ def coupled_acceleration_into(
 
     where d_a (6,) is an external acceleration disturbance applied as the generalised force M d_a, so that it
     adds exactly d_a to the closed-loop acceleration. Per-motor r, J, c are (m,) arrays. Given τ, Ẍ is unique
-    for any number of cables m ≥ n (MODEL.md §9).
+    for any number of cables m ≥ n (docs/model.md §9).
 
     Parameters
     ----------

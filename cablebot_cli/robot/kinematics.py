@@ -1,4 +1,4 @@
-"""Platform orientation and cable kinematics (MODEL.md §1.1 and §1.3).
+"""Platform orientation and cable kinematics (docs/model.md §1.1 and §1.3).
 
 Frame F: origin at the base centroid, z DOWN (along gravity) [R1]. Pose X = (x, y, z, ψ, θ, φ): CoM position
 in F [m] and roll–pitch–yaw angles [rad], rotation body→F R = Rz(φ)·Ry(θ)·Rx(ψ).
@@ -25,7 +25,7 @@ def orientation_matrices_into(
     rate_matrix: np.ndarray,
     rate_matrix_dot: np.ndarray,
 ) -> None:
-    """Fill R = Rz(yaw)·Ry(pitch)·Rx(roll) (body → F), P with ω_b = P Θ̇, and Ṗ, each 3×3 (MODEL.md §1.1).
+    """Fill R = Rz(yaw)·Ry(pitch)·Rx(roll) (body → F), P with ω_b = P Θ̇, and Ṗ, each 3×3 (docs/model.md §1.1).
 
     One function for the three so that the six sines and cosines are computed once per evaluation.
     det P = cos(pitch): the coordinates are singular at pitch = ±90°.
@@ -76,7 +76,7 @@ def cable_kinematics_into(
     jacobian: np.ndarray,
     jacobian_rate_term: np.ndarray,
 ) -> None:
-    """Cable lengths q, Jacobian S_j = ∂q/∂X and the rate term Ṡ_j Ẋ at one state (MODEL.md §1.3), for any
+    """Cable lengths q, Jacobian S_j = ∂q/∂X and the rate term Ṡ_j Ẋ at one state (docs/model.md §1.3), for any
     number m of cables and any robot class (the columns of the class's coordinates, see `robot.classes`).
 
     Parameters

@@ -1,4 +1,4 @@
-"""Motor/drum model and the motors' torque–speed envelope (MODEL.md §1.4, §3 [R3], [R6]; Eq. 2, 21–22).
+"""Motor/drum model and the motors' torque–speed envelope (docs/model.md §1.4, §3 [R3], [R6]; Eq. 2, 21–22).
 
 β is the WINDING angle, β = (q₀ − q)/r [R3]: positive torque winds cable in and raises the tension, and the
 drum equation J β̈ = τ − r T − c β̇ is physical (positive reflected inertia and damping). All functions are
