@@ -63,8 +63,9 @@ def _planned_outputs(result_path: Path, kind: str, plot: bool) -> list[Path]:
     figures the kind can have (the figures of a DLCC file depend on its content; all of them are checked)."""
     planned = [result_path, *summary_table_paths(result_path)]
     if plot:
-        from cablebot_cli.plots import default_plot_directory, possible_views
+        from cablebot_cli.plots import default_plot_directory, possible_views, require_matplotlib
 
+        require_matplotlib()  # refuse before the computation, not after it
         directory = default_plot_directory(result_path)
         planned += [directory / f"{view}.png" for view in possible_views(kind)]
     return planned

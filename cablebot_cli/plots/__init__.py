@@ -56,6 +56,7 @@ __all__ = [
     "figure_torques",
     "plot_result",
     "possible_views",
+    "require_matplotlib",
     "views",
 ]
 
