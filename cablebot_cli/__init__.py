@@ -6,7 +6,9 @@ The public API is loaded on first use, so that `import cablebot_cli` (and `cable
 * `simulate(scenario, record=True)` → a `Run` (`cablebot_cli.simulator`);
 * `find_dlcc(scenario, progress=None)` → a `DlccResult` (`cablebot_cli.dlcc`);
 * `design_gains(controller)` → a `GainSet` (`cablebot_cli.controllers.design`);
-* `read_result(path)` → a `ResultFile` (`cablebot_cli.results`).
+* `read_result(path)` → a `ResultFile` (`cablebot_cli.results`);
+* `read_study(path, as_dataset=False)` → a study's table as a pandas DataFrame, or for a grid an xarray Dataset
+  (`cablebot_cli.studies.study_file`).
 """
 
 from importlib import import_module
@@ -19,6 +21,7 @@ _PUBLIC_API = {
     "find_dlcc": "cablebot_cli.dlcc",
     "design_gains": "cablebot_cli.controllers.design",
     "read_result": "cablebot_cli.results",
+    "read_study": "cablebot_cli.studies.study_file",
 }
 
 __all__ = ["__version__", *_PUBLIC_API]

@@ -33,6 +33,7 @@ if TYPE_CHECKING:
 EXIT_INTERNAL_ERROR = 1
 EXIT_INPUT_ERROR = 2
 EXIT_REGRESSION = 3
+EXIT_INTERRUPTED = 130
 
 
 class _ExitCodeGroup(TyperGroup):
@@ -93,7 +94,8 @@ def _global_options(
 ) -> None:
     """Closed-loop sliding-mode simulation and Dynamic Load Carrying Capacity of cable-suspended robots.
 
-    Exit codes: 0 success, 2 invalid input, 3 regression (check), 1 internal error.
+    Exit codes: 0 success, 2 invalid input, 3 regression (check), 130 interrupted (sweep: --resume), 1 internal
+    error.
     """
     # `debug` is read from the context by _ExitCodeGroup when a command fails.
 
@@ -220,6 +222,55 @@ def check(
 
 
 @app.command()
+def sweep(
+    sweep_file: Annotated[
+        Path, typer.Argument(metavar="FILE", help="Sweep file (YAML naming a base scenario).", show_default=False)
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Study file (default: results/<sweep name>.study.h5).", show_default=False),
+    ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", metavar="ADDRESS",
+                     help="Run on this Dask cluster (tcp://host:port or a scheduler file) instead of a local one.",
+                     show_default=False),
+    ] = None,
+    workers: Annotated[
+        int | None,
+        typer.Option("--workers", "-n", min=1, help="Worker processes of the local cluster (default: one per core).",
+                     show_default=False),
+    ] = None,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Continue an interrupted sweep: compute only the missing points.")
+    ] = False,
+    force: ForceOption = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Run a study: every point of a grid or Monte Carlo sweep as simulate or dlcc, on Dask; one table out."""
+    from cablebot_cli.studies.description import read_sweep
+    from cablebot_cli.studies.sweep import run_sweep
+
+    study = read_sweep(sweep_file)
+    if scheduler is not None and workers is not None:
+        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+    _announce_compile(quiet)
+    try:
+        with _progress_bar(quiet, "sweep") as progress:
+            report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
+                               progress=progress)
+    except KeyboardInterrupt:
+        typer.echo(f"interrupted: the finished points are kept; run again with --resume to finish {sweep_file}",
+                   err=True)
+        raise typer.Exit(EXIT_INTERRUPTED) from None
+    if not quiet:
+        statuses = ", ".join(f"{count} {status}" for status, count in sorted(report.statuses.items()))
+        typer.echo(f"{len(study.points)} points ({report.computed} computed, {report.reused} resumed) in "
+                   f"{report.wall_seconds:.1f} s: {statuses}")
+        typer.echo(f"wrote {report.study_path}, {report.csv_path}")
+
+
+@app.command()
 def plot(
     result_file: Annotated[
         Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
@@ -233,8 +284,14 @@ def plot(
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing figures.")] = False,
     quiet: QuietOption = False,
 ) -> None:
-    """Draw the figures of a result file, one file per view (path, errors, torques, ...; a DLCC search's history)."""
-    from cablebot_cli.plots import plot_result
+    """Draw the figures of a result or study file, one file per view (path, errors, torques, ...; a DLCC search's
+    history; a study's figures against its axes, heatmaps, histograms)."""
+    from cablebot_cli.studies.study_file import is_study_file
+
+    if is_study_file(result_file):
+        from cablebot_cli.studies.figures import plot_study as plot_result
+    else:
+        from cablebot_cli.plots import plot_result
 
     paths = plot_result(result_file, output_dir, fmt=fmt, force=force)
     if not quiet:
@@ -330,7 +387,7 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
 
 
 @contextmanager
-def _progress_bar(quiet: bool) -> Iterator[Callable[[int, int, str], None] | None]:
+def _progress_bar(quiet: bool, title: str = "DLCC search") -> Iterator[Callable[[int, int, str], None] | None]:
     """A rich progress bar on stderr while a search runs, when stderr is a terminal and not `--quiet`."""
     if quiet or not sys.stderr.isatty():
         yield None
@@ -340,7 +397,7 @@ def _progress_bar(quiet: bool) -> Iterator[Callable[[int, int, str], None] | Non
 
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
-        task = bar.add_task("DLCC search", total=None)
+        task = bar.add_task(title, total=None)
 
         def advance(completed: int, expected: int, description: str) -> None:
             bar.update(task, completed=completed, total=expected, description=description)

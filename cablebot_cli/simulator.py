@@ -102,9 +102,15 @@ def simulate(scenario: Scenario, *, record: bool = True) -> Run:
 
 
 def run_payloads(
-    prepared: PreparedSimulation, payload_masses: Sequence[float], *, record: bool, stop_on_violation: bool = False
+    prepared: PreparedSimulation,
+    payload_masses: Sequence[float],
+    *,
+    record: bool,
+    stop_on_violation: bool = False,
+    threads: int | None = None,
 ) -> list[Run]:
-    """Integrate one closed loop per payload mass [kg] in a single batched kernel call.
+    """Integrate one closed loop per payload mass [kg] in a single batched kernel call, on `threads` kernel threads
+    (default: one per core; a sweep task asks for 1, its parallelism being the Dask workers').
 
     `stop_on_violation` ends each run at its first constraint violation, as a DLCC trial does (divergence
     always ends a run); otherwise violations are reported and the run goes on.
@@ -138,6 +144,7 @@ def run_payloads(
         model_inertia,
         record_every,
         output,
+        threads=threads,
     )
     return [
         Run(

@@ -1,0 +1,350 @@
+"""The sweep file: a pydantic model of it, and its expansion into validated points.
+
+A sweep file names a base scenario and says which of its fields vary and how:
+
+    name: circle_error_bound          # study name, used in the default output file name
+    base: ../scenarios/icasbot_circle_dlcc.yaml   # relative to the sweep file
+    set: {simulation.duration: 4.0}   # fixed overrides of the base, as `--set` (optional)
+    command: dlcc                     # simulate (default) or dlcc, run at every point
+    grid:                             # axes; several axes form their product, the last varying fastest
+      - {field: limits.position_error, linspace: [0.01, 0.15, 15]}
+      - zip:                          # fields that vary together, as one axis
+          - {field: controller.gains.sliding_slope, values: [10, 20]}
+          - {field: controller.gains.switching_gain, values: [100, 200]}
+    random:                           # Monte Carlo (optional; crossed with the grid when both are given)
+      samples: 500
+      seed: 2026
+      fields:
+        payload.mass: {distribution: uniform, low: 0.0, high: 3.0}
+    keep_recordings: none             # none (default), all, or a list of point indices
+    batch_size: 8                     # most points per task (one kernel call)
+
+Field paths are those of `--set` (`robot.platform.inertia.0`, `disturbance.amplitude`); a value is any YAML
+value. Every point is validated as a scenario before anything runs (`expand_points`).
+
+This module stays light (no numpy-heavy imports beyond the sampler, no dask, no numba).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StrictStr, ValidationError, model_validator
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.files import NumberFriendlyYamlLoader
+from cablebot_cli.scenario import Scenario, load_scenario
+
+FieldPath = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_]+(\.[A-Za-z0-9_]+)*$")]
+"""A dotted field path of the scenario, as `--set` takes it."""
+
+_SPACING_DIGITS = 12
+"""linspace and logspace values are rounded to this many significant digits, so that `linspace: [0.01, 0.15, 15]`
+gives exactly 0.05 (and not 0.05000000000000001), the value a user would type."""
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Axis(_Model):
+    """One grid axis: a field and its values, given as a list or as a linear or geometric spacing."""
+
+    field: FieldPath = Field(description="Scenario field path, as --set takes it.")
+    values: list[Any] | None = Field(None, description="The values, any YAML values.")
+    linspace: tuple[float, float, int] | None = Field(None, description="[start, stop, count], evenly spaced.")
+    logspace: tuple[float, float, int] | None = Field(
+        None, description="[start, stop, count], geometrically spaced from start to stop (both > 0)."
+    )
+
+    @model_validator(mode="after")
+    def _one_spacing(self) -> Axis:
+        given = [name for name in ("values", "linspace", "logspace") if getattr(self, name) is not None]
+        if len(given) != 1:
+            raise ValueError(f"axis {self.field!r}: give exactly one of values, linspace, logspace (found {given or 'none'})")
+        if self.values is not None and not self.values:
+            raise ValueError(f"axis {self.field!r}: values is empty")
+        spacing = self.linspace or self.logspace
+        if spacing is not None and spacing[2] < 1:
+            raise ValueError(f"axis {self.field!r}: the count must be at least 1")
+        if self.logspace is not None and min(self.logspace[:2]) <= 0:
+            raise ValueError(f"axis {self.field!r}: logspace start and stop must be > 0")
+        return self
+
+    def points(self) -> list[Any]:
+        """The axis values in order (floats for a spacing)."""
+        if self.values is not None:
+            return list(self.values)
+        start, stop, count = self.linspace or self.logspace
+        spaced = np.linspace(start, stop, count) if self.linspace else np.geomspace(start, stop, count)
+        return [float(f"{value:.{_SPACING_DIGITS}g}") for value in spaced]
+
+
+class ZippedAxes(_Model):
+    """Several fields that vary together: one axis of the grid, their value lists of equal length."""
+
+    zip: list[Axis] = Field(min_length=1, description="Axes whose values are taken together, point by point.")
+
+    @model_validator(mode="after")
+    def _equal_lengths(self) -> ZippedAxes:
+        lengths = {axis.field: len(axis.points()) for axis in self.zip}
+        if len(set(lengths.values())) > 1:
+            raise ValueError(f"zipped axes must have equal lengths; found {lengths}")
+        return self
+
+
+class Uniform(_Model):
+    distribution: Literal["uniform"]
+    low: float
+    high: float
+
+    def sample(self, generator: np.random.Generator, count: int) -> np.ndarray:
+        return generator.uniform(self.low, self.high, count)
+
+
+class Normal(_Model):
+    distribution: Literal["normal"]
+    mean: float
+    std: float = Field(ge=0)
+
+    def sample(self, generator: np.random.Generator, count: int) -> np.ndarray:
+        return generator.normal(self.mean, self.std, count)
+
+
+class LogNormal(_Model):
+    """exp(N(ln median, sigma²)): a positive quantity spread by a factor e^sigma around its median."""
+
+    distribution: Literal["lognormal"]
+    median: float = Field(gt=0)
+    sigma: float = Field(ge=0)
+
+    def sample(self, generator: np.random.Generator, count: int) -> np.ndarray:
+        return generator.lognormal(math.log(self.median), self.sigma, count)
+
+
+class Choice(_Model):
+    """One of `values`, with probabilities `weights` (normalised; default equal)."""
+
+    distribution: Literal["choice"]
+    values: list[Any] = Field(min_length=1)
+    weights: list[float] | None = None
+
+    @model_validator(mode="after")
+    def _weights_match(self) -> Choice:
+        if self.weights is not None and (len(self.weights) != len(self.values) or min(self.weights) < 0 or sum(self.weights) <= 0):
+            raise ValueError("choice: weights must be one non-negative number per value, not all zero")
+        return self
+
+    def sample(self, generator: np.random.Generator, count: int) -> list[Any]:
+        probabilities = None if self.weights is None else np.array(self.weights) / sum(self.weights)
+        return [self.values[number] for number in generator.choice(len(self.values), count, p=probabilities)]
+
+
+Distribution = Annotated[Union[Uniform, Normal, LogNormal, Choice], Field(discriminator="distribution")]
+
+
+class RandomSampling(_Model):
+    """Monte Carlo: `samples` points, each field drawn from its distribution by numpy's default generator
+    seeded with `seed`, the fields drawn in file order (the same file gives the same points anywhere)."""
+
+    samples: int = Field(ge=1)
+    seed: int = Field(ge=0)
+    fields: dict[FieldPath, Distribution] = Field(min_length=1)
+
+
+class SweepDescription(_Model):
+    """The `sweep` file (see the module docstring)."""
+
+    name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")]
+    description: StrictStr = ""
+    base: StrictStr = Field(description="Base scenario file, relative to the sweep file.")
+    set: dict[FieldPath, Any] = Field(default_factory=dict, description="Fixed overrides of the base scenario.")
+    command: Literal["simulate", "dlcc"] = "simulate"
+    grid: list[Union[Axis, ZippedAxes]] = Field(default_factory=list)
+    random: RandomSampling | None = None
+    keep_recordings: Union[Literal["none", "all"], list[Annotated[int, Field(ge=0)]]] = "none"
+    batch_size: int = Field(8, ge=1, le=1024)
+
+    @model_validator(mode="after")
+    def _something_varies(self) -> SweepDescription:
+        if not self.grid and self.random is None:
+            raise ValueError("a sweep needs a grid, a random section, or both")
+        fields = [axis.field for axis in _axes(self)] + list(self.random.fields if self.random else [])
+        repeated = sorted({name for name in fields if fields.count(name) > 1})
+        if repeated:
+            raise ValueError(f"fields varied more than once: {', '.join(repeated)}")
+        return self
+
+    @property
+    def is_grid(self) -> bool:
+        """A pure grid (no random part): its table reshapes to one dimension per axis."""
+        return self.random is None
+
+    def axis_groups(self) -> list[list[Axis]]:
+        """The grid dimensions, each a list of the fields that vary along it (one, or several zipped)."""
+        return [entry.zip if isinstance(entry, ZippedAxes) else [entry] for entry in self.grid]
+
+    def grid_shape(self) -> tuple[int, ...]:
+        return tuple(len(group[0].points()) for group in self.axis_groups())
+
+    def varied_fields(self) -> list[str]:
+        """Every varied field path: grid axes in order, then the random fields."""
+        return [axis.field for axis in _axes(self)] + list(self.random.fields if self.random else [])
+
+
+def _axes(description: SweepDescription) -> list[Axis]:
+    return [axis for entry in description.grid for axis in (entry.zip if isinstance(entry, ZippedAxes) else [entry])]
+
+
+@dataclass(frozen=True)
+class Point:
+    """One point of a sweep: its 0-based index, the value of every varied field, and its validated scenario."""
+
+    index: int
+    values: dict[str, Any]
+    scenario: Scenario
+
+    @property
+    def overrides(self) -> list[str]:
+        """The point's `--set` overrides (the varied fields), applied after the sweep's fixed `set`."""
+        return [override_text(field, value) for field, value in self.values.items()]
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A sweep file read and expanded: the description, the resolved base scenario and every point."""
+
+    path: Path
+    description: SweepDescription
+    text: str  # the sweep file as written (stored in the study file)
+    base: Scenario  # the base scenario with the sweep's fixed `set` applied
+    points: list[Point]
+
+    @property
+    def base_yaml(self) -> str:
+        return self.base.to_yaml()
+
+    def fingerprint(self) -> str:
+        """SHA-256 of what determines the table: the description and the resolved base scenario."""
+        digest = hashlib.sha256(self.description.model_dump_json().encode("utf-8"))
+        digest.update(self.base_yaml.encode("utf-8"))
+        return digest.hexdigest()
+
+    def kept(self, index: int) -> bool:
+        """Whether point `index` keeps its full recordings."""
+        keep = self.description.keep_recordings
+        return keep == "all" or (isinstance(keep, list) and index in keep)
+
+
+def override_text(field: str, value: Any) -> str:
+    """`field=VALUE` with VALUE as JSON (valid YAML): floats as repr, so the scenario gets the exact value."""
+    return f"{field}={json.dumps(_plain(value))}"
+
+
+def _plain(value: Any) -> Any:
+    """numpy scalars as Python ones (json and YAML take those)."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def read_sweep(path: str | Path) -> Sweep:
+    """Read a sweep file, load its base scenario and validate every point; InputError on any problem.
+
+    The message names the sweep file, and for a bad point its index, its values and the offending field.
+    """
+    source = Path(path)
+    try:
+        text = source.read_text(encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"{source}: cannot read the sweep file: {error.strerror or error}") from None
+    try:
+        data = yaml.load(text, Loader=NumberFriendlyYamlLoader)
+    except yaml.YAMLError as error:
+        raise InputError(f"{source}: invalid YAML: {error}") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{source}: expected a mapping with name, base, command and grid or random")
+    try:
+        description = SweepDescription.model_validate(data)
+    except ValidationError as error:
+        raise InputError(f"{source}: {_validation_message(error)}") from None
+    base_path = (source.parent / description.base).resolve()
+    fixed = [override_text(field, value) for field, value in description.set.items()]
+    try:
+        base = load_scenario(base_path, fixed)
+    except InputError as error:
+        raise InputError(f"{source}: base scenario: {error}") from None
+    if description.command == "dlcc" and base.dlcc is None:
+        raise InputError(f"{source}: command: dlcc needs a base scenario with a dlcc section (add one with set: {{dlcc.method: grid}})")
+    points = expand_points(source, description, base)
+    return Sweep(path=source, description=description, text=text, base=base, points=points)
+
+
+def point_values(description: SweepDescription) -> list[dict[str, Any]]:
+    """The varied fields' values of every point, in point order: grid points in C order (last axis fastest),
+    and for each grid point the random samples in order."""
+    groups = description.axis_groups()
+    per_dimension = [list(zip(*(axis.points() for axis in group))) for group in groups]
+    grid_points: list[dict[str, Any]] = []
+    for combination in itertools.product(*per_dimension):
+        values: dict[str, Any] = {}
+        for group, taken in zip(groups, combination):
+            values.update({axis.field: value for axis, value in zip(group, taken)})
+        grid_points.append(values)
+    if description.random is None:
+        return grid_points
+    sampling = description.random
+    generator = np.random.default_rng(sampling.seed)
+    samples = {field: distribution.sample(generator, sampling.samples) for field, distribution in sampling.fields.items()}
+    return [
+        {**grid_point, **{field: _plain(drawn[number]) for field, drawn in samples.items()}}
+        for grid_point in grid_points
+        for number in range(sampling.samples)
+    ]
+
+
+def expand_points(source: Path, description: SweepDescription, base: Scenario) -> list[Point]:
+    """Every point with its validated scenario; InputError naming the first bad point and field."""
+    base_yaml = base.to_yaml()
+    points = []
+    for index, values in enumerate(point_values(description)):
+        overrides = [override_text(field, value) for field, value in values.items()]
+        try:
+            scenario = Scenario.from_yaml(base_yaml, f"point {index}", overrides)
+        except InputError as error:
+            shown = ", ".join(f"{field} = {_short(value)}" for field, value in values.items())
+            raise InputError(f"{source}: point {index} ({shown}) is invalid: {error}") from None
+        points.append(Point(index=index, values=values, scenario=scenario))
+    keep = description.keep_recordings
+    if isinstance(keep, list) and any(index >= len(points) for index in keep):
+        raise InputError(f"{source}: keep_recordings: point indices must be below {len(points)} (found {max(keep)})")
+    return points
+
+
+def _short(value: Any) -> str:
+    return f"{value:.6g}" if isinstance(value, float) else json.dumps(value)
+
+
+def _validation_message(error: ValidationError) -> str:
+    """The first two problems of a sweep file, each as `field.path: message`."""
+    problems = []
+    for details in error.errors():
+        location = ".".join(str(part) for part in details["loc"] if not str(part).startswith(("Axis", "ZippedAxes")))
+        message = details["msg"].removeprefix("Value error, ")
+        problems.append(f"{location}: {message}" if location else message)
+    message = problems[0] if len(problems) == 1 else f"{problems[0]}; also {problems[1]}"
+    if len(problems) > 2:
+        message += f" (and {len(problems) - 2} more)"
+    return message
+
+
+def value_label(values: Sequence[Any]) -> str:
+    """A short text of point values, for messages."""
+    return ", ".join(_short(value) for value in values)

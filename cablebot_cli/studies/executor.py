@@ -1,0 +1,206 @@
+"""Running a sweep's tasks: what one task computes, how points are batched into tasks, and the Dask executor.
+
+A task is one batch of points on one scenario: for `simulate`, points that differ only in `payload.mass`, run as
+one batched kernel call (`run_payloads`, on one kernel thread: the parallelism is the Dask workers'); for
+`dlcc`, one point and its search (`find_dlcc`). The task calls the same library functions as the `simulate` and
+`dlcc` commands and returns, per point, its summary rows, status and message, so a row is what the command
+would print. A point that raises is a row with status `error` and the message; the other tasks go on.
+
+The executor is Dask distributed: a `LocalCluster` of processes, one single-threaded worker per core, started
+and stopped with the sweep, or an existing cluster by address (or scheduler file). Every point's result depends
+only on its scenario (each batch element is integrated independently), so the table is the same on any executor.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.outcome import Run
+from cablebot_cli.studies.description import Point, Sweep
+from cablebot_cli.summary import SummaryRow
+
+PAYLOAD_FIELD = "payload.mass"
+"""The field whose values a batched kernel call varies within one task."""
+
+STATUS_ERROR = "error"
+"""Status of a point whose task raised (the message says what)."""
+
+KERNEL_THREADS_PER_TASK = 1
+
+
+@dataclass(frozen=True)
+class Task:
+    """One kernel call's worth of points: the scenario text they share and each point's index and overrides.
+
+    `base_yaml` is the resolved base scenario; each point's scenario is it with the point's overrides (the
+    first point's scenario, with each point's payload, for a batch).
+    """
+
+    command: str
+    base_yaml: str
+    indices: tuple[int, ...]
+    overrides: tuple[tuple[str, ...], ...]
+    payloads: tuple[float, ...]  # kg, each point's validated payload.mass
+    record: bool
+
+
+@dataclass
+class PointResult:
+    """One finished point: its row's status, message, wall time [s] (its share of the task's), summary rows
+    (as the command's summary table), and the full runs it keeps (name → Run; empty unless kept)."""
+
+    index: int
+    status: str
+    message: str
+    wall_time: float
+    summary: list[SummaryRow]
+    runs: dict[str, Run] = field(default_factory=dict)
+
+
+def plan_tasks(sweep: Sweep, pending: Sequence[Point]) -> list[Task]:
+    """Batch the pending points into tasks of at most `batch_size` points, in point order.
+
+    `simulate` points share a task when their varied fields other than `payload.mass` are equal and they keep
+    (or drop) their recordings alike; `dlcc` points run one per task (a search already batches its payloads).
+    """
+    description = sweep.description
+    groups: dict[tuple, list[Point]] = {}
+    for point in pending:
+        if description.command == "simulate":
+            key = (
+                tuple((name, repr(value)) for name, value in point.values.items() if name != PAYLOAD_FIELD),
+                sweep.kept(point.index),
+            )
+        else:
+            key = (point.index,)
+        groups.setdefault(key, []).append(point)
+    tasks = []
+    for members in groups.values():
+        for first in range(0, len(members), description.batch_size):
+            chunk = members[first : first + description.batch_size]
+            tasks.append(
+                Task(
+                    command=description.command,
+                    base_yaml=sweep.base_yaml,
+                    indices=tuple(point.index for point in chunk),
+                    overrides=tuple(tuple(point.overrides) for point in chunk),
+                    payloads=tuple(float(point.scenario.payload.mass) for point in chunk),
+                    record=sweep.kept(chunk[0].index),
+                )
+            )
+    return tasks
+
+
+def run_task(task: Task) -> list[PointResult]:
+    """Compute one task (on a worker): the rows of its points, or `error` rows when it raises."""
+    started = time.perf_counter()
+    try:
+        results = _simulate_batch(task) if task.command == "simulate" else [_dlcc_point(task)]
+    except Exception as error:  # a failing point is a row; the sweep goes on
+        message = str(error) if isinstance(error, InputError) else f"{type(error).__name__}: {error}"
+        results = [PointResult(index, STATUS_ERROR, message, 0.0, []) for index in task.indices]
+    share = (time.perf_counter() - started) / len(task.indices)
+    for result in results:
+        result.wall_time = share
+    return results
+
+
+def _scenario(task: Task, number: int):
+    from cablebot_cli.scenario import Scenario
+
+    return Scenario.from_yaml(task.base_yaml, f"point {task.indices[number]}", task.overrides[number])
+
+
+def _simulate_batch(task: Task) -> list[PointResult]:
+    """The `simulate` rows of a batch of payloads on one scenario, in one kernel call."""
+    from cablebot_cli.simulator import prepare, run_payloads
+    from cablebot_cli.summary import describe_event, simulation_summary
+    from cablebot_cli.outcome import STATUS_COMPLETED
+
+    scenario = _scenario(task, 0)
+    runs = run_payloads(prepare(scenario), task.payloads, record=task.record, threads=KERNEL_THREADS_PER_TASK)
+    results = []
+    for index, run in zip(task.indices, runs):
+        status = run.monitors.status
+        results.append(
+            PointResult(
+                index=index,
+                status=status,
+                message="" if status == STATUS_COMPLETED else describe_event(run.monitors),
+                wall_time=0.0,
+                summary=simulation_summary(run, position_error_bound=scenario.limits.position_error),
+                runs={"run": run} if task.record else {},
+            )
+        )
+    return results
+
+
+def _dlcc_point(task: Task) -> PointResult:
+    """The `dlcc` row of one point: its search's summary, outcome and warnings."""
+    from cablebot_cli.dlcc import find_dlcc
+    from cablebot_cli.summary import dlcc_summary
+
+    scenario = _scenario(task, 0)
+    result = find_dlcc(scenario)
+    runs = {}
+    if task.record:
+        runs = {name: run for name, run in (("last_feasible", result.last_feasible), ("first_infeasible", result.first_infeasible)) if run is not None}
+    return PointResult(
+        index=task.indices[0],
+        status=result.outcome,
+        message="; ".join(result.warnings),
+        wall_time=0.0,
+        summary=dlcc_summary(result, position_error_bound=scenario.limits.position_error),
+        runs=runs,
+    )
+
+
+# ---------------------------------------------------------------------------------------------------
+# Dask
+# ---------------------------------------------------------------------------------------------------
+
+
+@contextmanager
+def dask_client(scheduler: str | None, workers: int | None) -> Iterator[object]:
+    """A Dask `Client`: on a `LocalCluster` of `workers` single-threaded processes (default one per core) that
+    lives as long as the `with` block, or, with `scheduler`, on that existing cluster (an address such as
+    tcp://10.0.0.5:8786, or the path of a scheduler file)."""
+    from distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        scheduler_file = Path(scheduler)
+        options = {"scheduler_file": str(scheduler_file)} if scheduler_file.is_file() else {"address": scheduler}
+        with Client(**options, timeout="30s") as client:
+            yield client
+        return
+    from cablebot_cli.jit import available_cores
+
+    with LocalCluster(
+        n_workers=workers or available_cores(),
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    ) as cluster, Client(cluster) as client:
+        yield client
+
+
+def run_tasks(client: object, tasks: Sequence[Task]) -> Iterator[list[PointResult]]:
+    """Submit every task and yield each one's results as it finishes (in completion order).
+
+    A task lost with its worker is retried on another (`retries`); the results do not depend on where it ran.
+    """
+    from distributed import as_completed
+
+    futures = client.map(run_task, tasks, pure=False, retries=3)
+    try:
+        for future in as_completed(futures):
+            yield future.result()
+    finally:
+        client.cancel(futures)
