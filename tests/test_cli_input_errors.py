@@ -236,7 +236,7 @@ def test_schema_refuses_a_directory(tmp_path):
     assert_input_error(runner.invoke(app, ["schema", "-o", str(tmp_path), "--force"]), "is a directory")
 
 
-HEAVY_MODULES = ("numba", "scipy", "h5py", "control")
+HEAVY_MODULES = ("numba", "scipy", "h5py", "control", "dask", "distributed", "pandas")
 
 IMPORTED_HEAVY_MODULES = f"""
 import sys

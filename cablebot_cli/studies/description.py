@@ -31,7 +31,6 @@ import hashlib
 import itertools
 import json
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
@@ -227,11 +226,8 @@ class Sweep:
     description: SweepDescription
     text: str  # the sweep file as written (stored in the study file)
     base: Scenario  # the base scenario with the sweep's fixed `set` applied
+    base_yaml: str  # its resolved YAML, what every point's scenario is built from
     points: list[Point]
-
-    @property
-    def base_yaml(self) -> str:
-        return self.base.to_yaml()
 
     def fingerprint(self) -> str:
         """SHA-256 of what determines the table: the description and the resolved base scenario."""
@@ -283,8 +279,9 @@ def read_sweep(path: str | Path) -> Sweep:
         raise InputError(f"{source}: base scenario: {error}") from None
     if description.command == "dlcc" and base.dlcc is None:
         raise InputError(f"{source}: command: dlcc needs a base scenario with a dlcc section (add one with set: {{dlcc.method: grid}})")
-    points = expand_points(source, description, base)
-    return Sweep(path=source, description=description, text=text, base=base, points=points)
+    base_yaml = base.to_yaml()
+    points = expand_points(source, description, base_yaml)
+    return Sweep(path=source, description=description, text=text, base=base, base_yaml=base_yaml, points=points)
 
 
 def point_values(description: SweepDescription) -> list[dict[str, Any]]:
@@ -310,14 +307,14 @@ def point_values(description: SweepDescription) -> list[dict[str, Any]]:
     ]
 
 
-def expand_points(source: Path, description: SweepDescription, base: Scenario) -> list[Point]:
-    """Every point with its validated scenario; InputError naming the first bad point and field."""
-    base_yaml = base.to_yaml()
+def expand_points(source: Path, description: SweepDescription, base_yaml: str) -> list[Point]:
+    """Every point with its validated scenario (`base_yaml` with the point's overrides); InputError naming the
+    first bad point and field."""
     points = []
     for index, values in enumerate(point_values(description)):
         overrides = [override_text(field, value) for field, value in values.items()]
         try:
-            scenario = Scenario.from_yaml(base_yaml, f"point {index}", overrides)
+            scenario = Scenario.from_yaml(base_yaml, "its scenario", overrides)
         except InputError as error:
             shown = ", ".join(f"{field} = {_short(value)}" for field, value in values.items())
             raise InputError(f"{source}: point {index} ({shown}) is invalid: {error}") from None
@@ -343,8 +340,3 @@ def _validation_message(error: ValidationError) -> str:
     if len(problems) > 2:
         message += f" (and {len(problems) - 2} more)"
     return message
-
-
-def value_label(values: Sequence[Any]) -> str:
-    """A short text of point values, for messages."""
-    return ", ".join(_short(value) for value in values)

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Run
+from cablebot_cli.scenario import Scenario
 from cablebot_cli.studies.description import Point, Sweep
 from cablebot_cli.summary import SummaryRow
 
@@ -36,17 +37,13 @@ KERNEL_THREADS_PER_TASK = 1
 
 @dataclass(frozen=True)
 class Task:
-    """One kernel call's worth of points: the scenario text they share and each point's index and overrides.
-
-    `base_yaml` is the resolved base scenario; each point's scenario is it with the point's overrides (the
-    first point's scenario, with each point's payload, for a batch).
-    """
+    """One kernel call's worth of points: the validated scenario they share (the first point's; they differ at
+    most in payload), each point's index and payload mass [kg], and whether to keep the recordings."""
 
     command: str
-    base_yaml: str
+    scenario: Scenario
     indices: tuple[int, ...]
-    overrides: tuple[tuple[str, ...], ...]
-    payloads: tuple[float, ...]  # kg, each point's validated payload.mass
+    payloads: tuple[float, ...]
     record: bool
 
 
@@ -87,9 +84,8 @@ def plan_tasks(sweep: Sweep, pending: Sequence[Point]) -> list[Task]:
             tasks.append(
                 Task(
                     command=description.command,
-                    base_yaml=sweep.base_yaml,
+                    scenario=chunk[0].scenario,
                     indices=tuple(point.index for point in chunk),
-                    overrides=tuple(tuple(point.overrides) for point in chunk),
                     payloads=tuple(float(point.scenario.payload.mass) for point in chunk),
                     record=sweep.kept(chunk[0].index),
                 )
@@ -111,19 +107,13 @@ def run_task(task: Task) -> list[PointResult]:
     return results
 
 
-def _scenario(task: Task, number: int):
-    from cablebot_cli.scenario import Scenario
-
-    return Scenario.from_yaml(task.base_yaml, f"point {task.indices[number]}", task.overrides[number])
-
-
 def _simulate_batch(task: Task) -> list[PointResult]:
     """The `simulate` rows of a batch of payloads on one scenario, in one kernel call."""
     from cablebot_cli.simulator import prepare, run_payloads
     from cablebot_cli.summary import describe_event, simulation_summary
     from cablebot_cli.outcome import STATUS_COMPLETED
 
-    scenario = _scenario(task, 0)
+    scenario = task.scenario
     runs = run_payloads(prepare(scenario), task.payloads, record=task.record, threads=KERNEL_THREADS_PER_TASK)
     results = []
     for index, run in zip(task.indices, runs):
@@ -146,7 +136,7 @@ def _dlcc_point(task: Task) -> PointResult:
     from cablebot_cli.dlcc import find_dlcc
     from cablebot_cli.summary import dlcc_summary
 
-    scenario = _scenario(task, 0)
+    scenario = task.scenario
     result = find_dlcc(scenario)
     runs = {}
     if task.record:
@@ -186,6 +176,9 @@ def dask_client(scheduler: str | None, workers: int | None) -> Iterator[object]:
         threads_per_worker=1,
         processes=True,
         dashboard_address=None,
+        # Its HTTP routes (health, metrics) still listen: on any free port, so that two sweeps at once do not clash.
+        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+        host="127.0.0.1",
         silence_logs=logging.ERROR,
     ) as cluster, Client(cluster) as client:
         yield client

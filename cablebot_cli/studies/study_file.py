@@ -43,7 +43,7 @@ from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath, atomic_write_text
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import atomic_h5_file, write_run_group, write_summary_group
+from cablebot_cli.results import atomic_h5_file, write_run_group
 from cablebot_cli.studies.description import Sweep, SweepDescription
 from cablebot_cli.studies.executor import PointResult
 
@@ -55,7 +55,6 @@ STUDY_KIND = "study"
 STUDY_LAYOUT_VERSION = 1
 POINT_COLUMNS = ("status", "message", "point wall time")
 """The columns every row has besides its index and parameters."""
-_UNIT_SUFFIX = ".unit"
 _PART_GLOB = "part-*.h5"
 
 
@@ -119,7 +118,9 @@ class PartWriter:
                 group.attrs["status"] = result.status
                 group.attrs["message"] = result.message
                 group.attrs["wall_time"] = result.wall_time
-                write_summary_group(group, result.summary)
+                # One JSON attribute rather than one per figure: HDF5 attributes cost ~0.5 ms each. JSON keeps
+                # floats exact (repr), booleans and NaN.
+                group.attrs["summary"] = json.dumps([[row.quantity, row.value, row.unit] for row in result.summary])
                 for name, run in result.runs.items():
                     write_run_group(group.create_group(f"runs/{name}", track_order=True), run)
 
@@ -135,12 +136,7 @@ def read_parts(directory: Path, fingerprint: str) -> dict[int, FinishedPoint]:
                     "changed); pass --force to start again"
                 )
             for name, group in file["points"].items():
-                attributes = group["summary"].attrs
-                summary = [
-                    (quantity, _python_scalar(value), str(attributes[quantity + _UNIT_SUFFIX]))
-                    for quantity, value in attributes.items()
-                    if not quantity.endswith(_UNIT_SUFFIX)
-                ]
+                summary = [tuple(row) for row in json.loads(group.attrs["summary"])]
                 finished[int(name)] = FinishedPoint(
                     index=int(name),
                     status=str(group.attrs["status"]),

@@ -1,0 +1,374 @@
+"""`cablebot sweep`: rows equal the commands run one by one (bitwise), failing points are rows, interrupted sweeps
+resume without recomputing, the readers give the file's values, and the same table comes from any executor.
+
+Sweeps here are short (0.5 s of the circle) so that the whole file runs in well under a minute on two cores; the
+library-level tests share one LocalCluster (`cluster_address`), the CLI tests start their own as users do.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from cablebot_cli.cli import app
+from cablebot_cli.jobs import dlcc_figures, simulation_figures
+from cablebot_cli.regression import UNCOMPARED_FIGURES
+from cablebot_cli.scenario import load_scenario
+from cablebot_cli.studies.description import point_values, read_sweep
+from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_parts, read_study
+from cablebot_cli.studies.sweep import run_sweep
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
+CIRCLE_DLCC = REPOSITORY / "scenarios" / "icasbot_circle_dlcc.yaml"
+NOT_REPRODUCIBLE = {"point wall time", *UNCOMPARED_FIGURES}
+runner = CliRunner()
+
+GRID_SWEEP = f"""\
+name: grid
+base: {CIRCLE}
+set: {{simulation.duration: 0.5, controller.model_mass: nominal}}
+grid:
+  - {{field: controller.gains.sliding_slope, values: [10, 20.5]}}
+  - {{field: payload.mass, linspace: [0, 3, 4]}}
+keep_recordings: [1]
+batch_size: 3
+"""
+
+
+@pytest.fixture(scope="module")
+def cluster_address():
+    """One LocalCluster (two single-threaded worker processes) for the library-level tests of this module."""
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
+                      scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster:
+        yield cluster.scheduler_address
+
+
+@pytest.fixture
+def write_sweep(tmp_path):
+    def write(text: str, name: str = "sweep.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(textwrap.dedent(text), encoding="utf-8")
+        return path
+
+    return write
+
+
+def single_rows(sweep_path: Path, index: int) -> dict:
+    """The summary figures of point `index` run alone, through the command's own library function."""
+    sweep = read_sweep(sweep_path)
+    point = sweep.points[index]
+    fixed = [f"{field}={value}" for field, value in sweep.description.set.items()]
+    scenario = load_scenario(sweep_path.parent / sweep.description.base, fixed + point.overrides)
+    figures = simulation_figures(scenario) if sweep.description.command == "simulate" else dlcc_figures(scenario)
+    return {row.quantity: row.value for row in figures}
+
+
+def same(first, second) -> bool:
+    if isinstance(first, float) and isinstance(second, float) and math.isnan(first) and math.isnan(second):
+        return True
+    return first == second and type(first) is type(second) or (isinstance(first, float) and first == second)
+
+
+def assert_row_equals_single_run(frame, sweep_path: Path, index: int) -> None:
+    expected = single_rows(sweep_path, index)
+    row = frame.loc[index]
+    for quantity, value in expected.items():
+        if quantity in NOT_REPRODUCIBLE or quantity == "status":
+            continue
+        stored = row[quantity]
+        stored = stored.item() if isinstance(stored, np.generic) else stored
+        assert same(stored, value), (index, quantity, stored, value)
+    for quantity in frame.attrs["roles"]:
+        if frame.attrs["roles"][quantity] == "figure" and quantity not in expected:
+            assert row[quantity] == "" or (isinstance(row[quantity], float) and math.isnan(row[quantity])), quantity
+
+
+def comparable_table(path: Path) -> dict:
+    """A study's table without its wall times, as {column: values}."""
+    columns, _ = read_columns(path)
+    return {column.name: column.values for column in columns if column.name not in NOT_REPRODUCIBLE}
+
+
+def assert_same_tables(first: Path, second: Path) -> None:
+    one, other = comparable_table(first), comparable_table(second)
+    assert list(one) == list(other)
+    for name in one:
+        assert one[name].dtype == other[name].dtype, name
+        if one[name].dtype.kind == "f":
+            assert np.array_equal(one[name], other[name], equal_nan=True), name
+        else:
+            assert (one[name] == other[name]).all(), name
+
+
+def test_grid_rows_equal_each_point_simulated_alone_bitwise(write_sweep, tmp_path, cluster_address):
+    sweep_path = write_sweep(GRID_SWEEP)
+    report = run_sweep(read_sweep(sweep_path), tmp_path / "grid.h5", scheduler=cluster_address)
+
+    frame = read_study(report.study_path)
+    assert len(frame) == 8 and report.computed == 8 and report.reused == 0
+    assert list(frame["payload.mass"]) == [0.0, 1.0, 2.0, 3.0] * 2
+    for index in range(8):
+        assert_row_equals_single_run(frame, sweep_path, index)
+    assert frame.attrs["units"]["max position error"] == "m"
+    with h5py.File(report.study_path, "r") as file:
+        assert list(file["recordings"]) == ["1"]
+        assert file["recordings/1/run/pose"].shape[1] == 6
+        assert file.attrs["command"] == "simulate"
+        assert load_scenario(CIRCLE, ["simulation.duration=0.5", "controller.model_mass=nominal"]).to_yaml() == file.attrs["scenario_yaml"]
+
+
+def test_dlcc_rows_equal_each_search_run_alone(write_sweep, tmp_path, cluster_address):
+    sweep_path = write_sweep(
+        f"""\
+        name: dlcc
+        base: {CIRCLE_DLCC}
+        set: {{simulation.duration: 1.0, dlcc.payload_max: 8.0, dlcc.tolerance: 0.05}}
+        command: dlcc
+        grid:
+          - {{field: limits.position_error, values: [0.01, 0.05]}}
+        """
+    )
+    frame = read_study(run_sweep(read_sweep(sweep_path), tmp_path / "dlcc.h5", scheduler=cluster_address).study_path)
+
+    assert list(frame["status"]) == ["found", "found"]
+    for index in range(2):
+        assert_row_equals_single_run(frame, sweep_path, index)
+
+
+def test_a_failing_point_is_a_row_and_the_others_are_intact(write_sweep, tmp_path, cluster_address):
+    # 0.5 s is not a whole number of 0.0007 s steps: `prepare` refuses those points when they run.
+    sweep_path = write_sweep(GRID_SWEEP.replace("controller.gains.sliding_slope, values: [10, 20.5]",
+                                                "simulation.time_step, values: [0.001, 0.0007]"))
+    frame = read_study(run_sweep(read_sweep(sweep_path), tmp_path / "failing.h5", scheduler=cluster_address).study_path)
+
+    assert list(frame["status"][4:]) == ["error"] * 4
+    assert all("whole number of time steps" in message for message in frame["message"][4:])
+    assert (frame["max position error"][4:].isna()).all()
+    for index in range(4):
+        assert_row_equals_single_run(frame, sweep_path, index)
+
+
+def test_readers_give_the_file_values(write_sweep, tmp_path, cluster_address):
+    sweep_path = write_sweep(GRID_SWEEP)
+    study = run_sweep(read_sweep(sweep_path), tmp_path / "readers.h5", scheduler=cluster_address).study_path
+
+    frame = read_study(study)
+    dataset = read_study(study, as_dataset=True)
+    with h5py.File(study, "r") as file:
+        stored = {file["table"][name].attrs["name"]: file["table"][name] for name in file["table"]}
+        errors = stored["max position error"][()]
+        statuses = stored["status"].asstr()[()]
+    assert np.array_equal(frame["max position error"].to_numpy(), errors)
+    assert list(frame["status"]) == list(statuses)
+    assert dataset["max position error"].dims == ("controller.gains.sliding_slope", "payload.mass")
+    assert list(dataset["controller.gains.sliding_slope"].values) == [10.0, 20.5]
+    assert np.array_equal(dataset["max position error"].values, errors.reshape(2, 4))
+    assert dataset["max position error"].sel({"controller.gains.sliding_slope": 20.5, "payload.mass": 2.0}).item() == errors[6]
+    assert dataset["max position error"].attrs["units"] == "m"
+    with open(csv_path(study), newline="", encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [float(row["max position error [m]"]) for row in rows] == list(errors)
+
+
+def test_monte_carlo_samples_are_seeded_from_the_file(write_sweep, tmp_path):
+    text = f"""\
+        name: mc
+        base: {CIRCLE}
+        set: {{disturbance.kind: motor_torque}}
+        grid:
+          - zip:
+              - {{field: controller.gains.sliding_slope, values: [10, 20]}}
+              - {{field: controller.gains.switching_gain, logspace: [100, 400, 2]}}
+        random:
+          samples: 3
+          seed: 7
+          fields:
+            payload.mass: {{distribution: uniform, low: 0.0, high: 2.0}}
+            disturbance.phase: {{distribution: normal, mean: 0.0, std: 1.0}}
+            robot.platform.inertia.0: {{distribution: lognormal, median: 0.002, sigma: 0.1}}
+            controller.switching: {{distribution: choice, values: [sat, paper]}}
+        """
+    sweep = read_sweep(write_sweep(text))
+    again = read_sweep(write_sweep(text, "again.yaml"))
+    other_seed = read_sweep(write_sweep(text.replace("seed: 7", "seed: 8"), "other.yaml"))
+
+    values = [point.values for point in sweep.points]
+    assert values == [point.values for point in again.points]
+    assert values != [point.values for point in other_seed.points]
+    assert len(values) == 6 and [point["controller.gains.switching_gain"] for point in values] == [100.0] * 3 + [400.0] * 3
+    assert values[0]["payload.mass"] == values[3]["payload.mass"]  # the same samples at every grid point
+    assert all(0.0 <= point["payload.mass"] <= 2.0 and point["controller.switching"] in ("sat", "paper") for point in values)
+    assert sweep.points[4].scenario.robot.platform.inertia[0] == values[4]["robot.platform.inertia.0"]
+    assert point_values(sweep.description) == values
+
+
+@pytest.mark.parametrize(
+    "axis, expected",
+    [
+        ("payload.mass, values: [0, 1, 2, -1]", ["point 3 (controller.gains.sliding_slope = 10, payload.mass = -1)", "payload.mass"]),
+        ("payload.mas, values: [0, 1]", ["point 0", "unknown key 'mas'"]),
+    ],
+    ids=["negative payload", "unknown field"],
+)
+def test_a_bad_point_exits_2_naming_the_file_point_and_field(write_sweep, tmp_path, axis, expected):
+    sweep_path = write_sweep(GRID_SWEEP.replace("payload.mass, linspace: [0, 3, 4]", axis))
+    output = tmp_path / "bad.h5"
+
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "-q"])
+
+    assert result.exit_code == 2, result.output
+    message = " ".join(result.output.split())
+    assert all(text in message for text in [str(sweep_path), *expected]), message
+    assert not output.exists() and not parts_directory(output).exists()
+
+
+def cli(*arguments: str, **options) -> subprocess.Popen:
+    return subprocess.Popen(
+        [sys.executable, "-m", "cablebot_cli", *arguments],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,  # its own process group: the test can kill it with its workers
+        **options,
+    )
+
+
+def stop_group(process: subprocess.Popen, sig: int = signal.SIGKILL) -> None:
+    try:
+        os.killpg(process.pid, sig)
+    except ProcessLookupError:
+        pass
+    process.wait(timeout=30)
+
+
+def wait_for(condition, timeout: float, what: str) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out waiting for {what}")
+        time.sleep(0.02)
+
+
+LONG_SWEEP = f"""\
+name: long
+base: {CIRCLE}
+set: {{simulation.duration: 2.0}}
+grid:
+  - {{field: payload.mass, linspace: [0, 2, 60]}}
+batch_size: 1
+"""
+
+
+def test_resume_after_a_kill_recomputes_only_the_missing_points(write_sweep, tmp_path, cluster_address):
+    sweep_path = write_sweep(LONG_SWEEP)
+    output = tmp_path / "killed.h5"
+    process = cli("sweep", str(sweep_path), "-o", str(output), "-q", "--workers", "2")
+    try:
+        wait_for(lambda: any(parts_directory(output).glob("part-*.h5")) or process.poll() is not None, 120, "a first part")
+    finally:
+        stop_group(process)
+    sweep = read_sweep(sweep_path)
+    recorded = len(read_parts(parts_directory(output), sweep.fingerprint()))
+    assert 0 < recorded < 60 and not output.exists()
+
+    refused = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "-q"])
+    assert refused.exit_code == 2 and "--resume" in refused.output
+
+    report = run_sweep(sweep, output, scheduler=cluster_address, resume=True)
+    assert (report.reused, report.computed) == (recorded, 60 - recorded)
+    assert not parts_directory(output).exists()
+    uninterrupted = run_sweep(sweep, tmp_path / "whole.h5", scheduler=cluster_address)
+    assert_same_tables(output, uninterrupted.study_path)
+
+
+def test_the_local_cli_run_refuses_to_overwrite_and_reports(write_sweep, tmp_path):
+    sweep_path = write_sweep(GRID_SWEEP)
+    output = tmp_path / "local.h5"
+
+    first = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "--workers", "2"])
+    again = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output)])
+
+    assert first.exit_code == 0, first.output
+    assert "8 points (8 computed, 0 resumed)" in first.output and "7 completed, 1 error_bound" in first.output
+    assert again.exit_code == 2 and "refusing to overwrite" in again.output
+
+
+@pytest.fixture
+def dask_cluster(tmp_path):
+    """A real cluster on 127.0.0.1: `dask scheduler` and two `dask worker` processes (one thread each), as a
+    user starts them; yields (scheduler file, worker processes) and stops every process it started."""
+    scheduler_file = tmp_path / "scheduler.json"
+    processes: list[subprocess.Popen] = []
+    logs = tmp_path / "dask-logs"
+    logs.mkdir()
+
+    def start(name: str, *arguments: str) -> subprocess.Popen:
+        process = subprocess.Popen(
+            [sys.executable, "-m", "dask", *arguments],
+            stdout=subprocess.DEVNULL,
+            stderr=open(logs / f"{name}.log", "w"),
+            start_new_session=True,  # a process group per command: its nanny and worker die together
+            env=dict(os.environ),  # workers import cablebot from where this test does (PYTHONPATH included)
+        )
+        processes.append(process)
+        return process
+
+    try:
+        start("scheduler", "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+              "--scheduler-file", str(scheduler_file))
+        wait_for(scheduler_file.exists, 60, "the scheduler file")
+        workers = [
+            start(f"worker-{number}", "worker", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1",
+                  "--nthreads", "1", "--nworkers", "1", "--no-dashboard")
+            for number in range(2)
+        ]
+        from distributed import Client
+
+        with Client(scheduler_file=str(scheduler_file), timeout="30s") as client:
+            client.wait_for_workers(2, timeout=60)
+        yield scheduler_file, workers
+    finally:
+        for process in reversed(processes):
+            stop_group(process, signal.SIGTERM)
+
+
+def test_a_real_cluster_gives_the_local_table_and_survives_a_lost_worker(
+    write_sweep, tmp_path, dask_cluster, cluster_address
+):
+    scheduler_file, workers = dask_cluster
+    sweep_path = write_sweep(GRID_SWEEP)
+    local = run_sweep(read_sweep(sweep_path), tmp_path / "local.h5", scheduler=cluster_address)
+    remote = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(tmp_path / "remote.h5"), "-q",
+                                 "--scheduler", str(scheduler_file)])
+    assert remote.exit_code == 0, remote.output
+    assert_same_tables(local.study_path, tmp_path / "remote.h5")
+
+    output = tmp_path / "lost_worker.h5"
+    sweep = cli("sweep", write_sweep(LONG_SWEEP, "long.yaml").as_posix(), "-o", str(output), "-q",
+                "--scheduler", str(scheduler_file))
+    try:
+        wait_for(lambda: any(parts_directory(output).glob("part-*.h5")) or sweep.poll() is not None, 120, "a first part")
+        stop_group(workers[0])
+        _, errors = sweep.communicate(timeout=120)
+    finally:
+        stop_group(sweep)
+    assert sweep.returncode == 0, errors
+    frame = read_study(output)
+    assert len(frame) == 60 and set(frame["status"]) == {"completed"}
+    assert_same_tables(output, run_sweep(read_sweep(write_sweep(LONG_SWEEP, "long.yaml")), tmp_path / "long.h5",
+                                         scheduler=cluster_address).study_path)
