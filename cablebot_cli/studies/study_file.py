@@ -18,7 +18,8 @@ Study file layout (`kind` "study", `layout_version` 1):
   `cablebot dlcc` summary rows) in order of first appearance. A figure a point does not have (e.g. `event`
   for a run without one) is NaN, or "" for text;
 * `recordings/<point>/<run>`: the kept runs, each in the layout of a simulation file (`run` for simulate,
-  `last_feasible` and `first_infeasible` for dlcc).
+  `last_feasible` and `first_infeasible` for dlcc); `recordings/<point>` has the point's resolved scenario as
+  its attribute `scenario_yaml`.
 
 `<stem>.csv` beside it holds the same table, with `name [unit]` headers and exact (round-tripping) values.
 """
@@ -238,6 +239,7 @@ def write_study(target: Path, sweep: Sweep, finished: dict[int, FinishedPoint], 
             if point.has_runs:
                 with h5py.File(point.part, "r") as part:
                     part.copy(part[f"points/{point.index}/runs"], recordings, name=str(point.index))
+                recordings[str(point.index)].attrs["scenario_yaml"] = sweep.points[point.index].scenario.to_yaml()
     atomic_write_text(csv_path(target), _csv_text(columns))
     return columns
 

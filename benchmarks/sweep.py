@@ -1,0 +1,113 @@
+"""Wall-time figures of `cablebot sweep` (issue: studies on Dask). Run: python benchmarks/sweep.py [--shell-points N]
+
+A 256-point simulate sweep of the shipped Table 1 circle (8 s at dt = 1 ms): 16 payloads (0–3 kg) × 16 sliding
+slopes λ (10–25 1/s), controller model nominal. Prints:
+
+1. the single-process rate: the sweep's own tasks (8 payloads per kernel call) run one after the other in this
+   warm process, on one kernel thread — what one core does;
+2. `cablebot sweep` end to end as a fresh process (LocalCluster of one worker per core started and stopped,
+   study file written), and the same sweep on an already running cluster; each with its parallel efficiency,
+   rate / (cores × single-process rate);
+3. a shell loop of `cablebot simulate --set ... -q -o ...` (what users did before), timed over the first
+   `--shell-points` points (default 8) and scaled to 256, and the speed-up of `cablebot sweep` over it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import time
+from pathlib import Path
+
+from cablebot_cli.jit import available_cores
+from cablebot_cli.studies.description import read_sweep
+from cablebot_cli.studies.executor import plan_tasks, run_task
+from cablebot_cli.studies.sweep import run_sweep
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+SWEEP = f"""\
+name: benchmark_256
+base: {REPOSITORY / "scenarios" / "icasbot_circle.yaml"}
+set: {{controller.model_mass: nominal}}
+grid:
+  - {{field: controller.gains.sliding_slope, linspace: [10, 25, 16]}}
+  - {{field: payload.mass, linspace: [0, 3, 16]}}
+batch_size: 8
+"""
+
+
+def single_process_seconds(sweep) -> float:
+    tasks = plan_tasks(sweep, sweep.points)
+    run_task(tasks[0])  # load the compiled kernel
+    started = time.perf_counter()
+    for task in tasks:
+        run_task(task)
+    return time.perf_counter() - started
+
+
+def cli_sweep_seconds(sweep_path: Path, output: Path) -> float:
+    started = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "cablebot_cli", "sweep", str(sweep_path), "-o", str(output), "-q"],
+                   check=True)
+    return time.perf_counter() - started
+
+
+def warm_cluster_seconds(sweep, output: Path) -> float:
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=available_cores(), threads_per_worker=1, dashboard_address=None) as cluster:
+        with Client(cluster) as client:
+            client.run(lambda: __import__("cablebot_cli.simulator"))  # workers import and load the kernel once
+        run_sweep(sweep, output.with_name("warm-up.h5"), scheduler=cluster.scheduler_address)
+        started = time.perf_counter()
+        run_sweep(sweep, output, scheduler=cluster.scheduler_address)
+        return time.perf_counter() - started
+
+
+def shell_loop_seconds(sweep, directory: Path, count: int) -> float:
+    base = sweep.path.parent / sweep.description.base
+    fixed = [f"{field}={value}" for field, value in sweep.description.set.items()]
+    started = time.perf_counter()
+    for point in sweep.points[:count]:
+        overrides = [argument for override in fixed + point.overrides for argument in ("--set", override)]
+        subprocess.run([sys.executable, "-m", "cablebot_cli", "simulate", str(base), *overrides, "-q",
+                        "-o", str(directory / f"point{point.index}.h5")], check=True)
+    return time.perf_counter() - started
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--shell-points", type=int, default=8, help="points the shell loop is timed over")
+    arguments = parser.parse_args()
+    cores = available_cores()
+    with tempfile.TemporaryDirectory() as directory:
+        work = Path(directory)
+        sweep_path = work / "benchmark_256.yaml"
+        sweep_path.write_text(textwrap.dedent(SWEEP), encoding="utf-8")
+        sweep = read_sweep(sweep_path)
+        points = len(sweep.points)
+        single = single_process_seconds(sweep)
+        end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5")
+        warm = warm_cluster_seconds(sweep, work / "warm.h5")
+        shell = shell_loop_seconds(sweep, work, arguments.shell_points) * points / arguments.shell_points
+
+    def efficiency(seconds: float) -> float:
+        return (points / seconds) / (cores * points / single)
+
+    print(f"cores: {cores}, points: {points} (8 s circle each, 8000 RK4 steps)")
+    print(f"1. single process, same tasks one after another: {single:7.2f} s  ({points / single:6.1f} points/s)")
+    print(f"2. cablebot sweep, fresh process, LocalCluster:  {end_to_end:7.2f} s  ({points / end_to_end:6.1f} points/s)"
+          f"  parallel efficiency {efficiency(end_to_end):.0%}")
+    print(f"   the same on a running cluster:               {warm:7.2f} s  ({points / warm:6.1f} points/s)"
+          f"  parallel efficiency {efficiency(warm):.0%}")
+    print(f"3. shell loop of cablebot simulate (timed over {arguments.shell_points}, scaled to {points}): "
+          f"{shell:7.1f} s; cablebot sweep is {shell / end_to_end:.0f}x faster")
+    print(f"load average during the run: {os.getloadavg()[0]:.2f} (other processes slow every figure)")
+
+
+if __name__ == "__main__":
+    main()

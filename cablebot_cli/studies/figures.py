@@ -1,0 +1,209 @@
+"""Pictures of a study file (`cablebot plot STUDY.h5`): its figures against the sweep, and its kept runs.
+
+* a one-axis grid: `against_<field>` — every summary figure that varies, against the axis, one panel each;
+* a two-axis grid: `heatmaps` — every varying figure as a heatmap over the two axes;
+* Monte Carlo (and grids of more axes): `histograms` — every varying figure's histogram, and `violations` —
+  the probability of each status and of ‖e‖ > E (when the table has the error and its bound), with 95 % Wilson
+  intervals;
+* every kept recording: `point<N>_<run>_path`, `_errors` and `_torques`, the simulation views of `cablebot plot`.
+
+Panels are drawn generically from the table: any number of motors, cables and figures.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import h5py
+import numpy as np
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.files import StrPath, refuse_overwrite
+from cablebot_cli.outcome import DIVERGENCE_STATUSES
+from cablebot_cli.plots import default_plot_directory
+from cablebot_cli.plots.canvas import FORMATS, new_figure, require_matplotlib, save_figure
+from cablebot_cli.plots.run_figures import figure_errors, figure_path, figure_torques
+from cablebot_cli.results import ResultFile
+from cablebot_cli.studies.description import SweepDescription
+from cablebot_cli.studies.study_file import Column, read_columns
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+_PANEL_SIZE_IN = (3.3, 2.6)
+_PANELS_PER_ROW = 4
+_MAX_ERROR = "max position error"
+_ERROR_BOUND = "position error bound"
+_WILSON_Z = 1.96  # 95 % two-sided
+
+
+def plot_study(
+    path: StrPath, output_dir: StrPath | None = None, *, fmt: str = "png", force: bool = False
+) -> list[Path]:
+    """Write every figure of the study file at `path` into `output_dir` (default `<stem>_plots/` beside it)
+    as `<view>.<fmt>`; returns the paths. InputError for an unknown format, no matplotlib, or existing figures
+    without `force`."""
+    if fmt not in FORMATS:
+        raise InputError(f"unknown figure format {fmt!r}; expected one of {', '.join(FORMATS)}")
+    require_matplotlib()
+    columns, attributes = read_columns(path)
+    description = SweepDescription.model_validate_json(attributes["sweep_json"])
+    footer = ResultFile(Path(path), {"kind": "study", "scenario_name": description.name,
+                                     "status": f"{len(columns[0].values)} points"}, {}, {}, {})
+    makers: dict[str, Callable[[], Figure]] = {}
+    figures = _varying_figures(columns)
+    groups = description.axis_groups()
+    if description.is_grid and len(groups) == 1:
+        axis = next(column for column in columns if column.name == groups[0][0].field)
+        makers[f"against_{axis.name}"] = lambda: _figure_against_axis(footer, axis, figures)
+    elif description.is_grid and len(groups) == 2:
+        makers["heatmaps"] = lambda: _figure_heatmaps(footer, description, columns, figures)
+    else:
+        makers["histograms"] = lambda: _figure_histograms(footer, figures)
+        makers["violations"] = lambda: _figure_violations(footer, columns)
+    makers.update(_recording_views(Path(path), description.name))
+    directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
+    if directory.exists() and not directory.is_dir():
+        raise InputError(f"{directory}: is a file; expected a directory for the figures")
+    targets = [directory / f"{name}.{fmt}" for name in makers]
+    refuse_overwrite(targets, force=force)
+    directory.mkdir(parents=True, exist_ok=True)
+    for target, make in zip(targets, makers.values()):
+        save_figure(make(), target, fmt)
+    return targets
+
+
+def _varying_figures(columns: list[Column]) -> list[Column]:
+    """The numeric summary figures whose values are finite somewhere and not all equal."""
+    varying = []
+    for column in columns:
+        if column.role != "figure" or column.values.dtype.kind not in "fb":
+            continue
+        values = column.values.astype(float)
+        finite = values[np.isfinite(values)]
+        if finite.size and finite.min() != finite.max():
+            varying.append(column)
+    return varying
+
+
+def _label(column: Column) -> str:
+    return f"{column.name} [{column.unit}]" if column.unit else column.name
+
+
+def _panel_grid(footer: ResultFile, title: str, count: int) -> tuple[Figure, list]:
+    rows = max(1, math.ceil(count / _PANELS_PER_ROW))
+    across = min(max(count, 1), _PANELS_PER_ROW)
+    figure = new_figure(footer, title, size_in=(_PANEL_SIZE_IN[0] * across, _PANEL_SIZE_IN[1] * rows + 0.8))
+    axes = [figure.add_subplot(rows, across, number + 1) for number in range(count)]
+    return figure, axes
+
+
+def _figure_against_axis(footer: ResultFile, axis: Column, figures: list[Column]) -> Figure:
+    figure, panels = _panel_grid(footer, f"Summary figures against {axis.name}", len(figures))
+    order = np.argsort(axis.values, kind="stable")
+    for panels_axes, column in zip(panels, figures):
+        panels_axes.plot(axis.values[order], column.values.astype(float)[order], marker="o", markersize=3)
+        panels_axes.set_title(_label(column), fontsize="small")
+        panels_axes.set_xlabel(axis.name, fontsize="small")
+        panels_axes.tick_params(labelsize="x-small")
+        panels_axes.grid(True, alpha=0.3)
+    return figure
+
+
+def _figure_heatmaps(footer: ResultFile, description: SweepDescription, columns: list[Column], figures: list[Column]) -> Figure:
+    (rows_axis, *_), (columns_axis, *_) = description.axis_groups()
+    shape = description.grid_shape()
+    figure, panels = _panel_grid(footer, f"Summary figures over {rows_axis.field} × {columns_axis.field}", len(figures))
+    row_values, column_values = rows_axis.points(), columns_axis.points()
+    for panel, column in zip(panels, figures):
+        image = panel.imshow(column.values.astype(float).reshape(shape), origin="lower", aspect="auto")
+        figure.colorbar(image, ax=panel)
+        panel.set_title(_label(column), fontsize="small")
+        panel.set_xticks(range(len(column_values)), [f"{value:.3g}" if isinstance(value, float) else str(value) for value in column_values], fontsize="x-small", rotation=90)
+        panel.set_yticks(range(len(row_values)), [f"{value:.3g}" if isinstance(value, float) else str(value) for value in row_values], fontsize="x-small")
+        panel.set_xlabel(columns_axis.field, fontsize="small")
+        panel.set_ylabel(rows_axis.field, fontsize="small")
+    return figure
+
+
+def _figure_histograms(footer: ResultFile, figures: list[Column]) -> Figure:
+    figure, panels = _panel_grid(footer, "Histograms of the summary figures", len(figures))
+    for panel, column in zip(panels, figures):
+        values = column.values.astype(float)
+        panel.hist(values[np.isfinite(values)], bins=30)
+        panel.set_title(_label(column), fontsize="small")
+        panel.tick_params(labelsize="x-small")
+    return figure
+
+
+def violation_probabilities(columns: list[Column]) -> dict[str, tuple[float, float, float]]:
+    """The share of points of each status, and of points whose max position error exceeds the bound E (or that
+    diverged), as {label: (probability, low, high)} with 95 % Wilson score intervals."""
+    by_name = {column.name: column for column in columns}
+    statuses = by_name["status"].values
+    count = statuses.size
+    events = {f"status {status}": int(np.sum(statuses == status)) for status in sorted(set(statuses))}
+    if _MAX_ERROR in by_name and _ERROR_BOUND in by_name:
+        exceeded = by_name[_MAX_ERROR].values.astype(float) > by_name[_ERROR_BOUND].values.astype(float)
+        diverged = np.isin(statuses, sorted(DIVERGENCE_STATUSES))
+        events["‖e‖ > E (or diverged)"] = int(np.sum(exceeded | diverged))
+    return {label: (hits / count, *_wilson(hits, count)) for label, hits in events.items()}
+
+
+def _wilson(hits: int, count: int) -> tuple[float, float]:
+    share = hits / count
+    denominator = 1 + _WILSON_Z**2 / count
+    centre = (share + _WILSON_Z**2 / (2 * count)) / denominator
+    half = _WILSON_Z * math.sqrt(share * (1 - share) / count + _WILSON_Z**2 / (4 * count**2)) / denominator
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def _figure_violations(footer: ResultFile, columns: list[Column]) -> Figure:
+    probabilities = violation_probabilities(columns)
+    figure = new_figure(footer, f"Probabilities over {columns[0].values.size} points (95 % Wilson intervals)",
+                        size_in=(8.0, 1.2 + 0.45 * len(probabilities)))
+    axes = figure.add_subplot()
+    labels = list(probabilities)
+    shares = np.array([probabilities[label][0] for label in labels])
+    errors = np.array([[share - probabilities[label][1], probabilities[label][2] - share] for label, share in zip(labels, shares)]).T
+    axes.barh(labels, shares, xerr=errors, color="tab:blue", capsize=3)
+    for row, share in enumerate(shares):
+        axes.text(share, row, f"  {share:.1%}", va="center", fontsize="small")
+    axes.set_xlim(0.0, 1.1)
+    axes.set_xlabel("probability")
+    axes.invert_yaxis()
+    return figure
+
+
+_RUN_VIEWS = {"path": figure_path, "errors": figure_errors, "torques": figure_torques}
+
+
+def _recording_views(path: Path, study_name: str) -> dict[str, Callable[[], Figure]]:
+    """The simulation views of every kept run, each drawn from a `ResultFile` of that run."""
+    views: dict[str, Callable[[], Figure]] = {}
+    with h5py.File(path, "r") as file:
+        for point, runs in file["recordings"].items():
+            for run_name in runs:
+                result = _run_result(path, runs[run_name], study_name, point, str(runs.attrs["scenario_yaml"]))
+                for view, make in _RUN_VIEWS.items():
+                    views[f"point{point}_{run_name}_{view}"] = (lambda make=make, result=result: make(result))
+    return views
+
+
+def _run_result(path: Path, group: h5py.Group, study_name: str, point: str, scenario_yaml: str) -> ResultFile:
+    datasets: dict[str, np.ndarray] = {}
+    dataset_attrs: dict[str, dict[str, Any]] = {}
+
+    def collect(name: str, item: h5py.Dataset | h5py.Group) -> None:
+        if isinstance(item, h5py.Dataset):
+            datasets[name] = np.asarray(item.asstr()[()] if h5py.check_string_dtype(item.dtype) else item[()])
+            dataset_attrs[name] = dict(item.attrs)
+
+    group.visititems(collect)
+    status = str(datasets["monitors/status"])
+    attributes = {"kind": "simulation", "scenario_name": f"{study_name} point {point}", "status": status,
+                  "scenario_yaml": scenario_yaml}
+    return ResultFile(path, attributes, datasets, dataset_attrs, {"": attributes})
