@@ -372,3 +372,82 @@ def test_a_real_cluster_gives_the_local_table_and_survives_a_lost_worker(
     assert len(frame) == 60 and set(frame["status"]) == {"completed"}
     assert_same_tables(output, run_sweep(read_sweep(write_sweep(LONG_SWEEP, "long.yaml")), tmp_path / "long.h5",
                                          scheduler=cluster_address).study_path)
+
+
+STUDIES = REPOSITORY / "studies"
+
+
+@pytest.mark.parametrize("study", sorted(path.name for path in STUDIES.glob("*.yaml")))
+def test_every_shipped_study_is_valid_and_says_what_it_reproduces(study):
+    sweep = read_sweep(STUDIES / study)
+    assert sweep.text.startswith("# ") and "Reproduces:" in sweep.text
+    assert sweep.points
+
+
+def test_the_error_bound_study_passes_through_the_four_checked_capacities(tmp_path, cluster_address):
+    """MODEL.md §7 check 14: DLCC(E) = 0.456 / 2.098 / 3.905 / 4.593 kg at E = 0.01 / 0.05 / 0.10 / 0.12 m. The
+    shipped axis holds those four values exactly; the study restricted to them gives the capacities."""
+    shipped = STUDIES / "circle_dlcc_vs_error_bound.yaml"
+    checked = {0.01: 0.456, 0.05: 2.098, 0.1: 3.905, 0.12: 4.593}
+    axis = [point.values["limits.position_error"] for point in read_sweep(shipped).points]
+    assert set(checked) <= set(axis) and axis[0] == 0.01 and axis[-1] == 0.15
+    restricted = tmp_path / "four.yaml"
+    restricted.write_text(
+        shipped.read_text(encoding="utf-8")
+        .replace("base: ../scenarios/", f"base: {REPOSITORY / 'scenarios'}/")
+        .replace("linspace: [0.01, 0.15, 15]", "values: [0.01, 0.05, 0.1, 0.12]"),
+        encoding="utf-8",
+    )
+
+    frame = read_study(run_sweep(read_sweep(restricted), tmp_path / "four.h5", scheduler=cluster_address).study_path)
+
+    for bound, capacity in checked.items():
+        (row,) = frame[frame["limits.position_error"] == bound].itertuples()
+        assert abs(getattr(row, "DLCC") - capacity) <= 0.01, (bound, getattr(row, "DLCC"))
+        assert row.status == "found"
+
+
+def test_plot_draws_a_study_against_its_axes_and_its_kept_runs(write_sweep, tmp_path, cluster_address):
+    two_axes = run_sweep(read_sweep(write_sweep(GRID_SWEEP)), tmp_path / "two.h5", scheduler=cluster_address)
+    one_axis = run_sweep(
+        read_sweep(write_sweep(GRID_SWEEP.replace("  - {field: controller.gains.sliding_slope, values: [10, 20.5]}\n", ""),
+                               "one.yaml")),
+        tmp_path / "one.h5", scheduler=cluster_address,
+    )
+
+    drawn = runner.invoke(app, ["plot", str(two_axes.study_path), "-q"])
+    assert drawn.exit_code == 0, drawn.output
+    names = sorted(path.name for path in (tmp_path / "two_plots").iterdir())
+    assert names == ["heatmaps.png", "point1_run_errors.png", "point1_run_path.png", "point1_run_torques.png"]
+    assert runner.invoke(app, ["plot", str(one_axis.study_path), "-q", "--format", "svg"]).exit_code == 0
+    assert (tmp_path / "one_plots" / "against_payload.mass.svg").is_file()
+    assert runner.invoke(app, ["plot", str(two_axes.study_path), "-q"]).exit_code == 2  # no silent overwrite
+
+
+def test_monte_carlo_pictures_and_violation_probabilities(write_sweep, tmp_path, cluster_address):
+    from cablebot_cli.studies.figures import violation_probabilities
+
+    sweep_path = write_sweep(
+        f"""\
+        name: mc
+        base: {CIRCLE}
+        set: {{simulation.duration: 0.5, controller.model_mass: nominal, limits.position_error: 0.05}}
+        random:
+          samples: 12
+          seed: 3
+          fields:
+            payload.mass: {{distribution: uniform, low: 0.0, high: 3.0}}
+        """
+    )
+    study = run_sweep(read_sweep(sweep_path), tmp_path / "mc.h5", scheduler=cluster_address).study_path
+    frame = read_study(study)
+
+    probabilities = violation_probabilities(read_columns(study)[0])
+    exceeded = float(np.mean(frame["max position error"] > 0.05))
+    share, low, high = probabilities["‖e‖ > E (or diverged)"]
+    assert share == exceeded and 0.0 < share < 1.0 and low < share < high
+    assert probabilities["status completed"][0] == float(np.mean(frame["status"] == "completed"))
+    assert runner.invoke(app, ["plot", str(study), "-q"]).exit_code == 0
+    assert sorted(path.name for path in (tmp_path / "mc_plots").iterdir()) == ["histograms.png", "violations.png"]
+    with pytest.raises(Exception, match="no grid"):
+        read_study(study, as_dataset=True)

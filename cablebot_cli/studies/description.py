@@ -27,6 +27,7 @@ This module stays light (no numpy-heavy imports beyond the sampler, no dask, no 
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import itertools
 import json
@@ -309,20 +310,57 @@ def point_values(description: SweepDescription) -> list[dict[str, Any]]:
 
 def expand_points(source: Path, description: SweepDescription, base_yaml: str) -> list[Point]:
     """Every point with its validated scenario (`base_yaml` with the point's overrides); InputError naming the
-    first bad point and field."""
+    first bad point and field.
+
+    The base is parsed once and each point's overrides set on a copy of it, as `--set` does; a point that fails
+    is validated again through `Scenario.from_yaml`, whose message names the override and the field.
+    """
+    base_data = yaml.load(base_yaml, Loader=NumberFriendlyYamlLoader)
     points = []
     for index, values in enumerate(point_values(description)):
         overrides = [override_text(field, value) for field, value in values.items()]
         try:
-            scenario = Scenario.from_yaml(base_yaml, "its scenario", overrides)
-        except InputError as error:
-            shown = ", ".join(f"{field} = {_short(value)}" for field, value in values.items())
-            raise InputError(f"{source}: point {index} ({shown}) is invalid: {error}") from None
+            scenario = Scenario.model_validate(_with_overrides(base_data, values))
+        except (ValidationError, _NotSettable):
+            try:
+                scenario = Scenario.from_yaml(base_yaml, "its scenario", overrides)
+            except InputError as error:
+                shown = ", ".join(f"{field} = {_short(value)}" for field, value in values.items())
+                raise InputError(f"{source}: point {index} ({shown}) is invalid: {error}") from None
         points.append(Point(index=index, values=values, scenario=scenario))
     keep = description.keep_recordings
     if isinstance(keep, list) and any(index >= len(points) for index in keep):
         raise InputError(f"{source}: keep_recordings: point indices must be below {len(points)} (found {max(keep)})")
     return points
+
+
+class _NotSettable(Exception):
+    """A field path that does not lead to a settable place in the scenario data."""
+
+
+def _with_overrides(base_data: dict, values: dict[str, Any]) -> dict:
+    """A copy of the scenario data with each `field: value` set as `--set field=VALUE` would (VALUE read back
+    from its YAML text, so the types are those of the command line); absent or null sections become mappings."""
+    data = copy.deepcopy(base_data)
+    for field, value in values.items():
+        container: Any = data
+        keys = field.split(".")
+        for position, key in enumerate(keys):
+            if isinstance(container, list):
+                if not (key.isdigit() and int(key) < len(container)):
+                    raise _NotSettable(field)
+                step: str | int = int(key)
+            elif isinstance(container, dict):
+                step = key
+            else:
+                raise _NotSettable(field)
+            if position == len(keys) - 1:
+                container[step] = yaml.load(json.dumps(_plain(value)), Loader=NumberFriendlyYamlLoader)
+            else:
+                if isinstance(container, dict) and container.get(step) is None:
+                    container[step] = {}
+                container = container[step]
+    return data
 
 
 def _short(value: Any) -> str:

@@ -64,7 +64,7 @@ def plot_study(
     else:
         makers["histograms"] = lambda: _figure_histograms(footer, figures)
         makers["violations"] = lambda: _figure_violations(footer, columns)
-    makers.update(_recording_views(Path(path), description.name))
+    makers.update(_recording_views(Path(path), description.name, _point_labels(columns)))
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
     if directory.exists() and not directory.is_dir():
         raise InputError(f"{directory}: is a file; expected a directory for the figures")
@@ -170,8 +170,8 @@ def _figure_violations(footer: ResultFile, columns: list[Column]) -> Figure:
     shares = np.array([probabilities[label][0] for label in labels])
     errors = np.array([[share - probabilities[label][1], probabilities[label][2] - share] for label, share in zip(labels, shares)]).T
     axes.barh(labels, shares, xerr=errors, color="tab:blue", capsize=3)
-    for row, share in enumerate(shares):
-        axes.text(share, row, f"  {share:.1%}", va="center", fontsize="small")
+    for row, label in enumerate(labels):
+        axes.text(probabilities[label][2], row, f"  {shares[row]:.1%}", va="center", fontsize="small")
     axes.set_xlim(0.0, 1.1)
     axes.set_xlabel("probability")
     axes.invert_yaxis()
@@ -181,19 +181,33 @@ def _figure_violations(footer: ResultFile, columns: list[Column]) -> Figure:
 _RUN_VIEWS = {"path": figure_path, "errors": figure_errors, "torques": figure_torques}
 
 
-def _recording_views(path: Path, study_name: str) -> dict[str, Callable[[], Figure]]:
+def _point_labels(columns: list[Column]) -> list[str]:
+    """"point 1 (controller.gains.position_weight.2 = 50)" for every point: what its footer says."""
+    parameters = [column for column in columns if column.role == "parameter"]
+    return [
+        f"point {index} (" + ", ".join(f"{column.name} = {_short(column.values[index])}" for column in parameters) + ")"
+        for index in range(columns[0].values.size)
+    ]
+
+
+def _short(value: Any) -> str:
+    return f"{value:.4g}" if isinstance(value, (float, np.floating)) else str(value)
+
+
+def _recording_views(path: Path, study_name: str, labels: list[str]) -> dict[str, Callable[[], Figure]]:
     """The simulation views of every kept run, each drawn from a `ResultFile` of that run."""
     views: dict[str, Callable[[], Figure]] = {}
     with h5py.File(path, "r") as file:
         for point, runs in file["recordings"].items():
             for run_name in runs:
-                result = _run_result(path, runs[run_name], study_name, point, str(runs.attrs["scenario_yaml"]))
+                label = f"{study_name} {labels[int(point)]} {run_name}"
+                result = _run_result(path, runs[run_name], label, str(runs.attrs["scenario_yaml"]))
                 for view, make in _RUN_VIEWS.items():
                     views[f"point{point}_{run_name}_{view}"] = (lambda make=make, result=result: make(result))
     return views
 
 
-def _run_result(path: Path, group: h5py.Group, study_name: str, point: str, scenario_yaml: str) -> ResultFile:
+def _run_result(path: Path, group: h5py.Group, label: str, scenario_yaml: str) -> ResultFile:
     datasets: dict[str, np.ndarray] = {}
     dataset_attrs: dict[str, dict[str, Any]] = {}
 
@@ -204,6 +218,6 @@ def _run_result(path: Path, group: h5py.Group, study_name: str, point: str, scen
 
     group.visititems(collect)
     status = str(datasets["monitors/status"])
-    attributes = {"kind": "simulation", "scenario_name": f"{study_name} point {point}", "status": status,
+    attributes = {"kind": "simulation", "scenario_name": label, "status": status,
                   "scenario_yaml": scenario_yaml}
     return ResultFile(path, attributes, datasets, dataset_attrs, {"": attributes})
