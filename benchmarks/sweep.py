@@ -9,7 +9,9 @@ slopes λ (10–25 1/s), controller model nominal. Prints:
    study file written), and the same sweep on an already running cluster; each with its parallel efficiency,
    rate / (cores × single-process rate);
 3. a shell loop of `cablebot simulate --set ... -q -o ...` (what users did before), timed over the first
-   `--shell-points` points (default 8) and scaled to 256, and the speed-up of `cablebot sweep` over it.
+   `--shell-points` points (default 8) and scaled to 256, and the speed-up of `cablebot sweep` over it;
+4. the machine's own ceiling: the same tasks on a plain `multiprocessing` pool of one process per core (warm, no
+   Dask, no files) — on a shared or throttled machine this, not Dask, bounds the efficiency of figure 2.
 """
 
 from __future__ import annotations
@@ -68,6 +70,21 @@ def warm_cluster_seconds(sweep, output: Path) -> float:
         return time.perf_counter() - started
 
 
+def _load_kernel() -> None:
+    import cablebot_cli.simulator  # noqa: F401  (the pool's processes load the compiled kernel before the clock)
+
+
+def pool_seconds(sweep, cores: int) -> float:
+    import multiprocessing
+
+    tasks = plan_tasks(sweep, sweep.points)
+    with multiprocessing.get_context("spawn").Pool(cores, initializer=_load_kernel) as pool:
+        pool.map(run_task, tasks[:cores], chunksize=1)  # every process has run a task: the kernel is loaded
+        started = time.perf_counter()
+        pool.map(run_task, tasks, chunksize=1)
+        return time.perf_counter() - started
+
+
 def shell_loop_seconds(sweep, directory: Path, count: int) -> float:
     base = sweep.path.parent / sweep.description.base
     fixed = [f"{field}={value}" for field, value in sweep.description.set.items()]
@@ -93,6 +110,7 @@ def main() -> None:
         single = single_process_seconds(sweep)
         end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5")
         warm = warm_cluster_seconds(sweep, work / "warm.h5")
+        pool = pool_seconds(sweep, cores)
         shell = shell_loop_seconds(sweep, work, arguments.shell_points) * points / arguments.shell_points
 
     def efficiency(seconds: float) -> float:
@@ -106,7 +124,9 @@ def main() -> None:
           f"  parallel efficiency {efficiency(warm):.0%}")
     print(f"3. shell loop of cablebot simulate (timed over {arguments.shell_points}, scaled to {points}): "
           f"{shell:7.1f} s; cablebot sweep is {shell / end_to_end:.0f}x faster")
-    print(f"load average during the run: {os.getloadavg()[0]:.2f} (other processes slow every figure)")
+    print(f"4. multiprocessing pool, same tasks, warm:       {pool:7.2f} s  ({points / pool:6.1f} points/s)"
+          f"  parallel efficiency {efficiency(pool):.0%} (the machine's ceiling)")
+    print(f"load average at the end: {os.getloadavg()[0]:.2f} on {cores} cores (other processes slow every figure)")
 
 
 if __name__ == "__main__":
