@@ -27,6 +27,7 @@ from cablebot_cli.jobs import dlcc_figures, simulation_figures
 from cablebot_cli.regression import UNCOMPARED_FIGURES
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.studies.description import point_values, read_sweep
+from cablebot_cli.studies.executor import plan_tasks
 from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_parts, read_study
 from cablebot_cli.studies.sweep import run_sweep
 
@@ -66,6 +67,16 @@ def write_sweep(tmp_path):
         return path
 
     return write
+
+
+def read_sweep_text(text: str):
+    """A sweep read from text (its base is an absolute path, so the file may live anywhere)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as directory:
+        path = Path(directory) / "sweep.yaml"
+        path.write_text(text, encoding="utf-8")
+        return read_sweep(path)
 
 
 def single_rows(sweep_path: Path, index: int) -> dict:
@@ -113,6 +124,17 @@ def assert_same_tables(first: Path, second: Path) -> None:
             assert np.array_equal(one[name], other[name], equal_nan=True), name
         else:
             assert (one[name] == other[name]).all(), name
+
+
+def test_points_differing_only_in_payload_share_a_kernel_call():
+    sweep = read_sweep_text(GRID_SWEEP)
+    # per gain, the payloads 0, 2, 3 kg in one call (batch_size 3); point 1 keeps its recording: a call of its own
+    assert [(task.indices, task.payloads, task.record) for task in plan_tasks(sweep, sweep.points)] == [
+        ((0, 2, 3), (0.0, 2.0, 3.0), False),
+        ((1,), (1.0,), True),
+        ((4, 5, 6), (0.0, 1.0, 2.0), False),
+        ((7,), (3.0,), False),
+    ]
 
 
 def test_grid_rows_equal_each_point_simulated_alone_bitwise(write_sweep, tmp_path, cluster_address):
@@ -419,8 +441,8 @@ def test_plot_draws_a_study_against_its_axes_and_its_kept_runs(write_sweep, tmp_
     assert drawn.exit_code == 0, drawn.output
     names = sorted(path.name for path in (tmp_path / "two_plots").iterdir())
     assert names == ["heatmaps.png", "point1_run_errors.png", "point1_run_path.png", "point1_run_torques.png"]
-    assert runner.invoke(app, ["plot", str(one_axis.study_path), "-q", "--format", "svg"]).exit_code == 0
-    assert (tmp_path / "one_plots" / "against_payload.mass.svg").is_file()
+    assert runner.invoke(app, ["plot", str(one_axis.study_path), "-q"]).exit_code == 0
+    assert (tmp_path / "one_plots" / "against_payload.mass.png").is_file()
     assert runner.invoke(app, ["plot", str(two_axes.study_path), "-q"]).exit_code == 2  # no silent overwrite
 
 

@@ -14,17 +14,22 @@ only on its scenario (each batch element is integrated independently), so the ta
 from __future__ import annotations
 
 import logging
+import signal
 import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Run
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.studies.description import Point, Sweep
 from cablebot_cli.summary import SummaryRow
+
+if TYPE_CHECKING:
+    from distributed import Client
 
 PAYLOAD_FIELD = "payload.mass"
 """The field whose values a batched kernel call varies within one task."""
@@ -157,7 +162,7 @@ def _dlcc_point(task: Task) -> PointResult:
 
 
 @contextmanager
-def dask_client(scheduler: str | None, workers: int | None) -> Iterator[object]:
+def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Client]:
     """A Dask `Client`: on a `LocalCluster` of `workers` single-threaded processes (default one per core) that
     lives as long as the `with` block, or, with `scheduler`, on that existing cluster (an address such as
     tcp://10.0.0.5:8786, or the path of a scheduler file)."""
@@ -171,20 +176,27 @@ def dask_client(scheduler: str | None, workers: int | None) -> Iterator[object]:
         return
     from cablebot_cli.jit import available_cores
 
-    with LocalCluster(
-        n_workers=workers or available_cores(),
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=None,
-        # Its HTTP routes (health, metrics) still listen: on any free port, so that two sweeps at once do not clash.
-        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-        host="127.0.0.1",
-        silence_logs=logging.ERROR,
-    ) as cluster, Client(cluster) as client:
+    # Ctrl-C on a terminal reaches the whole process group: the worker processes start with SIGINT ignored, so
+    # that only this process handles it (keeping the finished points) and then stops them.
+    previous_handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        cluster = LocalCluster(
+            n_workers=workers or available_cores(),
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            # Its HTTP routes (health, metrics) still listen: on any free port, so two sweeps at once do not clash.
+            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+            host="127.0.0.1",
+            silence_logs=logging.ERROR,
+        )
+    finally:
+        signal.signal(signal.SIGINT, previous_handler)
+    with cluster, Client(cluster) as client:
         yield client
 
 
-def run_tasks(client: object, tasks: Sequence[Task]) -> Iterator[list[PointResult]]:
+def run_tasks(client: Client, tasks: Sequence[Task]) -> Iterator[list[PointResult]]:
     """Submit every task and yield each one's results as it finishes (in completion order).
 
     A task lost with its worker is retried on another (`retries`); the results do not depend on where it ran.

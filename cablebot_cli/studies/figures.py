@@ -96,8 +96,13 @@ def _label(column: Column) -> str:
 def _panel_grid(footer: ResultFile, title: str, count: int) -> tuple[Figure, list]:
     rows = max(1, math.ceil(count / _PANELS_PER_ROW))
     across = min(max(count, 1), _PANELS_PER_ROW)
-    figure = new_figure(footer, title, size_in=(_PANEL_SIZE_IN[0] * across, _PANEL_SIZE_IN[1] * rows + 0.8))
-    axes = [figure.add_subplot(rows, across, number + 1) for number in range(count)]
+    width_in, height_in = _PANEL_SIZE_IN[0] * across, _PANEL_SIZE_IN[1] * rows + 1.4
+    figure = new_figure(footer, title, size_in=(width_in, height_in))
+    # Fixed margins instead of constrained layout: with dozens of panels its solve took longer than the drawing.
+    figure.set_layout_engine("none")
+    grid = figure.add_gridspec(rows, across, left=0.75 / width_in, right=1 - 0.25 / width_in,
+                               bottom=0.85 / height_in, top=1 - 0.9 / height_in, wspace=0.45, hspace=0.65)
+    axes = [figure.add_subplot(grid[number // across, number % across]) for number in range(count)]
     return figure, axes
 
 

@@ -84,6 +84,8 @@ def run_sweep(
             "missing points, or --force to start again"
         )
     if not parts.exists():
+        if resume and target.exists() and not force:
+            raise InputError(f"{target}: the study is complete, there is nothing to resume; pass --force to run it again")
         refuse_overwrite([target, csv_path(target)], force=force)
     finished = read_parts(parts, fingerprint) if parts.exists() else {}
     reused = len(finished)
