@@ -199,13 +199,19 @@ def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Client]:
 def run_tasks(client: Client, tasks: Sequence[Task]) -> Iterator[list[PointResult]]:
     """Submit every task and yield each one's results as it finishes (in completion order).
 
-    A task lost with its worker is retried on another (`retries`); the results do not depend on where it ran.
+    A task lost with its worker runs again on another; the results do not depend on where it ran. A task that
+    cannot be computed at all (its workers keep dying, e.g. out of memory) gives `error` rows saying so.
     """
     from distributed import as_completed
 
     futures = client.map(run_task, tasks, pure=False, retries=3)
+    task_of = dict(zip(futures, tasks))
     try:
         for future in as_completed(futures):
-            yield future.result()
+            try:
+                yield future.result()
+            except Exception as error:  # raised by Dask, not by the task (run_task returns its own failures)
+                message = f"the task could not be computed on the cluster: {type(error).__name__}: {error}"
+                yield [PointResult(index, STATUS_ERROR, message, 0.0, []) for index in task_of[future].indices]
     finally:
         client.cancel(futures)
