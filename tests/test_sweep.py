@@ -259,6 +259,24 @@ def test_a_bad_point_exits_2_naming_the_file_point_and_field(write_sweep, tmp_pa
     assert not output.exists() and not parts_directory(output).exists()
 
 
+@pytest.mark.parametrize(
+    "change, expected",
+    [
+        (("values: [10, 20.5]}", "values: [10, 20.5], linspace: [0, 1, 2]}"), "grid.0: axis 'controller.gains.sliding_slope': give exactly one of"),
+        (("batch_size: 3", "batch_sise: 3"), "batch_sise: Extra inputs are not permitted"),
+        (("keep_recordings: [1]", "keep_recordings: [8]"), "keep_recordings: point indices must be below 8"),
+    ],
+    ids=["two spacings", "unknown key", "kept point out of range"],
+)
+def test_a_bad_sweep_file_exits_2_naming_the_field(write_sweep, tmp_path, change, expected):
+    old, new = change[0], change[1]
+    sweep_path = write_sweep(GRID_SWEEP.replace(old, new))
+
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(tmp_path / "bad.h5"), "-q"])
+
+    assert result.exit_code == 2 and expected in " ".join(result.output.split()), result.output
+
+
 def cli(*arguments: str, **options) -> subprocess.Popen:
     return subprocess.Popen(
         [sys.executable, "-m", "cablebot_cli", *arguments],

@@ -38,7 +38,7 @@ from typing import Annotated, Any, Literal, Union
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, StrictStr, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, StrictStr, Tag, ValidationError, model_validator
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
@@ -151,6 +151,12 @@ class Choice(_Model):
 
 Distribution = Annotated[Union[Uniform, Normal, LogNormal, Choice], Field(discriminator="distribution")]
 
+GridEntry = Annotated[
+    Union[Annotated[Axis, Tag("axis")], Annotated[ZippedAxes, Tag("zip")]],
+    Discriminator(lambda entry: "zip" if isinstance(entry, dict) and "zip" in entry else "axis"),
+]
+"""A grid entry: one axis, or (with a `zip` key) several zipped ones."""
+
 
 class RandomSampling(_Model):
     """Monte Carlo: `samples` points, each field drawn from its distribution by numpy's default generator
@@ -169,7 +175,7 @@ class SweepDescription(_Model):
     base: StrictStr = Field(description="Base scenario file, relative to the sweep file.")
     set: dict[FieldPath, Any] = Field(default_factory=dict, description="Fixed overrides of the base scenario.")
     command: Literal["simulate", "dlcc"] = "simulate"
-    grid: list[Union[Axis, ZippedAxes]] = Field(default_factory=list)
+    grid: list[GridEntry] = Field(default_factory=list)
     random: RandomSampling | None = None
     keep_recordings: Union[Literal["none", "all"], list[Annotated[int, Field(ge=0)]]] = "none"
     batch_size: int = Field(8, ge=1, le=1024)
@@ -371,7 +377,10 @@ def _validation_message(error: ValidationError) -> str:
     """The first two problems of a sweep file, each as `field.path: message`."""
     problems = []
     for details in error.errors():
-        location = ".".join(str(part) for part in details["loc"] if not str(part).startswith(("Axis", "ZippedAxes")))
+        parts = list(details["loc"])
+        if parts[:1] == ["grid"] and len(parts) > 2:
+            del parts[2]  # the union tag (axis or zip) pydantic puts after the entry's index
+        location = ".".join(str(part) for part in parts)
         message = details["msg"].removeprefix("Value error, ")
         problems.append(f"{location}: {message}" if location else message)
     message = problems[0] if len(problems) == 1 else f"{problems[0]}; also {problems[1]}"
