@@ -7,7 +7,8 @@ slopes λ (10–25 1/s), controller model nominal. Prints:
    warm process, on one kernel thread — what one core does;
 2. `cablebot sweep` end to end as a fresh process (LocalCluster of one worker per core started and stopped,
    study file written), and the same sweep on an already running cluster; each with its parallel efficiency,
-   rate / (cores × single-process rate);
+   rate / (cores × single-process rate); and, for the strong-scaling reading of efficiency, `cablebot sweep
+   --workers 1` end to end, T(1 worker) / (cores × T(cores workers));
 3. a shell loop of `cablebot simulate --set ... -q -o ...` (what users did before), timed over the first
    `--shell-points` points (default 8) and scaled to 256, and the speed-up of `cablebot sweep` over it;
 4. the machine's own ceiling: the same tasks on a plain `multiprocessing` pool of one process per core (warm, no
@@ -51,10 +52,10 @@ def single_process_seconds(sweep) -> float:
     return time.perf_counter() - started
 
 
-def cli_sweep_seconds(sweep_path: Path, output: Path) -> float:
+def cli_sweep_seconds(sweep_path: Path, output: Path, workers: int) -> float:
     started = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "cablebot_cli", "sweep", str(sweep_path), "-o", str(output), "-q"],
-                   check=True)
+    subprocess.run([sys.executable, "-m", "cablebot_cli", "sweep", str(sweep_path), "-o", str(output), "-q",
+                    "--workers", str(workers)], check=True)
     return time.perf_counter() - started
 
 
@@ -108,7 +109,8 @@ def main() -> None:
         sweep = read_sweep(sweep_path)
         points = len(sweep.points)
         single = single_process_seconds(sweep)
-        end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5")
+        end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5", cores)
+        one_worker = cli_sweep_seconds(sweep_path, work / "one.h5", 1)
         warm = warm_cluster_seconds(sweep, work / "warm.h5")
         pool = pool_seconds(sweep, cores)
         shell = shell_loop_seconds(sweep, work, arguments.shell_points) * points / arguments.shell_points
@@ -120,6 +122,8 @@ def main() -> None:
     print(f"1. single process, same tasks one after another: {single:7.2f} s  ({points / single:6.1f} points/s)")
     print(f"2. cablebot sweep, fresh process, LocalCluster:  {end_to_end:7.2f} s  ({points / end_to_end:6.1f} points/s)"
           f"  parallel efficiency {efficiency(end_to_end):.0%}")
+    print(f"   the same with --workers 1:                   {one_worker:7.2f} s  ({points / one_worker:6.1f} points/s)"
+          f"  strong-scaling efficiency {one_worker / (cores * end_to_end):.0%}")
     print(f"   the same on a running cluster:               {warm:7.2f} s  ({points / warm:6.1f} points/s)"
           f"  parallel efficiency {efficiency(warm):.0%}")
     print(f"3. shell loop of cablebot simulate (timed over {arguments.shell_points}, scaled to {points}): "

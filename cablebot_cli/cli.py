@@ -251,9 +251,9 @@ def sweep(
     from cablebot_cli.studies.description import read_sweep
     from cablebot_cli.studies.sweep import run_sweep
 
-    study = read_sweep(sweep_file)
     if scheduler is not None and workers is not None:
         raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+    study = read_sweep(sweep_file)
     _announce_compile(quiet)
     try:
         with _progress_bar(quiet, "sweep") as progress:

@@ -269,7 +269,7 @@ def test_a_bad_point_exits_2_naming_the_file_point_and_field(write_sweep, tmp_pa
     ids=["two spacings", "unknown key", "kept point out of range"],
 )
 def test_a_bad_sweep_file_exits_2_naming_the_field(write_sweep, tmp_path, change, expected):
-    old, new = change[0], change[1]
+    old, new = change
     sweep_path = write_sweep(GRID_SWEEP.replace(old, new))
 
     result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(tmp_path / "bad.h5"), "-q"])
@@ -307,7 +307,7 @@ def wait_for(condition, timeout: float, what: str) -> None:
 LONG_SWEEP = f"""\
 name: long
 base: {CIRCLE}
-set: {{simulation.duration: 2.0}}
+set: {{simulation.duration: 3.0}}
 grid:
   - {{field: payload.mass, linspace: [0, 2, 60]}}
 batch_size: 1
@@ -334,6 +334,19 @@ def test_resume_after_a_kill_recomputes_only_the_missing_points(write_sweep, tmp
     assert not parts_directory(output).exists()
     uninterrupted = run_sweep(sweep, tmp_path / "whole.h5", scheduler=cluster_address)
     assert_same_tables(output, uninterrupted.study_path)
+
+
+def test_ctrl_c_keeps_the_finished_points_and_exits_130(write_sweep, tmp_path):
+    output = tmp_path / "interrupted.h5"
+    process = cli("sweep", str(write_sweep(LONG_SWEEP)), "-o", str(output), "-q", "--workers", "1")
+    try:
+        wait_for(lambda: any(parts_directory(output).glob("part-*.h5")) or process.poll() is not None, 120, "a first part")
+        os.killpg(process.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole foreground group
+        _, errors = process.communicate(timeout=60)
+    finally:
+        stop_group(process)
+    assert process.returncode == 130 and "--resume" in errors and "Traceback" not in errors, errors
+    assert any(parts_directory(output).glob("part-*.h5")) and not output.exists()
 
 
 def test_the_local_cli_run_refuses_to_overwrite_and_reports(write_sweep, tmp_path):
