@@ -16,8 +16,6 @@ from cablebot_cli.outcome import Recording, Run
 from cablebot_cli.plots.canvas import new_figure
 from cablebot_cli.plots.panels import (
     BOUND_COLOR,
-    MOTOR_COUNT,
-    MOTOR_LABELS,
     TIME_LABEL,
     TORQUE_LABEL,
     color_of,
@@ -27,8 +25,18 @@ from cablebot_cli.plots.panels import (
     draw_position_error,
     draw_torque_in_envelope,
     legend_outside,
+    motor_label,
+    motor_labels,
 )
-from cablebot_cli.plots.sources import envelope_usage, error_bound, has_recording, position_error_norm, recorded_run
+from cablebot_cli.plots.sources import (
+    cable_count,
+    dof_groups,
+    envelope_usage,
+    error_bound,
+    has_recording,
+    position_error_norm,
+    recorded_run,
+)
 from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile
 
 if TYPE_CHECKING:
@@ -153,7 +161,7 @@ def figure_binding_torque(result: ResultFile) -> Figure:
     shown = "Saturating torque" if torque_binds else "Torque closest to its envelope"
     figure = new_figure(
         result,
-        f"{shown}: {MOTOR_LABELS[motor]}; binding: {_binding_description(result)}",
+        f"{shown}: {motor_label(motor)}; binding: {_binding_description(result)}",
         size_in=(10.0, 7.0),
     )
     torque_axes, usage_axes = figure.subplots(2, 1, sharex=True, height_ratios=(3, 2))
@@ -161,12 +169,12 @@ def figure_binding_torque(result: ResultFile) -> Figure:
         torque_axes,
         binding_recording,
         motor,
-        label=f"{MOTOR_LABELS[motor]} τ_c, m_p = {binding_run.payload_mass:.4g} kg (first infeasible)",
+        label=f"{motor_label(motor)} τ_c, m_p = {binding_run.payload_mass:.4g} kg (first infeasible)",
         color=color_of(motor),
     )
     if has_recording(result, DLCC_LAST_FEASIBLE):
         run, recording = recorded_run(result, DLCC_LAST_FEASIBLE)
-        label = f"{MOTOR_LABELS[motor]} τ_c, m_p = {run.payload_mass:.4g} kg (at the capacity)"
+        label = f"{motor_label(motor)} τ_c, m_p = {run.payload_mass:.4g} kg (at the capacity)"
         torque_axes.plot(recording.time, recording.motor_torque[:, motor], color="black", linestyle="--",
                          linewidth=0.9, label=label)
     if torque_binds:
@@ -174,7 +182,8 @@ def figure_binding_torque(result: ResultFile) -> Figure:
         draw_event_time(torque_axes, binding_time_s, f"first violation, t = {binding_time_s:.4g} s")
     torque_axes.set_ylabel(TORQUE_LABEL)
     legend_outside(torque_axes)
-    draw_columns(usage_axes, binding_recording.time, envelope_usage(binding_recording), MOTOR_LABELS)
+    usage = envelope_usage(binding_recording)
+    draw_columns(usage_axes, binding_recording.time, usage, motor_labels(usage.shape[1]))
     usage_axes.axhline(1.0, color="black", linewidth=1.0, label="envelope limit")
     usage_axes.set_ylabel("τ_c / envelope limit [–]")
     usage_axes.set_xlabel(TIME_LABEL)
@@ -184,14 +193,17 @@ def figure_binding_torque(result: ResultFile) -> Figure:
 
 
 def figure_binding_error(result: ResultFile) -> Figure:
-    """‖e_xyz‖ against the bound E in the runs just above and just below the capacity."""
+    """‖e_xyz‖ (over the robot's translational DOFs) against the bound E in the runs just above and just below
+    the capacity."""
     neighbours = _neighbour_runs(result)
     figure = new_figure(result, f"Position error at the capacity, binding: {_binding_description(result)}",
                         size_in=(10.0, 4.8))
     axes = figure.subplots()
     for (role, run, recording), (linestyle, color) in zip(neighbours, _NEIGHBOUR_STYLES):
-        draw_position_error(axes, recording.time, position_error_norm(recording), linestyle=linestyle, color=color,
-                            label=f"‖e_xyz‖, m_p = {run.payload_mass:.4g} kg ({role})")
+        dofs = dof_groups(run)
+        draw_position_error(axes, recording.time, position_error_norm(recording, dofs), symbol=dofs.error_norm_symbol,
+                            linestyle=linestyle, color=color,
+                            label=f"{dofs.error_norm_symbol}, m_p = {run.payload_mass:.4g} kg ({role})")
     bound = error_bound(result)
     if bound is not None:
         end_time_s = max(float(recording.time[-1]) for _, _, recording in neighbours)
@@ -217,7 +229,7 @@ def figure_capacity_profile(result: ResultFile) -> Figure:
                         size_in=(10.0, 6.0))
     capacity_axes, motor_axes = figure.subplots(2, 1, sharex=True, height_ratios=(3, 1))
     _draw_allowed_payload(capacity_axes, time_s, allowed_kg, capacity_kg)
-    _draw_binding_motor(motor_axes, time_s, binding_motor)
+    _draw_binding_motor(motor_axes, time_s, binding_motor, cable_count(result))
     return figure
 
 
@@ -238,11 +250,15 @@ def _draw_allowed_payload(axes: Axes, time_s: np.ndarray, allowed_kg: np.ndarray
     legend_outside(axes)
 
 
-def _draw_binding_motor(axes: Axes, time_s: np.ndarray, binding_motor: np.ndarray) -> None:
+def _draw_binding_motor(axes: Axes, time_s: np.ndarray, binding_motor: np.ndarray, motor_count: int) -> None:
+    """The 1-based number of the motor that sets the capacity at each time (`binding_motor` (N,), 0-based, −1 where
+    none does: a gap), on an axis of motors 1 … `motor_count`."""
+    from matplotlib.ticker import MaxNLocator
+
     motor_number = np.where(binding_motor >= 0, binding_motor + 1, np.nan)
     axes.plot(time_s, motor_number, drawstyle="steps-post", color="black", linewidth=1.0, label="binding motor")
-    axes.set_yticks(range(1, MOTOR_COUNT + 1))
-    axes.set_ylim(0.5, MOTOR_COUNT + 0.5)
+    axes.yaxis.set_major_locator(MaxNLocator(integer=True, nbins=6))  # every motor up to 6, then every other
+    axes.set_ylim(0.5, motor_count + 0.5)
     axes.set_ylabel("motor [–]")
     axes.set_xlabel(TIME_LABEL)
     legend_outside(axes)

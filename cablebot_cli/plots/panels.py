@@ -1,7 +1,8 @@
-"""Drawings on one set of axes that several figures share: a torque inside its envelope, ‖e‖ against E.
+"""Drawings on one set of axes that several figures share: a torque inside its envelope, ‖e‖ against E; and the
+labels and colours of the motors, cables and DOFs, the same in every figure.
 
-Every function takes a matplotlib `Axes` and plain arrays in SI units, draws, and returns nothing; the artists
-carry labels (`motor 2`, `E = 0.1 m (error bound)`) so that legends, and tests, can find them.
+Every `draw_*` function takes a matplotlib `Axes` and plain arrays in SI units, draws, and returns nothing; the
+artists carry labels (`motor 2`, `E = 0.1 m (error bound)`) so that legends, and tests, can find them.
 """
 
 from __future__ import annotations
@@ -10,22 +11,18 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from cablebot_cli.outcome import DOF_NAMES, Recording
+from cablebot_cli.outcome import Recording
 from cablebot_cli.plots.sources import ErrorBound
+from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     from matplotlib.artist import Artist
     from matplotlib.axes import Axes
 
-MOTOR_COUNT = 6
-MOTOR_LABELS: tuple[str, ...] = tuple(f"motor {motor + 1}" for motor in range(MOTOR_COUNT))
-CABLE_LABELS: tuple[str, ...] = tuple(f"cable {cable + 1}" for cable in range(MOTOR_COUNT))
-TRANSLATION_DOFS: tuple[str, ...] = DOF_NAMES[:3]
-ROTATION_DOFS: tuple[str, ...] = DOF_NAMES[3:]
-
 TIME_LABEL = "time [s]"
 TORQUE_LABEL = "torque [N·m]"
-POSITION_ERROR_LABEL = "‖e_xyz‖ [m]"
 ENVELOPE_LABEL = "torque–speed envelope τ_l … τ_u"
 OUTSIDE_LABEL = "outside the envelope"
 COMMANDED_TORQUE_LABEL = "commanded τ_c"
@@ -34,14 +31,46 @@ APPLIED_TORQUE_COLOR = "0.55"
 
 BOUND_COLOR = "tab:red"
 REFERENCE_STYLE = {"color": "black", "linestyle": "--", "linewidth": 1.0}
-_SERIES_COLORS: tuple[str, ...] = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:cyan")
-"""Six distinguishable colours without red, which is kept for limits and violations."""
+_SERIES_COLORS: tuple[str, ...] = (
+    "tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:cyan",
+    "tab:pink", "tab:olive", "navy", "teal", "goldenrod", "darkviolet",
+)
+"""Twelve distinguishable colours without red, which is kept for limits and violations, and without grey, which
+is kept for neutral legend entries and the applied torque."""
+_SERIES_LINE_STYLES: tuple[str, ...] = ("-", "--", ":")
+"""Past twelve series the colours come round again, dashed and then dotted."""
 _ENVELOPE_ALPHA = 0.15  # light enough for the torque line to read through it
 
 
+def motor_label(motor: int) -> str:
+    """"motor 1" for the 0-based `motor` 0."""
+    return f"motor {motor + 1}"
+
+
+def motor_labels(count: int) -> tuple[str, ...]:
+    """"motor 1" … "motor m" for `count` = m motors."""
+    return tuple(motor_label(motor) for motor in range(count))
+
+
+def cable_labels(count: int) -> tuple[str, ...]:
+    """"cable 1" … "cable m" for `count` = m cables."""
+    return tuple(f"cable {cable + 1}" for cable in range(count))
+
+
 def color_of(index: int) -> str:
-    """The colour of motor, cable or DOF `index` (0-based), the same in every figure."""
-    return _SERIES_COLORS[index]
+    """The colour of motor, cable or series `index` (0-based), the same in every figure."""
+    return _SERIES_COLORS[index % len(_SERIES_COLORS)]
+
+
+def line_style_of(index: int) -> str:
+    """The line style of series `index` (0-based): solid for the first twelve, then dashed, then dotted."""
+    return _SERIES_LINE_STYLES[(index // len(_SERIES_COLORS)) % len(_SERIES_LINE_STYLES)]
+
+
+def dof_series_indices(dof_names: Sequence[str]) -> tuple[int, ...]:
+    """The series index (for `color_of`) of each DOF: its place in the spatial X = (x, y, z, roll, pitch, yaw),
+    so that z or pitch has the same colour whatever the robot class."""
+    return tuple(SPATIAL_DOF_NAMES.index(name) for name in dof_names)
 
 
 def draw_torque_in_envelope(axes: Axes, recording: Recording, motor: int, *, label: str, color: str) -> None:
@@ -95,13 +124,21 @@ def draw_error_bound(axes: Axes, bound: ErrorBound, end_time_s: float) -> None:
 
 
 def draw_position_error(
-    axes: Axes, time_s: np.ndarray, error_norm_m: np.ndarray, *, label: str, color: str, linestyle: str = "-"
+    axes: Axes,
+    time_s: np.ndarray,
+    error_norm_m: np.ndarray,
+    *,
+    symbol: str,
+    label: str,
+    color: str,
+    linestyle: str = "-",
 ) -> None:
-    """‖e_xyz‖ over time on a logarithmic axis, which shows a 1e-7 m tracking error and a 0.1 m bound together;
-    exact zeros (a run starting on its reference) are left out rather than drawn at -∞."""
+    """The translational error norm `error_norm_m` (N,) over time on a logarithmic axis labelled `symbol` [m]
+    (e.g. "‖e_xz‖"), which shows a 1e-7 m tracking error and a 0.1 m bound together; exact zeros (a run starting
+    on its reference) are left out rather than drawn at -∞."""
     axes.plot(time_s, error_norm_m, color=color, linestyle=linestyle, linewidth=1.2, label=label)
     axes.set_yscale("log", nonpositive="mask")
-    axes.set_ylabel(POSITION_ERROR_LABEL)
+    axes.set_ylabel(f"{symbol} [m]")
 
 
 def draw_event_time(axes: Axes, time_s: float, label: str) -> None:
@@ -111,11 +148,18 @@ def draw_event_time(axes: Axes, time_s: float, label: str) -> None:
 
 
 def draw_columns(
-    axes: Axes, time_s: np.ndarray, values: np.ndarray, labels: tuple[str, ...], first_color: int = 0
+    axes: Axes,
+    time_s: np.ndarray,
+    values: np.ndarray,
+    labels: Sequence[str],
+    series_indices: Sequence[int] | None = None,
 ) -> None:
-    """One line per column of `values` (N, len(labels)) against time, each named and coloured by its index."""
-    for column, label in enumerate(labels):
-        axes.plot(time_s, values[:, column], color=color_of(first_color + column), linewidth=1.1, label=label)
+    """One line per column of `values` (N, len(labels)) against time, each named by its label and drawn in the
+    colour and style of its series index (`series_indices`, default the column's own index)."""
+    indices = range(len(labels)) if series_indices is None else series_indices
+    for column, (label, index) in enumerate(zip(labels, indices)):
+        axes.plot(time_s, values[:, column], color=color_of(index), linestyle=line_style_of(index), linewidth=1.1,
+                  label=label)
 
 
 def legend_outside(axes: Axes) -> None:

@@ -1,4 +1,5 @@
-"""What the figures read from a result file beyond its datasets: a run's recording and the error bound E."""
+"""What the figures read from a result file beyond its datasets: a run's recording, the robot's DOFs and cable
+count, and the error bound E."""
 
 from __future__ import annotations
 
@@ -10,11 +11,51 @@ import yaml
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Recording, Run
 from cablebot_cli.results import ResultFile
+from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES
+
+TRANSLATIONAL_DOF_NAMES: tuple[str, ...] = SPATIAL_DOF_NAMES[:3]
+"""The position coordinates x, y, z; a class's DOFs named so come first, its angles after them."""
+
+
+@dataclass(frozen=True)
+class DofGroups:
+    """A robot class's DOFs as the figures split them: the positions [m], then the angles [rad] (maybe none)."""
+
+    translational: tuple[str, ...]  # e.g. ("x", "z") for a planar robot
+    rotational: tuple[str, ...]  # e.g. ("pitch",), or () for a point mass
+
+    @property
+    def translation_columns(self) -> slice:
+        """The columns of the positions in a per-DOF array (N, n)."""
+        return slice(0, len(self.translational))
+
+    @property
+    def rotation_columns(self) -> slice:
+        """The columns of the angles in a per-DOF array (N, n)."""
+        return slice(len(self.translational), len(self.translational) + len(self.rotational))
+
+    @property
+    def error_norm_symbol(self) -> str:
+        """"‖e_xyz‖", or "‖e_xz‖" for a planar robot: the translational error norm that E bounds."""
+        return f"‖e_{''.join(self.translational)}‖"
+
+
+def dof_groups(run: Run) -> DofGroups:
+    """The DOFs of the robot class that made `run` (its monitors carry the class's DOF names)."""
+    names = run.monitors.dof_names
+    translational = tuple(name for name in names if name in TRANSLATIONAL_DOF_NAMES)
+    return DofGroups(translational=translational, rotational=names[len(translational):])
+
+
+def cable_count(result: ResultFile) -> int:
+    """m, the robot's number of cables (and motors): the length of the file's `cable_number` scale."""
+    return int(result.datasets["cable_number"].size)
 
 
 @dataclass(frozen=True)
 class ErrorBound:
-    """The scenario's bound E on ‖e_xyz‖ and the time window in which it is checked (`limits` section)."""
+    """The scenario's bound E on the translational error norm ‖e_xyz‖ and the time window in which it is checked
+    (`limits` section)."""
 
     bound_m: float
     window: str  # "all": from window_start_s to the end (tracking); "final": at the end time only (point-to-point)
@@ -57,14 +98,15 @@ def has_recording(result: ResultFile, group: str) -> bool:
     return f"{group}/time" in result.datasets if group else "time" in result.datasets
 
 
-def position_error_norm(recording: Recording) -> np.ndarray:
-    """‖e_xyz‖ at every sample, m: the Euclidean norm of the translational error, the quantity E bounds."""
-    return np.linalg.norm(recording.error[:, :3], axis=1)
+def position_error_norm(recording: Recording, dofs: DofGroups) -> np.ndarray:
+    """(N,) ‖e_xyz‖ (‖e_xz‖ for a planar robot) at every sample, m: the Euclidean norm of the translational error,
+    the quantity E bounds."""
+    return np.linalg.norm(recording.error[:, dofs.translation_columns], axis=1)
 
 
 def envelope_usage(recording: Recording) -> np.ndarray:
-    """(N, 6) how much of its torque–speed envelope each motor uses: τ_c/τ_u where τ_c ≥ 0, τ_c/τ_l where τ_c < 0
-    (the ratio the monitors reduce; > 1 is outside the envelope)."""
+    """(N, m) how much of its torque–speed envelope each motor uses: τ_c/τ_u where τ_c ≥ 0, τ_c/τ_l where
+    τ_c < 0 (the ratio the monitors reduce; > 1 is outside the envelope)."""
     torque = recording.motor_torque
     limit = np.where(torque >= 0.0, recording.torque_upper, recording.torque_lower)
     return torque / limit
