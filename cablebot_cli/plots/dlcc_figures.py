@@ -144,11 +144,25 @@ def _neighbour_runs(result: ResultFile) -> list[tuple[str, Run, Recording]]:
     return neighbours
 
 
+_MOTOR_BOUNDS = frozenset({"motor_lower", "motor_upper"})
+"""The bounds of a `tension_infeasible` event that are a motor's envelope (the other is min_tension)."""
+
+
+def _motor_binds(result: ResultFile, binding_run: Run) -> bool:
+    """Whether a motor's envelope is what binds: a torque_limit, or a tension distribution that needed a cable's
+    tension beyond its motor's envelope (tension_infeasible at a motor bound, with m > n cables)."""
+    constraint = _answer(result)["binding_constraint"]
+    return constraint == "torque_limit" or (
+        constraint == "tension_infeasible" and binding_run.monitors.event_bound in _MOTOR_BOUNDS
+    )
+
+
 def _saturating_motor(result: ResultFile, binding_run: Run) -> int:
-    """The 0-based motor to show: the binding one when torque binds, else the one closest to its envelope."""
-    answer = _answer(result)
-    if answer["binding_constraint"] == "torque_limit" and answer["binding_index"] >= 0:
-        return int(answer["binding_index"])
+    """The 0-based motor to show: the binding one when a motor's envelope binds, else the one closest to its
+    envelope."""
+    binding_index = int(_answer(result)["binding_index"])
+    if _motor_binds(result, binding_run) and binding_index >= 0:
+        return binding_index
     return int(np.argmax(binding_run.monitors.max_torque_ratio))
 
 
@@ -157,7 +171,7 @@ def figure_binding_torque(result: ResultFile) -> Figure:
     (and just below it, dashed); below, the envelope usage of every motor in the run above."""
     binding_run, binding_recording = recorded_run(result, DLCC_FIRST_INFEASIBLE)
     motor = _saturating_motor(result, binding_run)
-    torque_binds = _answer(result)["binding_constraint"] == "torque_limit"
+    torque_binds = _motor_binds(result, binding_run)
     shown = "Saturating torque" if torque_binds else "Torque closest to its envelope"
     figure = new_figure(
         result,
