@@ -66,8 +66,8 @@ def camera_dlcc(tmp_path_factory) -> ResultFile:
     binding = trial_of(infeasible_run, search_round=0)
     assert not binding.feasible and binding.constraint == "error_bound"
     time = feasible_run.recording.time
-    allowed = np.linspace(5.0, 9.0, time.size)
-    allowed[::7] = np.inf
+    allowed = np.linspace(0.6, 2.0, time.size)  # its minimum is the capacity, as an `exact` search finds it
+    allowed[1::7] = np.inf
     profile = CapacityProfile(
         time=time,
         capacity=allowed,
