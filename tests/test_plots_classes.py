@@ -2,8 +2,9 @@
 a point-mass camera (3 DOF, 4 cables), a planar bar (3 DOF, 4 cables) and an 8-cable spatial robot name the
 class's DOFs and no other, draw one series or panel per motor/cable (m of them), and plot the datasets.
 
-The results are 0.5 s of the shipped scenarios at dt = 2 ms; the DLCC file is assembled, as in test_plots.py,
-from two recorded runs of the camera (0 kg feasible, 1 kg error-bound) and a handmade capacity profile."""
+The results are 0.5 s of the shipped scenarios at dt = 2 ms. One DLCC file is assembled, as in test_plots.py,
+from two recorded runs of the camera (0 kg feasible, 1 kg error-bound) and a handmade capacity profile; the
+other is `cablebot dlcc` of the 8-cable robot."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from test_plots import (
+    runner,
     all_axis_labels,
     assert_band_spans,
     figure_legend_texts,
@@ -23,6 +25,7 @@ from test_plots import (
 )
 
 from cablebot_cli import plots
+from cablebot_cli.cli import app
 from cablebot_cli.jobs import simulate_to_file
 from cablebot_cli.outcome import CapacityProfile, DlccResult
 from cablebot_cli.plots.panels import color_of
@@ -295,3 +298,36 @@ def test_the_capacity_profile_axis_spans_the_four_motors(camera_dlcc):
     assert motor_axes.get_ylim() == (0.5, 4.5)
     visible_ticks = [tick for tick in motor_axes.get_yticks() if 0.5 <= tick <= 4.5]
     assert visible_ticks == [1, 2, 3, 4]
+
+
+# ---------------------------------------------------------------------------------------------------
+# DLCC figures of the 8-cable spatial robot, from `cablebot dlcc`
+# ---------------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="session")
+def spatial_dlcc(tmp_path_factory) -> ResultFile:
+    """`cablebot dlcc` of 0.5 s of the 8-cable move: the tension distribution runs into a motor's envelope."""
+    path = tmp_path_factory.mktemp("spatial_dlcc") / "spatial.dlcc.h5"
+    overrides = [argument for override in SHORT_RUN for argument in ("--set", override)]
+    outcome = runner.invoke(app, ["dlcc", str(REPOSITORY / "scenarios" / "spatial_8cable_move_dlcc.yaml"),
+                                  "-o", str(path), "--quiet", *overrides])
+    assert outcome.exit_code == 0, outcome.output
+    return read_result(path)
+
+
+def test_a_distribution_beyond_a_motor_envelope_shows_that_motor(spatial_dlcc):
+    answer = spatial_dlcc.group_attrs["dlcc"]
+    binding_run = spatial_dlcc.run("dlcc/first_infeasible")
+    assert answer["binding_constraint"] == "tension_infeasible"
+    assert binding_run.monitors.event_bound in ("motor_lower", "motor_upper")
+    motor = int(answer["binding_index"])
+
+    figure = plots.figure_binding_torque(spatial_dlcc)
+    torque_axes, usage_axes = figure.axes
+
+    assert figure.get_suptitle().startswith(f"Saturating torque: motor {motor + 1};")
+    label = f"motor {motor + 1} τ_c, m_p = {binding_run.payload_mass:.4g} kg (first infeasible)"
+    line = line_labelled(torque_axes, label)
+    np.testing.assert_array_equal(line.get_ydata(), binding_run.recording.motor_torque[:, motor])
+    assert legend_texts(usage_axes) == [f"motor {number}" for number in range(1, 9)] + ["envelope limit"]
