@@ -347,10 +347,12 @@ def sweep(
         with _progress_bar(quiet, "sweep") as progress:
             report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                                progress=progress)
-    except KeyboardInterrupt:
-        typer.echo(f"interrupted: the finished points are kept; run again with --resume to finish {sweep_file}",
-                   err=True)
-        raise typer.Exit(EXIT_INTERRUPTED) from None
+    except (KeyboardInterrupt, Interrupted) as interruption:
+        signal_name = interruption.signal.name if isinstance(interruption, Interrupted) else "SIGINT"
+        typer.echo(f"interrupted by {signal_name}: the finished points are kept; run again with --resume to finish "
+                   f"{sweep_file}", err=True)
+        code = interruption.exit_code if isinstance(interruption, Interrupted) else EXIT_INTERRUPTED
+        raise typer.Exit(code) from None
     if not quiet:
         statuses = ", ".join(f"{count} {status}" for status, count in sorted(report.statuses.items()))
         typer.echo(f"{len(study.points)} points ({report.computed} computed, {report.reused} resumed) in "
