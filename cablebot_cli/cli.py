@@ -252,7 +252,7 @@ def statics(
     overrides: OverridesOption = None,
 ) -> None:
     """Print the tensions, motor torques and verdict that hold the robot at rest at one pose."""
-    from cablebot_cli.jobs import statics_of
+    from cablebot_cli.statics import statics_of
     from cablebot_cli.scenario import load_scenario
     from cablebot_cli.summary import format_table, statics_summary
 

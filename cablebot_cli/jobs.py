@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 
 from cablebot_cli.controllers.design import design_gains
 from cablebot_cli.dlcc import ProgressCallback, find_dlcc
@@ -22,11 +21,7 @@ from cablebot_cli.output_set import OutputSet
 from cablebot_cli.preflight import preflight
 from cablebot_cli.results import write_dlcc, write_simulation
 from cablebot_cli.scenario import Scenario
-from cablebot_cli.errors import InputError
-from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS
-from cablebot_cli.scenario import broadcast
-from cablebot_cli.simulator import prepare, reference_samples, robot_arrays, run_payloads, start_pose
-from cablebot_cli.statics import StaticEquilibrium, static_equilibrium
+from cablebot_cli.simulator import prepare, run_payloads
 from cablebot_cli.summary import SummaryRow, dlcc_summary, simulation_summary, summary_table_paths
 
 DEFAULT_RESULTS_DIRECTORY = Path("results")
@@ -166,34 +161,3 @@ def dlcc_to_file(
         )
         figures = _stage_figures(files, result_path) if plot else []
     return DlccJob(result=result, summary=summary, result_path=result_path, table_paths=table_paths, figures=figures)
-
-
-def statics_of(scenario: Scenario, pose: tuple[float, ...] | None = None, payload: float | None = None) -> StaticEquilibrium:
-    """`cablebot statics`: the tensions, torques and verdict at rest at `pose` (the class's n DOFs; default the
-    scenario's start pose) carrying `payload` kg (default `payload.mass`), with the scenario's distribution."""
-    robot_class = scenario.robot_class
-    if pose is None:
-        pose_values = start_pose(scenario, reference_samples(scenario, np.zeros(1)))
-    else:
-        if len(pose) != robot_class.dof_count:
-            raise InputError(
-                f"--pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) for a "
-                f"{scenario.robot.kind} robot, got {len(pose)}"
-            )
-        pose_values = np.array(pose, dtype=float)
-    z = pose_values[robot_class.z_slot]
-    if not 0.0 < z < scenario.robot.frame_height:
-        raise InputError(f"--pose: z = {z:g} m is outside the workspace (0 < z < {scenario.robot.frame_height:g} m)")
-    carried = scenario.payload.mass if payload is None else payload
-    if not (np.isfinite(carried) and carried >= 0.0):
-        raise InputError(f"--payload: expected a mass of at least 0 kg, found {carried}")
-    controller, limits = scenario.controller, scenario.limits
-    return static_equilibrium(
-        robot_arrays(scenario),
-        pose_values,
-        scenario.robot.platform.mass + carried,
-        min_tension=-np.inf if limits.min_tension is None else limits.min_tension,
-        distribution_method=DISTRIBUTION_METHODS[controller.distribution],
-        tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count)),
-    )
-

@@ -9,7 +9,10 @@ command would refuse, and returns the warnings and the size estimate. The checks
 3. the checks of `simulator.prepare` itself — a whole number of steps, the gain mapping of Eq. 20, motors that
    agree on `cap_at_stall`, a start pose where the cable Jacobian is well conditioned — through the very
    functions `prepare` calls. They load the compiled kernel module (numba), so `validate` loads it too: one path
-   for every check matters more than a lighter `validate`.
+   for every check matters more than a lighter `validate`;
+4. the statics of the start pose (what `cablebot statics` prints): a warning when the motors cannot hold the
+   robot at rest there with its payload — a cable that would have to push, or a torque beyond stall — which
+   usually means anchors in another frame or a start pose outside the workspace.
 """
 
 from __future__ import annotations
@@ -85,6 +88,21 @@ def _model_checks(scenario: Scenario) -> None:
     _check_start(scenario, robot, start_pose(scenario, reference_samples(scenario, np.zeros(1))))
 
 
+def _start_statics_warnings(scenario: Scenario) -> list[str]:
+    """A warning when the robot cannot be held at rest at its start pose (docs/model.md §10, statics)."""
+    from cablebot_cli.statics import statics_of
+    from cablebot_cli.summary import statics_verdict
+
+    equilibrium = statics_of(scenario)
+    if equilibrium.feasible:
+        return []
+    field = "simulation.initial_pose" if scenario.simulation.initial_pose is not None else "trajectory"
+    return [
+        f"{field}: at the start pose at rest {statics_verdict(equilibrium)}; check the anchors' frame (z down from "
+        "the base plane) and the start pose (`cablebot statics` prints the tensions)"
+    ]
+
+
 def preflight(scenario: Scenario, command: str, source: str) -> PreflightReport:
     """Run every check `command` ("simulate" or "dlcc") makes before integrating; refuse like it would.
 
@@ -98,6 +116,7 @@ def preflight(scenario: Scenario, command: str, source: str) -> PreflightReport:
         if command == "dlcc":
             warnings += _dlcc_checks(scenario, source)
         _model_checks(scenario)
+        warnings += _start_statics_warnings(scenario)
     except InputError as error:
         raise _named(source, error) from None
     return PreflightReport(warnings=warnings, work=work)

@@ -15,11 +15,14 @@ import numpy as np
 
 from cablebot_cli.closed_loop import RobotArrays
 from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
+from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import BOUND_NAMES
-from cablebot_cli.robot.distribution import new_distribution_workspace
+from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, new_distribution_workspace
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.robot.motors import envelope_usage
+from cablebot_cli.scenario import Scenario, broadcast
+from cablebot_cli.simulator import reference_samples, robot_arrays, start_pose
 
 
 @dataclass(frozen=True)
@@ -109,3 +112,37 @@ def static_equilibrium(
         binding_bound=BOUND_NAMES[int(binding_bound)],
         condition=jacobian_condition(kinematics.jacobian),
     )
+
+
+def statics_of(
+    scenario: Scenario, pose: tuple[float, ...] | None = None, payload: float | None = None
+) -> StaticEquilibrium:
+    """`cablebot statics`: the tensions, torques and verdict at rest at `pose` (the class's n DOFs; default the
+    scenario's start pose) carrying `payload` kg (default `payload.mass`), with the scenario's distribution."""
+    robot_class = scenario.robot_class
+    if pose is None:
+        pose_values = start_pose(scenario, reference_samples(scenario, np.zeros(1)))
+    else:
+        if len(pose) != robot_class.dof_count:
+            raise InputError(
+                f"--pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) for a "
+                f"{scenario.robot.kind} robot, got {len(pose)}"
+            )
+        pose_values = np.array(pose, dtype=float)
+    z = pose_values[robot_class.z_slot]
+    if not 0.0 < z < scenario.robot.frame_height:
+        raise InputError(f"--pose: z = {z:g} m is outside the workspace (0 < z < {scenario.robot.frame_height:g} m)")
+    carried = scenario.payload.mass if payload is None else payload
+    if not (np.isfinite(carried) and carried >= 0.0):
+        raise InputError(f"--payload: expected a mass of at least 0 kg, found {carried}")
+    controller, limits = scenario.controller, scenario.limits
+    return static_equilibrium(
+        robot_arrays(scenario),
+        pose_values,
+        scenario.robot.platform.mass + carried,
+        min_tension=-np.inf if limits.min_tension is None else limits.min_tension,
+        distribution_method=DISTRIBUTION_METHODS[controller.distribution],
+        tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count)),
+    )
+
+

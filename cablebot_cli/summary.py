@@ -326,12 +326,13 @@ def statics_summary(equilibrium: StaticEquilibrium, dof_names: Sequence[str]) ->
         SummaryRow("tension bounds", f"{float(np.max(equilibrium.tension_lower)):g} to "
                    f"{float(np.min(equilibrium.tension_upper)):g}", "N"),
         SummaryRow("cond(S_j)", float(equilibrium.condition), ""),
-        SummaryRow("verdict", _statics_verdict(equilibrium), ""),
+        SummaryRow("verdict", statics_verdict(equilibrium), ""),
     ]
     return rows
 
 
-def _statics_verdict(equilibrium: StaticEquilibrium) -> str:
+def statics_verdict(equilibrium: StaticEquilibrium) -> str:
+    """"holds: …" or "cannot hold: …" with the cable or motor at fault."""
     if equilibrium.feasible:
         return "holds: every tension within its bounds"
     if not equilibrium.realisable and equilibrium.binding_cable >= 0:

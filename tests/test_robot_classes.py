@@ -10,7 +10,7 @@ import pytest
 from typer.testing import CliRunner
 
 from cablebot_cli.cli import app
-from cablebot_cli.jobs import statics_of
+from cablebot_cli.statics import statics_of
 from cablebot_cli.robot.classes import ROBOT_CLASSES
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics
