@@ -2,7 +2,6 @@
 scenarios and the field descriptions of the schema name only files that exist, define every [R#]/[A#] tag and
 every "§" section they cite in docs/model.md, and never point at the project's private specification."""
 
-import json
 import re
 from pathlib import Path
 
