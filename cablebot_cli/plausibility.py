@@ -99,7 +99,7 @@ def _workspace_warnings(scenario: Scenario) -> Iterator[str]:
 
 def _step_warnings(scenario: Scenario) -> Iterator[str]:
     controller, time_step = scenario.controller, scenario.simulation.time_step
-    if controller.law == "smc" and controller.switching == "sign" and time_step > SIGN_SWITCHING_MAX_STEP_S:
+    if controller.feedback_law == "smc" and controller.switching == "sign" and time_step > SIGN_SWITCHING_MAX_STEP_S:
         yield (
             f"simulation.time_step: {time_step:g} s is too large for switching: sign, which needs a time step of at "
             f"most {SIGN_SWITCHING_MAX_STEP_S:g} s (it chatters, and the results depend on the step); use a smaller "

@@ -419,11 +419,18 @@ Gains = Annotated[Union[SlidingGains, LinearGains, LqrWeights], Field(discrimina
 class Controller(_Section):
     """The control law, its switching function, the model it is built on, and its gains."""
 
-    law: Literal["smc", "lqr"] = Field(
+    law: Literal["smc", "lqr", "open_loop"] = Field(
         "smc",
         description="smc: the sliding-mode law of Eq. 12; lqr: feedback linearisation, the linear law "
         "a = Ẍ_d − k_d ė − k_p e with the same computed-torque map (docs/model.md §4.2; the SMC equals it inside its "
-        "boundary layer), used for point-to-point control and as the paper's comparison controller.",
+        "boundary layer), used for point-to-point control and as the paper's comparison controller; open_loop: "
+        "no feedback, the torques that the `open_loop_law` commands on the nominal plant (model mass, no "
+        "disturbance) replayed on the true plant (docs/model.md §11).",
+    )
+    open_loop_law: Literal["smc", "lqr"] = Field(
+        "smc",
+        description="With law: open_loop, the closed-loop law whose torque history on the nominal plant is "
+        "replayed; unused otherwise.",
     )
     switching: Literal["sat", "paper", "sign"] = Field(
         "sat",
@@ -439,6 +446,21 @@ class Controller(_Section):
         "payload (then tracking is exact without disturbance).",
     )
     gains: Gains = Field(description="The gains, selected by `design`: sliding, linear or lqr.")
+
+    @property
+    def feedback_law(self) -> str:
+        """The law that computes the torques: `law`, or for an open loop the law whose torques it replays."""
+        return self.open_loop_law if self.law == "open_loop" else self.law
+
+    @model_validator(mode="after")
+    def _check_open_loop_model(self) -> Controller:
+        if self.law == "open_loop" and self.model_mass != "nominal":
+            raise _FieldError(
+                ("model_mass",),
+                "expected 'nominal' with law: open_loop (its torques come from the nominal plant; with the payload "
+                "known the open loop would be the closed loop)",
+            )
+        return self
     distribution: Literal["quadratic", "closed_form"] = Field(
         "quadratic",
         description="[R11] Tension distribution for robots with more cables than DOFs: quadratic = the bounded "

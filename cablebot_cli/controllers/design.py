@@ -1,6 +1,6 @@
 """From the scenario's controller section to the gains the control law runs with (docs/model.md §4.2).
 
-The `smc` law needs (λ, k); the `lqr` law needs (k_p, k_d). Gains may be given as either pair or designed by
+The `smc` law needs (λ, k); the `lqr` law needs (k_p, k_d); an open loop needs those of the law it replays. Gains may be given as either pair or designed by
 LQR; the other pair follows from the in-band mapping of Eq. 20 with the switching function's band slope σ'.
 A pair that does not exist (complex Eq. 20 roots; `sign` switching, which has no linear band) is NaN, and is
 an error only when the chosen law needs it.
@@ -45,7 +45,7 @@ def design_gains(controller: Controller, robot_class: RobotClass) -> GainSet:
         sliding_slope, switching_gain = per_dof(gains.sliding_slope), per_dof(gains.switching_gain)
         if slope is not None:
             return GainSet.from_sliding_gains(sliding_slope, switching_gain, slope)
-        if controller.law == "lqr":
+        if controller.feedback_law == "lqr":
             raise InputError(
                 "controller.gains: the lqr law needs stiffness k_p and damping k_d, and sliding gains (λ, k) have "
                 "no linear equivalent under `sign` switching (it has no band); give design: linear or design: lqr."
@@ -61,7 +61,7 @@ def design_gains(controller: Controller, robot_class: RobotClass) -> GainSet:
         stiffness, damping = design_linear_gains(
             per_dof(gains.position_weight), per_dof(gains.velocity_weight), per_dof(gains.input_weight)
         )
-    if controller.law == "smc":
+    if controller.feedback_law == "smc":
         if slope is None:
             raise InputError(
                 f"controller.gains: design '{gains.design}' gives (k_p, k_d), which become sliding gains (λ, k) only "

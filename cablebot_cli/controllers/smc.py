@@ -18,7 +18,9 @@ from cablebot_cli.robot.motors import cable_tension, torque_envelope, torque_for
 
 LAW_SLIDING = 0
 LAW_LINEAR = 1
-CONTROL_LAWS = {"smc": LAW_SLIDING, "lqr": LAW_LINEAR}
+LAW_OPEN_LOOP = 2
+"""No feedback: the kernel replays a recorded torque history (the surfaces are reported as for `lqr`)."""
+CONTROL_LAWS = {"smc": LAW_SLIDING, "lqr": LAW_LINEAR, "open_loop": LAW_OPEN_LOOP}
 
 SWITCHING_SAT = 0
 SWITCHING_PAPER = 1
