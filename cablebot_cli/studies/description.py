@@ -184,7 +184,7 @@ class SweepDescription(_Model):
     def _something_varies(self) -> SweepDescription:
         if not self.grid and self.random is None:
             raise ValueError("a sweep needs a grid, a random section, or both")
-        fields = [axis.field for axis in _axes(self)] + list(self.random.fields if self.random else [])
+        fields = self.varied_fields()
         repeated = sorted({name for name in fields if fields.count(name) > 1})
         if repeated:
             raise ValueError(f"fields varied more than once: {', '.join(repeated)}")
