@@ -23,10 +23,8 @@ from cablebot_cli.preflight import preflight
 from cablebot_cli.results import write_dlcc, write_simulation
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.errors import InputError
-from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS
-from cablebot_cli.scenario import broadcast
 from cablebot_cli.simulator import prepare, reference_samples, robot_arrays, run_payloads, start_pose
-from cablebot_cli.statics import StaticEquilibrium, static_equilibrium
+from cablebot_cli.statics import EquilibriumOptions, StaticEquilibrium, static_equilibrium
 from cablebot_cli.summary import SummaryRow, dlcc_summary, simulation_summary, summary_table_paths
 
 DEFAULT_RESULTS_DIRECTORY = Path("results")
@@ -187,13 +185,12 @@ def statics_of(scenario: Scenario, pose: tuple[float, ...] | None = None, payloa
     carried = scenario.payload.mass if payload is None else payload
     if not (np.isfinite(carried) and carried >= 0.0):
         raise InputError(f"--payload: expected a mass of at least 0 kg, found {carried}")
-    controller, limits = scenario.controller, scenario.limits
+    options = EquilibriumOptions.of(scenario)
     return static_equilibrium(
         robot_arrays(scenario),
         pose_values,
         scenario.robot.platform.mass + carried,
-        min_tension=-np.inf if limits.min_tension is None else limits.min_tension,
-        distribution_method=DISTRIBUTION_METHODS[controller.distribution],
-        tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count)),
+        min_tension=options.min_tension,
+        distribution_method=options.distribution_method,
+        tension_weights=options.tension_weights,
     )
-

@@ -16,10 +16,30 @@ import numpy as np
 from cablebot_cli.closed_loop import RobotArrays
 from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
 from cablebot_cli.outcome import BOUND_NAMES
-from cablebot_cli.robot.distribution import new_distribution_workspace
+from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, new_distribution_workspace
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.robot.motors import envelope_usage
+from cablebot_cli.scenario import Scenario, broadcast
+
+
+@dataclass(frozen=True)
+class EquilibriumOptions:
+    """The controller settings that shape the tensions at rest: the scenario's `limits.min_tension` [N] (−inf for
+    none), its tension distribution (distribution.DISTRIBUTION_*) and the weights (m,)."""
+
+    min_tension: float
+    distribution_method: int
+    tension_weights: np.ndarray
+
+    @classmethod
+    def of(cls, scenario: Scenario) -> EquilibriumOptions:
+        controller, limits = scenario.controller, scenario.limits
+        return cls(
+            min_tension=-np.inf if limits.min_tension is None else float(limits.min_tension),
+            distribution_method=DISTRIBUTION_METHODS[controller.distribution],
+            tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count), dtype=float),
+        )
 
 
 @dataclass(frozen=True)
@@ -47,6 +67,16 @@ class StaticEquilibrium:
             self.tension <= self.tension_upper + tolerance
         )
         return bool(self.realisable and within)
+
+    @property
+    def limiting_cable(self) -> int:
+        """0-based cable that makes the pose infeasible, −1 when it is feasible: the cable whose bound the
+        distribution could not meet, else the cable furthest outside its bounds."""
+        if self.feasible:
+            return -1
+        if self.binding_cable >= 0:
+            return self.binding_cable
+        return int(np.argmax(np.maximum(self.tension_lower - self.tension, self.tension - self.tension_upper)))
 
 
 def static_equilibrium(
