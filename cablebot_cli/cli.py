@@ -252,13 +252,14 @@ def statics(
     overrides: OverridesOption = None,
 ) -> None:
     """Print the tensions, motor torques and verdict that hold the robot at rest at one pose."""
-    from cablebot_cli.jobs import statics_of
+    from cablebot_cli.jobs import static_capacity_of, statics_of
     from cablebot_cli.scenario import load_scenario
     from cablebot_cli.summary import format_table, statics_summary
 
     scenario = load_scenario(scenario_file, overrides or ())
     equilibrium = statics_of(scenario, None if pose is None else _parse_pose(pose), payload)
-    typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names)))
+    capacity = static_capacity_of(scenario, equilibrium.pose)
+    typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
 
 
 def _parse_pose(text: str) -> tuple[float, ...]:
@@ -356,6 +357,41 @@ def sweep(
         typer.echo(f"{len(study.points)} points ({report.computed} computed, {report.reused} resumed) in "
                    f"{report.wall_seconds:.1f} s: {statuses}")
         typer.echo(f"wrote {report.study_path}, {report.csv_path}")
+
+
+@app.command()
+def workspace(
+    map_file: Annotated[
+        Path, typer.Argument(metavar="FILE", help="Map file (YAML naming a base scenario, with a workspace section).",
+                             show_default=False)
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Map file to write (default: results/<map name>.map.h5).",
+                     show_default=False),
+    ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", metavar="ADDRESS",
+                     help="Solve the capacity LPs on this Dask cluster (tcp://host:port or a scheduler file).",
+                     show_default=False),
+    ] = None,
+    force: ForceOption = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Map the workspace: static capacity, static feasibility and tensions per payload, and cond(S_j) on a grid
+    of poses; one HDF5 map file and its summary tables."""
+    from cablebot_cli.jobs import workspace_to_file
+    from cablebot_cli.studies.maps import read_map
+    from cablebot_cli.summary import format_table
+
+    workspace_map = read_map(map_file)
+    _announce_compile(quiet)
+    with _progress_bar(quiet, "workspace") as progress:
+        job = workspace_to_file(workspace_map, output, force=force, scheduler=scheduler, progress=progress)
+    if not quiet:
+        typer.echo(format_table(job.summary))
+        typer.echo(f"wrote {job.map_path}, {job.table_paths[0]}, {job.table_paths[1]}")
 
 
 @app.command()

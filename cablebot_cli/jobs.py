@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -26,6 +27,10 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.simulator import prepare, reference_samples, robot_arrays, run_payloads, start_pose
 from cablebot_cli.statics import EquilibriumOptions, StaticEquilibrium, static_equilibrium
 from cablebot_cli.summary import SummaryRow, dlcc_summary, simulation_summary, summary_table_paths
+
+if TYPE_CHECKING:
+    from cablebot_cli.studies.maps import ProgressCallback as MapProgress
+    from cablebot_cli.studies.maps import WorkspaceMap
 
 DEFAULT_RESULTS_DIRECTORY = Path("results")
 DLCC_SUFFIX = ".dlcc.h5"
@@ -194,3 +199,44 @@ def statics_of(scenario: Scenario, pose: tuple[float, ...] | None = None, payloa
         distribution_method=options.distribution_method,
         tension_weights=options.tension_weights,
     )
+
+
+@dataclass(frozen=True)
+class WorkspaceJob:
+    """What `workspace_to_file` produced."""
+
+    summary: list[SummaryRow]
+    map_path: Path
+    table_paths: tuple[Path, Path]
+
+
+def workspace_to_file(
+    workspace_map: WorkspaceMap,
+    output: Path | None = None,
+    *,
+    force: bool = False,
+    scheduler: str | None = None,
+    progress: MapProgress | None = None,
+) -> WorkspaceJob:
+    """Run `cablebot workspace`: compute the map and write the map file and its summary tables as one output
+    set (refusing an existing output without `force` before any computation)."""
+    from cablebot_cli.studies.map_file import default_map_path, map_outputs, write_map
+    from cablebot_cli.studies.maps import compute_map, map_summary
+
+    map_path = Path(output) if output is not None else default_map_path(workspace_map)
+    with OutputSet(map_path.parent, expected=map_outputs(map_path), force=force) as files:
+        result = run_interruptibly(lambda: compute_map(workspace_map, scheduler=scheduler, progress=progress))
+        summary = map_summary(workspace_map, result)
+        write_map(map_path, workspace_map, result, summary, files)
+    return WorkspaceJob(summary=summary, map_path=map_path, table_paths=summary_table_paths(map_path))
+
+
+def static_capacity_of(scenario: Scenario, pose: np.ndarray) -> float:
+    """The static capacity [kg] of the scenario's robot at rest at `pose` (n,) (NaN when nothing can be held)."""
+    from cablebot_cli.capacity import static_capacity
+
+    (capacity,) = static_capacity(
+        robot_arrays(scenario), np.array([pose], dtype=float), scenario.robot.platform.mass,
+        min_tension=EquilibriumOptions.of(scenario).min_tension,
+    )
+    return float(capacity)

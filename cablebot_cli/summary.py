@@ -307,9 +307,11 @@ def dlcc_summary(result: DlccResult, *, position_error_bound: float | None) -> l
     return rows
 
 
-def statics_summary(equilibrium: StaticEquilibrium, dof_names: Sequence[str]) -> list[SummaryRow]:
+def statics_summary(
+    equilibrium: StaticEquilibrium, dof_names: Sequence[str], capacity: float | None = None
+) -> list[SummaryRow]:
     """The table of `cablebot statics`: the pose and mass, each cable's tension, bounds, torque and envelope use
-    (1-based cable numbers), and the verdict."""
+    (1-based cable numbers), the verdict, and the static capacity [kg] at the pose when given (`capacity.py`)."""
     pose = ", ".join(f"{name} = {value:.6g}" for name, value in zip(dof_names, equilibrium.pose))
     rows = [
         SummaryRow("pose", pose, "m, rad"),
@@ -328,6 +330,8 @@ def statics_summary(equilibrium: StaticEquilibrium, dof_names: Sequence[str]) ->
         SummaryRow("cond(S_j)", float(equilibrium.condition), ""),
         SummaryRow("verdict", _statics_verdict(equilibrium), ""),
     ]
+    if capacity is not None:
+        rows.append(SummaryRow("static capacity (largest payload held at rest)", float(capacity), "kg"))
     return rows
 
 
