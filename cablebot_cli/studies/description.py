@@ -47,7 +47,7 @@ from cablebot_cli.scenario import Scenario, load_scenario
 FieldPath = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_]+(\.[A-Za-z0-9_]+)*$")]
 """A dotted field path of the scenario, as `--set` takes it."""
 
-_SPACING_DIGITS = 12
+SPACING_DIGITS = 12
 """linspace and logspace values are rounded to this many significant digits, so that `linspace: [0.01, 0.15, 15]`
 gives exactly 0.05 (and not 0.05000000000000001), the value a user would type."""
 
@@ -86,7 +86,7 @@ class Axis(_Model):
             return list(self.values)
         start, stop, count = self.linspace or self.logspace
         spaced = np.linspace(start, stop, count) if self.linspace else np.geomspace(start, stop, count)
-        return [float(f"{value:.{_SPACING_DIGITS}g}") for value in spaced]
+        return [float(f"{value:.{SPACING_DIGITS}g}") for value in spaced]
 
 
 class ZippedAxes(_Model):

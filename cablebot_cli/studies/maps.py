@@ -30,7 +30,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
 import yaml
@@ -39,7 +39,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictStr, ValidationError, m
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.scenario import Scenario, load_scenario
-from cablebot_cli.studies.description import FieldPath, override_text
+from cablebot_cli.studies.description import SPACING_DIGITS, FieldPath, override_text
 from cablebot_cli.summary import SummaryRow
 
 MAP_SUFFIX = ".map.h5"
@@ -87,11 +87,14 @@ class MapAxis(_Model):
             return np.array(self.values, dtype=float)
         if self.linspace is not None:
             start, stop, count = self.linspace
-            return np.linspace(start, stop, count)
-        start, stop, step = self.range
-        # The tolerance keeps a stop that lies on the grid despite rounding (0.1 + 10 × 0.1 = 1.1).
-        count = math.floor((stop - start) / step + 1e-9) + 1
-        return start + step * np.arange(count)
+            spaced = np.linspace(start, stop, count)
+        else:
+            start, stop, step = self.range
+            # The tolerance keeps a stop that lies on the grid despite rounding (0.1 + 10 × 0.1 = 1.1).
+            spaced = start + step * np.arange(math.floor((stop - start) / step + 1e-9) + 1)
+        # Rounded as a sweep's spacings are, so that the grid holds the values a user would type (0.3, not
+        # 0.30000000000000004) and `sel(x=0.3)` finds them.
+        return np.array([float(f"{value:.{SPACING_DIGITS}g}") for value in spaced])
 
 
 class WorkspaceSection(_Model):
@@ -99,7 +102,7 @@ class WorkspaceSection(_Model):
 
     axes: dict[str, MapAxis] = Field(min_length=1, max_length=3, description="DOF name → its values.")
     pose: list[float] | None = Field(None, description="The fixed DOFs (one value per DOF of the class).")
-    payloads: list[float] = Field(
+    payloads: list[Annotated[float, Field(ge=0.0, allow_inf_nan=False)]] = Field(
         default_factory=list, description="Payloads [kg] at which static feasibility and the tensions are mapped."
     )
     capacity: bool = Field(True, description="Map the static capacity [kg].")
@@ -108,8 +111,6 @@ class WorkspaceSection(_Model):
 
     @model_validator(mode="after")
     def _payloads_and_output(self) -> WorkspaceSection:
-        if any(not (math.isfinite(mass) and mass >= 0.0) for mass in self.payloads):
-            raise ValueError("payloads: every payload must be a finite mass of at least 0 kg")
         if len(set(self.payloads)) != len(self.payloads):
             raise ValueError("payloads: a payload is listed twice")
         if not (self.capacity or self.condition or self.payloads):
@@ -245,13 +246,14 @@ def _fixed_pose(source: Path, section: WorkspaceSection, scenario: Scenario) -> 
 
 
 def _validation_message(error: ValidationError) -> str:
-    """The first problem of a map file as `field.path: message` (and how many more)."""
+    """The first two problems of a map file, each as `field.path: message` (and how many more)."""
     problems = []
     for details in error.errors():
         location = ".".join(str(part) for part in details["loc"])
         message = details["msg"].removeprefix("Value error, ")
         problems.append(f"{location}: {message}" if location else message)
-    return problems[0] + (f" (and {len(problems) - 1} more)" if len(problems) > 1 else "")
+    message = problems[0] if len(problems) == 1 else f"{problems[0]}; also {problems[1]}"
+    return message + (f" (and {len(problems) - 2} more)" if len(problems) > 2 else "")
 
 
 # ---------------------------------------------------------------------------------------------------
