@@ -406,12 +406,29 @@ def plot(
     ] = None,
     fmt: Annotated[str, typer.Option("--format", help="Figure format: png, svg or pdf.")] = "png",
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing figures.")] = False,
+    pose: Annotated[
+        str | None,
+        typer.Option("--pose", help="Map files: the pose of the robot picture, one value per DOF (default: the "
+                     "map's fixed pose).", show_default=False),
+    ] = None,
     quiet: QuietOption = False,
 ) -> None:
-    """Draw the figures of a result or study file, one file per view (path, errors, torques, ...; a DLCC search's
-    history; a study's figures against its axes, heatmaps, histograms)."""
+    """Draw the figures of a result, study or map file, one file per view (path, errors, torques, ...; a DLCC
+    search's history; a study's figures against its axes, heatmaps, histograms; a map's capacity, feasible region,
+    conditioning and the robot)."""
+    from cablebot_cli.studies.map_file import is_map_file
     from cablebot_cli.studies.study_file import is_study_file
 
+    if is_map_file(result_file):
+        from cablebot_cli.plots.map_figures import plot_map
+
+        paths = plot_map(result_file, output_dir, fmt=fmt, force=force,
+                         pose=None if pose is None else _parse_pose(pose))
+        if not quiet:
+            typer.echo("wrote " + ", ".join(str(path) for path in paths))
+        return
+    if pose is not None:
+        raise InputError("--pose: only a map file (cablebot workspace) has a robot picture")
     if is_study_file(result_file):
         from cablebot_cli.studies.figures import plot_study as plot_result
     else:

@@ -233,3 +233,34 @@ def test_bad_map_sections_exit_2_naming_the_field_and_write_nothing(tmp_path, wo
     assert outcome.exit_code == 2, outcome.output
     assert str(path) in outcome.output and field in outcome.output
     assert not output.parent.exists()
+
+
+# --- Pictures --------------------------------------------------------------------------------------------------------
+
+
+def test_plot_of_a_map_draws_its_views_and_the_robot_with_cables_of_the_kinematic_lengths(tmp_path):
+    """`cablebot plot MAP.h5 --pose ...` writes capacity, feasible_region, condition and robot; in the robot view
+    each cable runs from its exit point and is as long as the kinematics' q_i at that pose (to 1e-12 m)."""
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.plots.map_figures import figure_robot
+
+    path = _write_map(tmp_path, "icasbot_p2p.yaml", """\
+        axes: {x: {linspace: [-0.2, 0.2, 3]}, y: {linspace: [-0.2, 0.2, 3]}, z: {values: [0.3, 0.6]}}
+        payloads: [0.0, 5.0]
+    """)
+    output = tmp_path / "icasbot.map.h5"
+    assert runner.invoke(app, ["workspace", str(path), "-o", str(output), "-q"]).exit_code == 0
+    pose = [0.05, -0.03, 0.5, 0.1, -0.05, 0.2]
+    outcome = runner.invoke(app, ["plot", str(output), "--pose", ",".join(map(str, pose))])
+    assert outcome.exit_code == 0, outcome.output
+    assert sorted(item.name for item in (tmp_path / "icasbot.map_plots").iterdir()) == [
+        "capacity.png", "condition.png", "feasible_region.png", "robot.png"]
+    robot = robot_arrays(_scenario("icasbot_p2p.yaml"))
+    lengths = cable_kinematics(np.array(pose), np.zeros(6), robot.base_points, robot.platform_points).lengths
+    space = figure_robot(read_map_file(output), np.array(pose)).axes[0]
+    for cable, line in enumerate(space.lines[: len(lengths)]):
+        ends = np.array(line.get_data_3d()).T
+        np.testing.assert_allclose(ends[0], robot.base_points[cable], atol=1e-12)
+        assert np.linalg.norm(ends[1] - ends[0]) == pytest.approx(lengths[cable], abs=1e-12)
+    refused = runner.invoke(app, ["plot", str(output), "--pose", "0,0,0.5"])
+    assert refused.exit_code == 2 and "--pose" in refused.output
