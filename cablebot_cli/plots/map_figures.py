@@ -33,6 +33,7 @@ MAX_SLICES = 6
 """Most slices drawn of a 3-axis map (evenly chosen along the slicing axis, both ends included)."""
 _PANEL_SIZE_IN = (3.4, 3.0)
 _PANELS_PER_ROW = 3
+_MIN_WIDTH_IN = 6.0
 
 
 def plot_map(path: StrPath, output_dir: StrPath | None = None, *, fmt: str = "png", force: bool = False,
@@ -91,7 +92,9 @@ def _slices(stored: MapFile) -> tuple[list[tuple[str, float, tuple]], tuple[str,
 def _panels(stored: MapFile, title: str, count: int) -> tuple[Figure, list[Axes]]:
     columns = min(count, _PANELS_PER_ROW)
     rows = -(-count // columns)
-    figure = new_figure(stored, title, size_in=(_PANEL_SIZE_IN[0] * columns, _PANEL_SIZE_IN[1] * rows + 0.6))
+    # At least wide enough for the title and the footer line.
+    width = max(_PANEL_SIZE_IN[0] * columns, _MIN_WIDTH_IN)
+    figure = new_figure(stored, title, size_in=(width, _PANEL_SIZE_IN[1] * rows + 0.6))
     return figure, [figure.add_subplot(rows, columns, number + 1) for number in range(count)]
 
 
