@@ -27,10 +27,11 @@ Jacobians and the statics are computed here, with the compiled kinematics.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import numpy as np
 import yaml
@@ -41,6 +42,9 @@ from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.studies.description import SPACING_DIGITS, FieldPath, override_text
 from cablebot_cli.summary import SummaryRow
+
+if TYPE_CHECKING:
+    from cablebot_cli.closed_loop import RobotArrays
 
 MAP_SUFFIX = ".map.h5"
 DEFAULT_MAP_DIRECTORY = Path("results")
@@ -283,8 +287,6 @@ def compute_map(
     The capacity LPs run in chunks of `chunk_size` poses: in this process, or with `scheduler` (a Dask address
     or scheduler file) on that cluster; the result does not depend on where they ran.
     """
-    import time
-
     from cablebot_cli.capacity import jacobian_conditions, jacobians
     from cablebot_cli.simulator import robot_arrays
 
@@ -307,7 +309,7 @@ def compute_map(
     )
 
 
-def _capacities(workspace_map: WorkspaceMap, robot: Any, jacobian_stack: np.ndarray, scheduler: str | None,
+def _capacities(workspace_map: WorkspaceMap, robot: RobotArrays, jacobian_stack: np.ndarray, scheduler: str | None,
                 progress: ProgressCallback | None) -> np.ndarray:
     """The static capacity (P,) [kg] of every pose, chunk by chunk, in this process or on a Dask cluster."""
     from cablebot_cli.capacity import capacity_of_jacobians, tension_bounds
@@ -334,7 +336,7 @@ def _capacities(workspace_map: WorkspaceMap, robot: Any, jacobian_stack: np.ndar
     return np.concatenate(results)
 
 
-def _statics(workspace_map: WorkspaceMap, robot: Any, poses: np.ndarray,
+def _statics(workspace_map: WorkspaceMap, robot: RobotArrays, poses: np.ndarray,
              progress: ProgressCallback | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Feasibility (k, P), tensions (k, P, m) [N] and 1-based binding cable (k, P) at rest for each payload,
     from the scenario's own torque command at rest (`statics.static_equilibrium`, what `cablebot statics` prints)."""
