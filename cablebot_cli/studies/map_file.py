@@ -141,8 +141,11 @@ def is_map_file(path: StrPath) -> bool:
     source = Path(path)
     if not source.is_file() or not h5py.is_hdf5(source):
         return False
-    with h5py.File(source, "r") as file:
-        return file.attrs.get("kind") == MAP_KIND
+    try:
+        with h5py.File(source, "r") as file:
+            return file.attrs.get("kind") == MAP_KIND
+    except OSError:  # truncated or damaged: not this kind; the result reader says what is wrong with it
+        return False
 
 
 def read_map_file(path: StrPath) -> MapFile:

@@ -105,12 +105,15 @@ class WorkspaceSection(_Model):
     """The `workspace` section of a map file (see the module docstring)."""
 
     axes: dict[str, MapAxis] = Field(min_length=1, max_length=3, description="DOF name → its values.")
-    pose: list[float] | None = Field(None, description="The fixed DOFs (one value per DOF of the class).")
+    pose: list[Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
+        None, description="The fixed DOFs (one value per DOF of the class) [m, rad]."
+    )
     payloads: list[Annotated[float, Field(ge=0.0, allow_inf_nan=False)]] = Field(
         default_factory=list, description="Payloads [kg] at which static feasibility and the tensions are mapped."
     )
     capacity: bool = Field(True, description="Map the static capacity [kg].")
     condition: bool = Field(True, description="Map cond(S_j).")
+    # 2000 is capacity.DEFAULT_CHUNK_POSES, spelled out so that reading a map file does not load the physics.
     chunk_size: int = Field(2000, ge=1, le=100_000, description="Poses per capacity LP task.")
 
     @model_validator(mode="after")
