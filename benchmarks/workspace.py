@@ -3,7 +3,7 @@
 The map of the README's Speed table: x, y ∈ [−0.3, 0.3] m (50 each), z ∈ [0.1, 1.1] m (20), at the home
 orientation, static capacity and cond(S_j), no payloads (the statics of each payload cost about 0.2 ms per pose
 more; the second figure times them on a 10 × 10 × 10 map). Prints each stage: the Jacobians (the compiled
-kinematics in a Python loop), the capacity LPs (chunks of 2,000 poses, one block-diagonal HiGHS LP each), cond(S_j),
+kinematics in a Python loop), the capacity LPs (chunks of 500 poses, one block-diagonal HiGHS LP each), cond(S_j),
 and the whole `compute_map`, the best of a few repeats.
 """
 

@@ -26,7 +26,7 @@ from scipy.optimize import linprog
 from cablebot_cli.closed_loop import RobotArrays
 from cablebot_cli.robot.kinematics import cable_kinematics_into, jacobian_condition
 
-DEFAULT_CHUNK_POSES = 2000
+DEFAULT_CHUNK_POSES = 500
 """Poses per block-diagonal LP: large enough that the solver's fixed cost is shared, small enough that one
 chunk is a modest task (HiGHS's time grows faster than linearly with the size of one LP)."""
 

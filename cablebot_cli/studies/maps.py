@@ -15,7 +15,7 @@ A map file names a base scenario, like a sweep file, and says which poses to vis
       payloads: [0.0, 2.0, 5.0]       # static feasibility and tensions for these payloads [kg] (default none)
       capacity: true                  # the static capacity (capacity.py), default true
       condition: true                 # cond(S_j), default true
-      chunk_size: 2000                # poses per block-diagonal LP task
+      chunk_size: 500                 # poses per block-diagonal LP task
 
 Per pose: the static capacity (the largest payload the motors hold at rest, a linear program), cond(S_j) as the
 monitors define it, and for each payload the scenario's own tension distribution at rest (`statics`): the
@@ -113,8 +113,8 @@ class WorkspaceSection(_Model):
     )
     capacity: bool = Field(True, description="Map the static capacity [kg].")
     condition: bool = Field(True, description="Map cond(S_j).")
-    # 2000 is capacity.DEFAULT_CHUNK_POSES, spelled out so that reading a map file does not load the physics.
-    chunk_size: int = Field(2000, ge=1, le=100_000, description="Poses per capacity LP task.")
+    # 500 is capacity.DEFAULT_CHUNK_POSES, spelled out so that reading a map file does not load the physics.
+    chunk_size: int = Field(500, ge=1, le=100_000, description="Poses per capacity LP task.")
 
     @model_validator(mode="after")
     def _payloads_and_output(self) -> WorkspaceSection:
