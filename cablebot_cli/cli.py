@@ -252,13 +252,15 @@ def statics(
     overrides: OverridesOption = None,
 ) -> None:
     """Print the tensions, motor torques and verdict that hold the robot at rest at one pose."""
+    from cablebot_cli.jobs import static_capacity_of
     from cablebot_cli.statics import statics_of
     from cablebot_cli.scenario import load_scenario
     from cablebot_cli.summary import format_table, statics_summary
 
     scenario = load_scenario(scenario_file, overrides or ())
     equilibrium = statics_of(scenario, None if pose is None else _parse_pose(pose), payload)
-    typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names)))
+    capacity = static_capacity_of(scenario, equilibrium.pose)
+    typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
 
 
 def _parse_pose(text: str) -> tuple[float, ...]:
@@ -361,6 +363,41 @@ def sweep(
 
 
 @app.command()
+def workspace(
+    map_file: Annotated[
+        Path, typer.Argument(metavar="FILE", help="Map file (YAML naming a base scenario, with a workspace section).",
+                             show_default=False)
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Map file to write (default: results/<map name>.map.h5).",
+                     show_default=False),
+    ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", metavar="ADDRESS",
+                     help="Solve the capacity LPs on this Dask cluster (tcp://host:port or a scheduler file).",
+                     show_default=False),
+    ] = None,
+    force: ForceOption = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Map the workspace: static capacity, static feasibility and tensions per payload, and cond(S_j) on a grid
+    of poses; one HDF5 map file and its summary tables."""
+    from cablebot_cli.jobs import workspace_to_file
+    from cablebot_cli.studies.maps import read_map
+    from cablebot_cli.summary import format_table
+
+    workspace_map = read_map(map_file)
+    _announce_compile(quiet)
+    with _progress_bar(quiet, "workspace") as progress:
+        job = workspace_to_file(workspace_map, output, force=force, scheduler=scheduler, progress=progress)
+    if not quiet:
+        typer.echo(format_table(job.summary))
+        typer.echo(f"wrote {job.map_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+
+
+@app.command()
 def plot(
     result_file: Annotated[
         Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
@@ -372,12 +409,29 @@ def plot(
     ] = None,
     fmt: Annotated[str, typer.Option("--format", help="Figure format: png, svg or pdf.")] = "png",
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing figures.")] = False,
+    pose: Annotated[
+        str | None,
+        typer.Option("--pose", help="Map files: the pose of the robot picture, one value per DOF (default: the "
+                     "map's fixed pose).", show_default=False),
+    ] = None,
     quiet: QuietOption = False,
 ) -> None:
-    """Draw the figures of a result or study file, one file per view (path, errors, torques, ...; a DLCC search's
-    history; a study's figures against its axes, heatmaps, histograms)."""
+    """Draw the figures of a result, study or map file, one file per view (path, errors, torques, ...; a DLCC
+    search's history; a study's figures against its axes, heatmaps, histograms; a map's capacity, feasible region,
+    conditioning and the robot)."""
+    from cablebot_cli.studies.map_file import is_map_file
     from cablebot_cli.studies.study_file import is_study_file
 
+    if is_map_file(result_file):
+        from cablebot_cli.plots.map_figures import plot_map
+
+        paths = plot_map(result_file, output_dir, fmt=fmt, force=force,
+                         pose=None if pose is None else _parse_pose(pose))
+        if not quiet:
+            typer.echo("wrote " + ", ".join(str(path) for path in paths))
+        return
+    if pose is not None:
+        raise InputError("--pose: only a map file (cablebot workspace) has a robot picture")
     if is_study_file(result_file):
         from cablebot_cli.studies.figures import plot_study as plot_result
     else:

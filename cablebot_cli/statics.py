@@ -26,6 +26,25 @@ from cablebot_cli.simulator import reference_samples, robot_arrays, start_pose
 
 
 @dataclass(frozen=True)
+class EquilibriumOptions:
+    """The controller settings that shape the tensions at rest: the scenario's `limits.min_tension` [N] (−inf for
+    none), its tension distribution (distribution.DISTRIBUTION_*) and the weights (m,)."""
+
+    min_tension: float
+    distribution_method: int
+    tension_weights: np.ndarray
+
+    @classmethod
+    def of(cls, scenario: Scenario) -> EquilibriumOptions:
+        controller, limits = scenario.controller, scenario.limits
+        return cls(
+            min_tension=-np.inf if limits.min_tension is None else float(limits.min_tension),
+            distribution_method=DISTRIBUTION_METHODS[controller.distribution],
+            tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count), dtype=float),
+        )
+
+
+@dataclass(frozen=True)
 class StaticEquilibrium:
     """The tensions, torques and verdict at one pose at rest (m cables, n DOFs; frame F, SI units)."""
 
@@ -50,6 +69,16 @@ class StaticEquilibrium:
             self.tension <= self.tension_upper + tolerance
         )
         return bool(self.realisable and within)
+
+    @property
+    def limiting_cable(self) -> int:
+        """0-based cable that makes the pose infeasible, −1 when it is feasible: the cable whose bound the
+        distribution could not meet, else the cable furthest outside its bounds."""
+        if self.feasible:
+            return -1
+        if self.binding_cable >= 0:
+            return self.binding_cable
+        return int(np.argmax(np.maximum(self.tension_lower - self.tension, self.tension - self.tension_upper)))
 
 
 def static_equilibrium(
@@ -135,14 +164,12 @@ def statics_of(
     carried = scenario.payload.mass if payload is None else payload
     if not (np.isfinite(carried) and carried >= 0.0):
         raise InputError(f"--payload: expected a mass of at least 0 kg, found {carried}")
-    controller, limits = scenario.controller, scenario.limits
+    options = EquilibriumOptions.of(scenario)
     return static_equilibrium(
         robot_arrays(scenario),
         pose_values,
         scenario.robot.platform.mass + carried,
-        min_tension=-np.inf if limits.min_tension is None else limits.min_tension,
-        distribution_method=DISTRIBUTION_METHODS[controller.distribution],
-        tension_weights=np.array(broadcast(controller.tension_weights, scenario.robot.cable_count)),
+        min_tension=options.min_tension,
+        distribution_method=options.distribution_method,
+        tension_weights=options.tension_weights,
     )
-
-
