@@ -23,7 +23,7 @@ from cablebot_cli.controllers.smc import (
     motor_torque_command_into,
     redundant_torque_command_into,
 )
-from cablebot_cli.jit import available_cores, compiled, compiled_inline, compiled_nogil
+from cablebot_cli.jit import available_cores, compiled, compiled_nogil
 from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics_into, embed_coordinates_into
@@ -224,23 +224,21 @@ def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
     )
 
 
-@compiled_inline
-def _class_rigid_body_terms_into(
-    mass: float, inertia: np.ndarray, robot: RobotArrays, work: _Workspace, mass_matrix: np.ndarray, bias: np.ndarray
-) -> None:
-    """D (n×n) and c + g (n,) of the robot class for `mass` [kg] and principal `inertia` (3,) [kg·m²], at the
-    velocity and orientation matrices already in `work`."""
-    rigid_body_terms_into(
-        mass, inertia, robot.gravity, work.full_velocity, work.rate_matrix, work.rate_matrix_dot,
-        work.full_mass_matrix, work.full_bias,
-    )
-    restrict_to_class_into(work.full_mass_matrix, work.full_bias, robot.coordinates, mass_matrix, bias)
+FIRST_STAGE = 0
+"""Stage 0 of `_runge_kutta_stages`: k₁ at the current state (the first call of a run)."""
+NEXT_STEP_FIRST_STAGE = 1
+NEXT_STEP_LAST_STAGE = 4
+"""Stages 1 … 4 of `_runge_kutta_stages`: k₂ … k₄, the step, and k₁ of the next step."""
 
 
 @compiled
-def _evaluate_stage(
+def _runge_kutta_stages(
+    first_stage: int,
+    last_stage: int,
+    step: int,
     state: np.ndarray,
-    grid_index: int,
+    stage_state: np.ndarray,
+    slopes: np.ndarray,
     robot: RobotArrays,
     controller: ControllerArrays,
     limits: LimitArrays,
@@ -250,171 +248,204 @@ def _evaluate_stage(
     model_mass: float,
     model_inertia: np.ndarray,
     work: _Workspace,
-    derivative: np.ndarray,
 ) -> bool:
-    """One closed-loop evaluation at `state` (2n,) = [X, Ẋ] and half-step row `grid_index`.
+    """Closed-loop evaluations of the RK4 stages `first_stage` … `last_stage` of step `step`.
 
-    Fills `derivative` (2n,) = [Ẋ, Ẍ] and the workspace (kinematics, τ_c, τ applied, Ẍ, and with m > n the
-    distribution's outcome). Returns False when a linear solve met a singular matrix.
+    Stage 0 evaluates k₁ at `state` (2n,) = [X, Ẋ]; stages 1–3 evaluate k₂, k₃, k₄; stage 4 advances `state`
+    to step + 1 and evaluates that step's k₁. Each evaluation fills its row of `slopes` (4, 2n) with [Ẋ, Ẍ]
+    (row 0 for k₁) and the workspace (kinematics, τ_c, τ applied, Ẍ, and with m > n the distribution's
+    outcome), so after the last stage the workspace holds k₁'s evaluation for the monitors. Returns False when
+    a linear solve of that last evaluation met a singular matrix.
+
+    One call runs several stages because every array that enters a compiled call costs a reference-count pair
+    (jit.py): the stages share the one entry, and the fields below are taken out of their tuples once per call.
     """
-    dof_count = robot.coordinates.shape[0]
-    cable_count = robot.base_points.shape[0]
-    pose = state[:dof_count]
-    velocity = state[dof_count:]
-    embed_coordinates_into(pose, robot.coordinates, work.full_pose)
-    embed_coordinates_into(velocity, robot.coordinates, work.full_velocity)
-    cable_kinematics_into(
-        work.full_pose,
-        work.full_velocity,
-        robot.base_points,
-        robot.platform_points,
-        robot.coordinates,
-        work.rotation,
-        work.rate_matrix,
-        work.rate_matrix_dot,
-        work.lengths,
-        work.jacobian,
-        work.jacobian_rate_term,
-    )
-    for cable in range(cable_count):
-        speed = 0.0
-        for j in range(dof_count):
-            speed += work.jacobian[cable, j] * velocity[j]
-        work.cable_speed[cable] = speed
-    for dof in range(dof_count):
-        work.error[dof] = pose[dof] - excitation.reference_pose[grid_index, dof]
-        work.error_rate[dof] = velocity[dof] - excitation.reference_velocity[grid_index, dof]
-    commanded_acceleration_into(
-        controller.law,
-        controller.switching_mode,
-        controller.boundary_layer,
-        controller.sliding_slope,
-        controller.switching_gain,
-        controller.stiffness,
-        controller.damping,
-        work.error,
-        work.error_rate,
-        excitation.reference_acceleration[grid_index],
-        work.surface,
-        work.command,
-    )
-    _class_rigid_body_terms_into(model_mass, model_inertia, robot, work, work.model_mass_matrix, work.model_bias)
-    if cable_count == dof_count:
-        solved = motor_torque_command_into(
-            work.model_mass_matrix,
-            work.model_bias,
-            work.command,
-            work.jacobian,
-            work.jacobian_rate_term,
-            work.cable_speed,
-            robot.drum_radius,
-            robot.rotor_inertia,
-            robot.viscous_friction,
-            work.transposed_factors,
-            work.pivots,
-            work.model_tension,
-            work.torque,
+    coordinates = robot.coordinates
+    base_points = robot.base_points
+    platform_points = robot.platform_points
+    drum_radius = robot.drum_radius
+    rotor_inertia = robot.rotor_inertia
+    viscous_friction = robot.viscous_friction
+    reference_pose = excitation.reference_pose
+    reference_velocity = excitation.reference_velocity
+    reference_acceleration = excitation.reference_acceleration
+    disturbance_torque = excitation.disturbance_torque
+    disturbance_acceleration = excitation.disturbance_acceleration
+    rotation = work.rotation
+    rate_matrix = work.rate_matrix
+    rate_matrix_dot = work.rate_matrix_dot
+    full_pose = work.full_pose
+    full_velocity = work.full_velocity
+    full_mass_matrix = work.full_mass_matrix
+    full_bias = work.full_bias
+    jacobian = work.jacobian
+    jacobian_rate_term = work.jacobian_rate_term
+    cable_speed = work.cable_speed
+    error = work.error
+    error_rate = work.error_rate
+    command = work.command
+    model_mass_matrix = work.model_mass_matrix
+    model_bias = work.model_bias
+    plant_mass_matrix = work.plant_mass_matrix
+    plant_bias = work.plant_bias
+    model_tension = work.model_tension
+    torque = work.torque
+    applied_torque = work.applied_torque
+    acceleration = work.acceleration
+    lengths = work.lengths
+    surface = work.surface
+    transposed_factors = work.transposed_factors
+    pivots = work.pivots
+    coupled_mass_matrix = work.coupled_mass_matrix
+    reflected_mass = work.reflected_mass
+    drum_load = work.drum_load
+    distribution = work.distribution
+    generalised_force = work.generalised_force
+    commanded_cable_acceleration = work.commanded_cable_acceleration
+    tension_lower = work.tension_lower
+    tension_upper = work.tension_upper
+    distribution_outcome = work.distribution_outcome
+    sliding_slope = controller.sliding_slope
+    switching_gain = controller.switching_gain
+    stiffness = controller.stiffness
+    damping = controller.damping
+    tension_weights = controller.tension_weights
+    stall_torque = robot.stall_torque
+    no_load_speed = robot.no_load_speed
+    dof_count = coordinates.shape[0]
+    cable_count = base_points.shape[0]
+    state_size = 2 * dof_count
+    dt = excitation.time_step
+    known_payload = plant_mass == model_mass and plant_inertia[0] == model_inertia[0] \
+        and plant_inertia[1] == model_inertia[1] and plant_inertia[2] == model_inertia[2]
+
+    solved = True
+    for stage in range(first_stage, last_stage + 1):
+        if stage == 4:
+            for i in range(state_size):
+                state[i] += dt / 6.0 * (slopes[0, i] + 2.0 * slopes[1, i] + 2.0 * slopes[2, i] + slopes[3, i])
+            step += 1
+        if stage == 0 or stage == 4:
+            for i in range(state_size):
+                stage_state[i] = state[i]
+            grid_index = 2 * step
+            row = 0
+        else:
+            # Stages 1 and 2 at t_k + dt/2 (grid row 2k + 1), stage 3 at t_k + dt.
+            fraction = 0.5 if stage < 3 else 1.0
+            for i in range(state_size):
+                stage_state[i] = state[i] + fraction * dt * slopes[stage - 1, i]
+            grid_index = 2 * step + (1 if stage < 3 else 2)
+            row = stage
+
+        pose = stage_state[:dof_count]
+        velocity = stage_state[dof_count:]
+        embed_coordinates_into(pose, coordinates, full_pose)
+        embed_coordinates_into(velocity, coordinates, full_velocity)
+        cable_kinematics_into(
+            full_pose, full_velocity, base_points, platform_points, coordinates, rotation, rate_matrix,
+            rate_matrix_dot, lengths, jacobian, jacobian_rate_term,
         )
-        if not solved:
-            return False
-    else:
-        feasible, binding_cable, binding_bound = redundant_torque_command_into(
-            work.model_mass_matrix,
-            work.model_bias,
-            work.command,
-            work.jacobian,
-            work.jacobian_rate_term,
-            work.cable_speed,
-            robot.drum_radius,
-            robot.rotor_inertia,
-            robot.viscous_friction,
-            robot.stall_torque,
-            robot.no_load_speed,
-            robot.cap_at_stall,
-            limits.min_tension,
-            controller.distribution_method,
-            controller.tension_weights,
-            work.distribution,
-            work.generalised_force,
-            work.commanded_cable_acceleration,
-            work.tension_lower,
-            work.tension_upper,
-            work.model_tension,
-            work.torque,
-        )
-        work.distribution_outcome[0] = 1 if feasible else 0
-        work.distribution_outcome[1] = binding_cable
-        work.distribution_outcome[2] = binding_bound
-    for cable in range(cable_count):
-        work.applied_torque[cable] = work.torque[cable] + excitation.disturbance_torque[grid_index, cable]
-    if plant_mass == model_mass and plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
-            and plant_inertia[2] == model_inertia[2]:
-        # A controller that knows the payload has the plant's own rigid-body terms.
-        for i in range(dof_count):
-            work.plant_bias[i] = work.model_bias[i]
+        for cable in range(cable_count):
+            speed = 0.0
             for j in range(dof_count):
-                work.plant_mass_matrix[i, j] = work.model_mass_matrix[i, j]
-    else:
-        _class_rigid_body_terms_into(plant_mass, plant_inertia, robot, work, work.plant_mass_matrix, work.plant_bias)
-    solved = coupled_acceleration_into(
-        work.plant_mass_matrix,
-        work.plant_bias,
-        work.jacobian,
-        work.jacobian_rate_term,
-        work.cable_speed,
-        work.applied_torque,
-        robot.drum_radius,
-        robot.rotor_inertia,
-        robot.viscous_friction,
-        excitation.disturbance_acceleration[grid_index],
-        work.coupled_mass_matrix,
-        work.reflected_mass,
-        work.drum_load,
-        work.acceleration,
-    )
-    for dof in range(dof_count):
-        derivative[dof] = velocity[dof]
-        derivative[dof_count + dof] = work.acceleration[dof]
+                speed += jacobian[cable, j] * velocity[j]
+            cable_speed[cable] = speed
+        for dof in range(dof_count):
+            error[dof] = pose[dof] - reference_pose[grid_index, dof]
+            error_rate[dof] = velocity[dof] - reference_velocity[grid_index, dof]
+        commanded_acceleration_into(
+            controller.law, controller.switching_mode, controller.boundary_layer, sliding_slope,
+            switching_gain, stiffness, damping, error, error_rate,
+            reference_acceleration[grid_index], surface, command,
+        )
+        rigid_body_terms_into(model_mass, model_inertia, robot.gravity, full_velocity, rate_matrix, rate_matrix_dot,
+                              full_mass_matrix, full_bias)
+        restrict_to_class_into(full_mass_matrix, full_bias, coordinates, model_mass_matrix, model_bias)
+        if cable_count == dof_count:
+            solved = motor_torque_command_into(
+                model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
+                rotor_inertia, viscous_friction, transposed_factors, pivots, model_tension, torque,
+            )
+            if not solved:
+                continue  # S_j is singular: the stage's row of `slopes` is left as it was
+        else:
+            feasible, binding_cable, binding_bound = redundant_torque_command_into(
+                model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
+                rotor_inertia, viscous_friction, stall_torque, no_load_speed, robot.cap_at_stall,
+                limits.min_tension, controller.distribution_method, tension_weights, distribution,
+                generalised_force, commanded_cable_acceleration, tension_lower, tension_upper,
+                model_tension, torque,
+            )
+            distribution_outcome[0] = 1 if feasible else 0
+            distribution_outcome[1] = binding_cable
+            distribution_outcome[2] = binding_bound
+        for cable in range(cable_count):
+            applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
+        if known_payload:
+            # A controller that knows the payload has the plant's own rigid-body terms.
+            for i in range(dof_count):
+                plant_bias[i] = model_bias[i]
+                for j in range(dof_count):
+                    plant_mass_matrix[i, j] = model_mass_matrix[i, j]
+        else:
+            rigid_body_terms_into(plant_mass, plant_inertia, robot.gravity, full_velocity, rate_matrix,
+                                  rate_matrix_dot, full_mass_matrix, full_bias)
+            restrict_to_class_into(full_mass_matrix, full_bias, coordinates, plant_mass_matrix, plant_bias)
+        solved = coupled_acceleration_into(
+            plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
+            drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],
+            coupled_mass_matrix, reflected_mass, drum_load, acceleration,
+        )
+        for dof in range(dof_count):
+            slopes[row, dof] = velocity[dof]
+            slopes[row, dof_count + dof] = acceleration[dof]
     return solved
 
 
 @compiled
-def _jacobian_condition(work: _Workspace) -> float:
-    """The monitor's condition number of S_j at the last evaluated stage.
+def _jacobian_condition(
+    jacobian: np.ndarray, transposed_factors: np.ndarray, pivots: np.ndarray, gram: np.ndarray, scratch: np.ndarray
+) -> float:
+    """The monitor's condition number of S_j (m×n) at the last evaluated stage, given (m = n) the controller's LU
+    of S_jᵀ in `transposed_factors` and `pivots`, which it overwrites when m > n; `gram` (n×n) and `scratch` (n,)
+    are workspace.
 
     m = n: ‖S_jᵀ‖₁‖S_j⁻ᵀ‖₁ from the LU the controller already has. m > n: √cond₁(S_jᵀS_j), which is the 2-norm
     condition σ_max/σ_min of S_j up to the 1-norm's factor of at most n; it is infinite when S_j loses rank.
     """
-    cable_count, dof_count = work.jacobian.shape
+    cable_count, dof_count = jacobian.shape
     if cable_count == dof_count:
-        return one_norm_condition(work.jacobian.T, work.transposed_factors, work.pivots, work.scratch)
+        return one_norm_condition(jacobian.T, transposed_factors, pivots, scratch)
     for i in range(dof_count):
         for j in range(dof_count):
             accumulated = 0.0
             for cable in range(cable_count):
-                accumulated += work.jacobian[cable, i] * work.jacobian[cable, j]
-            work.gram[i, j] = accumulated
-            work.transposed_factors[i, j] = accumulated
-    if not lu_factor_in_place(work.transposed_factors, work.pivots):
+                accumulated += jacobian[cable, i] * jacobian[cable, j]
+            gram[i, j] = accumulated
+            transposed_factors[i, j] = accumulated
+    if not lu_factor_in_place(transposed_factors, pivots):
         return np.inf
-    return np.sqrt(one_norm_condition(work.gram, work.transposed_factors, work.pivots, work.scratch))
+    return np.sqrt(one_norm_condition(gram, transposed_factors, pivots, scratch))
 
 
 @compiled
-def _record_sample(trace_row: np.ndarray, state: np.ndarray, work: _Workspace, tension: np.ndarray,
-                   speed: np.ndarray, upper: np.ndarray, lower: np.ndarray, condition: float) -> None:
+def _record_sample(trace_row: np.ndarray, state: np.ndarray, surface: np.ndarray, torque: np.ndarray,
+                   tension: np.ndarray, speed: np.ndarray, lengths: np.ndarray, upper: np.ndarray, lower: np.ndarray,
+                   condition: float) -> None:
     """Write one sample in the column order of TRACE_CHANNELS."""
-    cable_count, dof_count = work.jacobian.shape
+    dof_count = surface.shape[0]
+    cable_count = torque.shape[0]
     for i in range(dof_count):
         trace_row[i] = state[i]
         trace_row[dof_count + i] = state[dof_count + i]
-        trace_row[2 * dof_count + i] = work.surface[i]
+        trace_row[2 * dof_count + i] = surface[i]
     column = 3 * dof_count
     for i in range(cable_count):
-        trace_row[column + i] = work.torque[i]
+        trace_row[column + i] = torque[i]
         trace_row[column + cable_count + i] = tension[i]
         trace_row[column + 2 * cable_count + i] = speed[i]
-        trace_row[column + 3 * cable_count + i] = work.lengths[i]
+        trace_row[column + 3 * cable_count + i] = lengths[i]
         trace_row[column + 4 * cable_count + i] = upper[i]
         trace_row[column + 5 * cable_count + i] = lower[i]
     trace_row[column + 6 * cable_count] = condition
@@ -452,16 +483,34 @@ def _integrate_one(
     work = _new_workspace(dof_count, cable_count)
     state = initial_state.copy()
     stage_state = np.empty(state_size)
-    k1 = np.empty(state_size)
-    k2 = np.empty(state_size)
-    k3 = np.empty(state_size)
-    k4 = np.empty(state_size)
+    slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4
+    # The workspace fields that the monitors read, out of their tuple once (see `_runge_kutta_stages`).
+    jacobian = work.jacobian
+    jacobian_rate_term = work.jacobian_rate_term
+    cable_speed = work.cable_speed
+    error = work.error
+    torque = work.torque
+    applied_torque = work.applied_torque
+    acceleration = work.acceleration
+    distribution_outcome = work.distribution_outcome
+    model_tension = work.model_tension
+    transposed_factors = work.transposed_factors
+    pivots = work.pivots
+    gram = work.gram
+    scratch = work.scratch
+    surface = work.surface
+    lengths = work.lengths
+    drum_radius = robot.drum_radius
+    rotor_inertia = robot.rotor_inertia
+    viscous_friction = robot.viscous_friction
+    stall_torque = robot.stall_torque
+    no_load_speed = robot.no_load_speed
+    dof_error_bound = limits.dof_error_bound
     tension = np.empty(cable_count)
     speed = np.empty(cable_count)
     upper = np.empty(cable_count)
     lower = np.empty(cable_count)
     recording = out.trace.shape[1] > 0
-    dt = excitation.time_step
 
     status = STATUS_COMPLETED
     stopped = False
@@ -492,27 +541,27 @@ def _integrate_one(
     n_recorded = 0
     step = 0
 
+    solved = _runge_kutta_stages(FIRST_STAGE, FIRST_STAGE, step, state, stage_state, slopes, robot, controller,
+                                 limits, excitation, plant_mass, plant_inertia, model_mass, model_inertia, work)
     while True:
-        solved = _evaluate_stage(state, 2 * step, robot, controller, limits, excitation, plant_mass, plant_inertia,
-                                 model_mass, model_inertia, work, k1)
         condition = np.inf
         if solved:
-            condition = _jacobian_condition(work)
+            condition = _jacobian_condition(jacobian, transposed_factors, pivots, gram, scratch)
         for cable in range(cable_count):
-            cable_acceleration = work.jacobian_rate_term[cable]
+            cable_acceleration = jacobian_rate_term[cable]
             for j in range(dof_count):
-                cable_acceleration += work.jacobian[cable, j] * work.acceleration[j]
-            tension[cable] = cable_tension(work.applied_torque[cable], cable_acceleration, work.cable_speed[cable],
-                                           robot.drum_radius[cable], robot.rotor_inertia[cable],
-                                           robot.viscous_friction[cable])
-            speed[cable] = winding_speed(work.cable_speed[cable], robot.drum_radius[cable])
-            lower[cable], upper[cable] = torque_envelope(speed[cable], robot.stall_torque[cable],
-                                                         robot.no_load_speed[cable], robot.cap_at_stall)
+                cable_acceleration += jacobian[cable, j] * acceleration[j]
+            tension[cable] = cable_tension(applied_torque[cable], cable_acceleration, cable_speed[cable],
+                                           drum_radius[cable], rotor_inertia[cable],
+                                           viscous_friction[cable])
+            speed[cable] = winding_speed(cable_speed[cable], drum_radius[cable])
+            lower[cable], upper[cable] = torque_envelope(speed[cable], stall_torque[cable],
+                                                         no_load_speed[cable], robot.cap_at_stall)
 
         diverged = STATUS_COMPLETED
         divergence_index = -1
         divergence_value = np.nan
-        if not (solved and _all_finite(state) and _all_finite(k1) and _all_finite(work.torque)):
+        if not (solved and _all_finite(state) and _all_finite(slopes[0]) and _all_finite(torque)):
             diverged = STATUS_NON_FINITE
         elif not (0.0 < state[robot.z_slot] < robot.frame_height):
             diverged, divergence_index, divergence_value = STATUS_LEFT_WORKSPACE, robot.z_slot, state[robot.z_slot]
@@ -529,28 +578,29 @@ def _integrate_one(
             event_value = divergence_value
             stopped = step < n_steps
             if recording:
-                _record_sample(out.trace[element, n_recorded], state, work, tension, speed, upper, lower, condition)
+                _record_sample(out.trace[element, n_recorded], state, surface, torque, tension, speed, lengths,
+                           upper, lower, condition)
                 n_recorded += 1
             break
 
         # Monitors that only report.
         squared_position_error = 0.0
         for dof in range(translational_count):
-            squared_position_error += work.error[dof] ** 2
+            squared_position_error += error[dof] ** 2
         position_error = np.sqrt(squared_position_error)
         sum_squared_error += position_error**2
         for angle in range(translational_count, dof_count):
-            max_orientation_error = max(max_orientation_error, abs(work.error[angle]))
+            max_orientation_error = max(max_orientation_error, abs(error[angle]))
         max_condition = max(max_condition, condition)
         worst_motor = -1
         worst_ratio = -np.inf
         for motor in range(cable_count):
-            ratio = envelope_usage(work.torque[motor], lower[motor], upper[motor])
+            ratio = envelope_usage(torque[motor], lower[motor], upper[motor])
             if ratio > max_ratio[motor]:
                 max_ratio[motor] = ratio
                 max_ratio_step[motor] = step
-            min_margin[motor] = min(min_margin[motor], upper[motor] - work.torque[motor], work.torque[motor] - lower[motor])
-            if (work.torque[motor] > upper[motor] or work.torque[motor] < lower[motor]) and ratio > worst_ratio:
+            min_margin[motor] = min(min_margin[motor], upper[motor] - torque[motor], torque[motor] - lower[motor])
+            if (torque[motor] > upper[motor] or torque[motor] < lower[motor]) and ratio > worst_ratio:
                 worst_motor = motor
                 worst_ratio = ratio
             min_tension[motor] = min(min_tension[motor], tension[motor])
@@ -563,10 +613,10 @@ def _integrate_one(
         violation_index = -1
         violation_value = np.nan
         violation_bound = 0
-        if cable_count > dof_count and work.distribution_outcome[0] == 0:
-            violation, violation_index = STATUS_TENSION_INFEASIBLE, work.distribution_outcome[1]
-            violation_value = work.model_tension[violation_index]
-            violation_bound = work.distribution_outcome[2]
+        if cable_count > dof_count and distribution_outcome[0] == 0:
+            violation, violation_index = STATUS_TENSION_INFEASIBLE, distribution_outcome[1]
+            violation_value = model_tension[violation_index]
+            violation_bound = distribution_outcome[2]
         elif worst_motor >= 0:
             violation, violation_index, violation_value = STATUS_TORQUE_LIMIT, worst_motor, worst_ratio
         in_error_window = step == n_steps if limits.error_window_final else step >= limits.error_window_start_step
@@ -575,18 +625,18 @@ def _integrate_one(
                 max_position_error = position_error
                 max_position_error_step = step
             for dof in range(dof_count):
-                max_dof_error[dof] = max(max_dof_error[dof], abs(work.error[dof]))
+                max_dof_error[dof] = max(max_dof_error[dof], abs(error[dof]))
             if violation == STATUS_COMPLETED:
                 if position_error > limits.position_error_bound:
                     largest = 0
                     for dof in range(1, translational_count):
-                        if abs(work.error[dof]) > abs(work.error[largest]):
+                        if abs(error[dof]) > abs(error[largest]):
                             largest = dof
                     violation, violation_index, violation_value = STATUS_ERROR_BOUND, largest, position_error
                 else:
                     for dof in range(dof_count):
-                        if abs(work.error[dof]) > limits.dof_error_bound[dof]:
-                            violation, violation_index, violation_value = STATUS_ERROR_BOUND, dof, abs(work.error[dof])
+                        if abs(error[dof]) > dof_error_bound[dof]:
+                            violation, violation_index, violation_value = STATUS_ERROR_BOUND, dof, abs(error[dof])
                             break
         if violation == STATUS_COMPLETED:
             for motor in range(cable_count):
@@ -603,7 +653,8 @@ def _integrate_one(
         stop_now = violation != STATUS_COMPLETED and limits.stop_on_violation
         # The sample where the run ends is always kept, so a recording ends where the run did.
         if recording and (step % record_every == 0 or stop_now or step == n_steps):
-            _record_sample(out.trace[element, n_recorded], state, work, tension, speed, upper, lower, condition)
+            _record_sample(out.trace[element, n_recorded], state, surface, torque, tension, speed, lengths,
+                           upper, lower, condition)
             n_recorded += 1
         if stop_now:
             stopped = step < n_steps
@@ -611,21 +662,9 @@ def _integrate_one(
         if step == n_steps:
             break
 
-        half_grid = 2 * step + 1
-        for i in range(state_size):
-            stage_state[i] = state[i] + 0.5 * dt * k1[i]
-        _evaluate_stage(stage_state, half_grid, robot, controller, limits, excitation, plant_mass, plant_inertia,
-                        model_mass, model_inertia, work, k2)
-        for i in range(state_size):
-            stage_state[i] = state[i] + 0.5 * dt * k2[i]
-        _evaluate_stage(stage_state, half_grid, robot, controller, limits, excitation, plant_mass, plant_inertia,
-                        model_mass, model_inertia, work, k3)
-        for i in range(state_size):
-            stage_state[i] = state[i] + dt * k3[i]
-        _evaluate_stage(stage_state, half_grid + 1, robot, controller, limits, excitation, plant_mass, plant_inertia,
-                        model_mass, model_inertia, work, k4)
-        for i in range(state_size):
-            state[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        solved = _runge_kutta_stages(NEXT_STEP_FIRST_STAGE, NEXT_STEP_LAST_STAGE, step, state, stage_state, slopes,
+                                     robot, controller, limits, excitation, plant_mass, plant_inertia, model_mass,
+                                     model_inertia, work)
         step += 1
 
     # Element-wise copies: a slice assignment would compile a shape-mismatch error path (seconds of compile).
