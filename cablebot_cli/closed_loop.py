@@ -224,185 +224,6 @@ def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
     )
 
 
-FIRST_STAGE = 0
-"""Stage 0 of `_runge_kutta_stages`: k₁ at the current state (the first call of a run)."""
-NEXT_STEP_FIRST_STAGE = 1
-NEXT_STEP_LAST_STAGE = 4
-"""Stages 1 … 4 of `_runge_kutta_stages`: k₂ … k₄, the step, and k₁ of the next step."""
-
-
-@compiled
-def _runge_kutta_stages(
-    first_stage: int,
-    last_stage: int,
-    step: int,
-    state: np.ndarray,
-    stage_state: np.ndarray,
-    slopes: np.ndarray,
-    robot: RobotArrays,
-    controller: ControllerArrays,
-    limits: LimitArrays,
-    excitation: Excitation,
-    plant_mass: float,
-    plant_inertia: np.ndarray,
-    model_mass: float,
-    model_inertia: np.ndarray,
-    work: _Workspace,
-) -> bool:
-    """Closed-loop evaluations of the RK4 stages `first_stage` … `last_stage` of step `step`.
-
-    Stage 0 evaluates k₁ at `state` (2n,) = [X, Ẋ]; stages 1–3 evaluate k₂, k₃, k₄; stage 4 advances `state`
-    to step + 1 and evaluates that step's k₁. Each evaluation fills its row of `slopes` (4, 2n) with [Ẋ, Ẍ]
-    (row 0 for k₁) and the workspace (kinematics, τ_c, τ applied, Ẍ, and with m > n the distribution's
-    outcome), so after the last stage the workspace holds k₁'s evaluation for the monitors. Returns False when
-    a linear solve of that last evaluation met a singular matrix.
-
-    One call runs several stages because every array that enters a compiled call costs a reference-count pair
-    (jit.py): the stages share the one entry, and the fields below are taken out of their tuples once per call.
-    """
-    coordinates = robot.coordinates
-    base_points = robot.base_points
-    platform_points = robot.platform_points
-    drum_radius = robot.drum_radius
-    rotor_inertia = robot.rotor_inertia
-    viscous_friction = robot.viscous_friction
-    reference_pose = excitation.reference_pose
-    reference_velocity = excitation.reference_velocity
-    reference_acceleration = excitation.reference_acceleration
-    disturbance_torque = excitation.disturbance_torque
-    disturbance_acceleration = excitation.disturbance_acceleration
-    rotation = work.rotation
-    rate_matrix = work.rate_matrix
-    rate_matrix_dot = work.rate_matrix_dot
-    full_pose = work.full_pose
-    full_velocity = work.full_velocity
-    full_mass_matrix = work.full_mass_matrix
-    full_bias = work.full_bias
-    jacobian = work.jacobian
-    jacobian_rate_term = work.jacobian_rate_term
-    cable_speed = work.cable_speed
-    error = work.error
-    error_rate = work.error_rate
-    command = work.command
-    model_mass_matrix = work.model_mass_matrix
-    model_bias = work.model_bias
-    plant_mass_matrix = work.plant_mass_matrix
-    plant_bias = work.plant_bias
-    model_tension = work.model_tension
-    torque = work.torque
-    applied_torque = work.applied_torque
-    acceleration = work.acceleration
-    lengths = work.lengths
-    surface = work.surface
-    transposed_factors = work.transposed_factors
-    pivots = work.pivots
-    coupled_mass_matrix = work.coupled_mass_matrix
-    reflected_mass = work.reflected_mass
-    drum_load = work.drum_load
-    distribution = work.distribution
-    generalised_force = work.generalised_force
-    commanded_cable_acceleration = work.commanded_cable_acceleration
-    tension_lower = work.tension_lower
-    tension_upper = work.tension_upper
-    distribution_outcome = work.distribution_outcome
-    sliding_slope = controller.sliding_slope
-    switching_gain = controller.switching_gain
-    stiffness = controller.stiffness
-    damping = controller.damping
-    tension_weights = controller.tension_weights
-    stall_torque = robot.stall_torque
-    no_load_speed = robot.no_load_speed
-    dof_count = coordinates.shape[0]
-    cable_count = base_points.shape[0]
-    state_size = 2 * dof_count
-    dt = excitation.time_step
-    known_payload = plant_mass == model_mass and plant_inertia[0] == model_inertia[0] \
-        and plant_inertia[1] == model_inertia[1] and plant_inertia[2] == model_inertia[2]
-
-    solved = True
-    for stage in range(first_stage, last_stage + 1):
-        if stage == 4:
-            for i in range(state_size):
-                state[i] += dt / 6.0 * (slopes[0, i] + 2.0 * slopes[1, i] + 2.0 * slopes[2, i] + slopes[3, i])
-            step += 1
-        if stage == 0 or stage == 4:
-            for i in range(state_size):
-                stage_state[i] = state[i]
-            grid_index = 2 * step
-            row = 0
-        else:
-            # Stages 1 and 2 at t_k + dt/2 (grid row 2k + 1), stage 3 at t_k + dt.
-            fraction = 0.5 if stage < 3 else 1.0
-            for i in range(state_size):
-                stage_state[i] = state[i] + fraction * dt * slopes[stage - 1, i]
-            grid_index = 2 * step + (1 if stage < 3 else 2)
-            row = stage
-
-        pose = stage_state[:dof_count]
-        velocity = stage_state[dof_count:]
-        embed_coordinates_into(pose, coordinates, full_pose)
-        embed_coordinates_into(velocity, coordinates, full_velocity)
-        cable_kinematics_into(
-            full_pose, full_velocity, base_points, platform_points, coordinates, rotation, rate_matrix,
-            rate_matrix_dot, lengths, jacobian, jacobian_rate_term,
-        )
-        for cable in range(cable_count):
-            speed = 0.0
-            for j in range(dof_count):
-                speed += jacobian[cable, j] * velocity[j]
-            cable_speed[cable] = speed
-        for dof in range(dof_count):
-            error[dof] = pose[dof] - reference_pose[grid_index, dof]
-            error_rate[dof] = velocity[dof] - reference_velocity[grid_index, dof]
-        commanded_acceleration_into(
-            controller.law, controller.switching_mode, controller.boundary_layer, sliding_slope,
-            switching_gain, stiffness, damping, error, error_rate,
-            reference_acceleration[grid_index], surface, command,
-        )
-        rigid_body_terms_into(model_mass, model_inertia, robot.gravity, full_velocity, rate_matrix, rate_matrix_dot,
-                              full_mass_matrix, full_bias)
-        restrict_to_class_into(full_mass_matrix, full_bias, coordinates, model_mass_matrix, model_bias)
-        if cable_count == dof_count:
-            solved = motor_torque_command_into(
-                model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
-                rotor_inertia, viscous_friction, transposed_factors, pivots, model_tension, torque,
-            )
-            if not solved:
-                continue  # S_j is singular: the stage's row of `slopes` is left as it was
-        else:
-            feasible, binding_cable, binding_bound = redundant_torque_command_into(
-                model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
-                rotor_inertia, viscous_friction, stall_torque, no_load_speed, robot.cap_at_stall,
-                limits.min_tension, controller.distribution_method, tension_weights, distribution,
-                generalised_force, commanded_cable_acceleration, tension_lower, tension_upper,
-                model_tension, torque,
-            )
-            distribution_outcome[0] = 1 if feasible else 0
-            distribution_outcome[1] = binding_cable
-            distribution_outcome[2] = binding_bound
-        for cable in range(cable_count):
-            applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
-        if known_payload:
-            # A controller that knows the payload has the plant's own rigid-body terms.
-            for i in range(dof_count):
-                plant_bias[i] = model_bias[i]
-                for j in range(dof_count):
-                    plant_mass_matrix[i, j] = model_mass_matrix[i, j]
-        else:
-            rigid_body_terms_into(plant_mass, plant_inertia, robot.gravity, full_velocity, rate_matrix,
-                                  rate_matrix_dot, full_mass_matrix, full_bias)
-            restrict_to_class_into(full_mass_matrix, full_bias, coordinates, plant_mass_matrix, plant_bias)
-        solved = coupled_acceleration_into(
-            plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
-            drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],
-            coupled_mass_matrix, reflected_mass, drum_load, acceleration,
-        )
-        for dof in range(dof_count):
-            slopes[row, dof] = velocity[dof]
-            slopes[row, dof_count + dof] = acceleration[dof]
-    return solved
-
-
 @compiled
 def _jacobian_condition(
     jacobian: np.ndarray, transposed_factors: np.ndarray, pivots: np.ndarray, gram: np.ndarray, scratch: np.ndarray
@@ -475,7 +296,11 @@ def _integrate_one(
     record_every: int,
     out: BatchOutput,
 ) -> None:
-    """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of MODEL.md §6 at every step."""
+    """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of MODEL.md §6 at every step.
+
+    The RK4 stages are evaluated here rather than in a function of their own: a call would take every array of
+    the robot, controller, excitation and workspace tuples (about 70) through its entry at each step.
+    """
     dof_count = robot.coordinates.shape[0]
     cable_count = robot.base_points.shape[0]
     state_size = 2 * dof_count
@@ -484,28 +309,64 @@ def _integrate_one(
     state = initial_state.copy()
     stage_state = np.empty(state_size)
     slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4
-    # The workspace fields that the monitors read, out of their tuple once (see `_runge_kutta_stages`).
-    jacobian = work.jacobian
-    jacobian_rate_term = work.jacobian_rate_term
-    cable_speed = work.cable_speed
-    error = work.error
-    torque = work.torque
-    applied_torque = work.applied_torque
-    acceleration = work.acceleration
-    distribution_outcome = work.distribution_outcome
-    model_tension = work.model_tension
-    transposed_factors = work.transposed_factors
-    pivots = work.pivots
-    gram = work.gram
-    scratch = work.scratch
-    surface = work.surface
-    lengths = work.lengths
+    # Every array field used below, out of its tuple once: each read of an array field of a tuple and each array
+    # that enters a compiled call costs an atomic reference-count pair (jit.py), and the loop runs 4·n_steps stages.
+    coordinates = robot.coordinates
+    base_points = robot.base_points
+    platform_points = robot.platform_points
     drum_radius = robot.drum_radius
     rotor_inertia = robot.rotor_inertia
     viscous_friction = robot.viscous_friction
     stall_torque = robot.stall_torque
     no_load_speed = robot.no_load_speed
+    sliding_slope = controller.sliding_slope
+    switching_gain = controller.switching_gain
+    stiffness = controller.stiffness
+    damping = controller.damping
+    tension_weights = controller.tension_weights
     dof_error_bound = limits.dof_error_bound
+    reference_pose = excitation.reference_pose
+    reference_velocity = excitation.reference_velocity
+    reference_acceleration = excitation.reference_acceleration
+    disturbance_torque = excitation.disturbance_torque
+    disturbance_acceleration = excitation.disturbance_acceleration
+    rotation = work.rotation
+    rate_matrix = work.rate_matrix
+    rate_matrix_dot = work.rate_matrix_dot
+    full_pose = work.full_pose
+    full_velocity = work.full_velocity
+    lengths = work.lengths
+    jacobian = work.jacobian
+    jacobian_rate_term = work.jacobian_rate_term
+    cable_speed = work.cable_speed
+    error = work.error
+    error_rate = work.error_rate
+    surface = work.surface
+    command = work.command
+    full_mass_matrix = work.full_mass_matrix
+    full_bias = work.full_bias
+    model_mass_matrix = work.model_mass_matrix
+    model_bias = work.model_bias
+    transposed_factors = work.transposed_factors
+    pivots = work.pivots
+    model_tension = work.model_tension
+    torque = work.torque
+    applied_torque = work.applied_torque
+    plant_mass_matrix = work.plant_mass_matrix
+    plant_bias = work.plant_bias
+    coupled_mass_matrix = work.coupled_mass_matrix
+    reflected_mass = work.reflected_mass
+    drum_load = work.drum_load
+    acceleration = work.acceleration
+    scratch = work.scratch
+    generalised_force = work.generalised_force
+    commanded_cable_acceleration = work.commanded_cable_acceleration
+    tension_lower = work.tension_lower
+    tension_upper = work.tension_upper
+    gram = work.gram
+    distribution = work.distribution
+    distribution_outcome = work.distribution_outcome
+    dt = excitation.time_step
     tension = np.empty(cable_count)
     speed = np.empty(cable_count)
     upper = np.empty(cable_count)
@@ -541,9 +402,96 @@ def _integrate_one(
     n_recorded = 0
     step = 0
 
-    solved = _runge_kutta_stages(FIRST_STAGE, FIRST_STAGE, step, state, stage_state, slopes, robot, controller,
-                                 limits, excitation, plant_mass, plant_inertia, model_mass, model_inertia, work)
+    known_payload = plant_mass == model_mass and plant_inertia[0] == model_inertia[0] \
+        and plant_inertia[1] == model_inertia[1] and plant_inertia[2] == model_inertia[2]
+    # RK4 stages: 0 is k₁ at the initial state; 1–3 are k₂, k₃, k₄ of step `step`; 4 advances `state` to step + 1
+    # and evaluates its k₁. Each evaluation fills its row of `slopes` with [Ẋ, Ẍ] and the workspace, so that the
+    # monitors below read k₁'s evaluation at the state they check.
+    first_stage, last_stage = 0, 0
     while True:
+        solved = True
+        for stage in range(first_stage, last_stage + 1):
+            if stage == 4:
+                for i in range(state_size):
+                    state[i] += dt / 6.0 * (slopes[0, i] + 2.0 * slopes[1, i] + 2.0 * slopes[2, i] + slopes[3, i])
+                step += 1
+            if stage == 0 or stage == 4:
+                for i in range(state_size):
+                    stage_state[i] = state[i]
+                grid_index = 2 * step
+                row = 0
+            else:
+                # Stages 1 and 2 at t_k + dt/2 (grid row 2k + 1), stage 3 at t_k + dt.
+                fraction = 0.5 if stage < 3 else 1.0
+                for i in range(state_size):
+                    stage_state[i] = state[i] + fraction * dt * slopes[stage - 1, i]
+                grid_index = 2 * step + (1 if stage < 3 else 2)
+                row = stage
+
+            pose = stage_state[:dof_count]
+            velocity = stage_state[dof_count:]
+            embed_coordinates_into(pose, coordinates, full_pose)
+            embed_coordinates_into(velocity, coordinates, full_velocity)
+            cable_kinematics_into(
+                full_pose, full_velocity, base_points, platform_points, coordinates, rotation, rate_matrix,
+                rate_matrix_dot, lengths, jacobian, jacobian_rate_term,
+            )
+            for cable in range(cable_count):
+                rate = 0.0
+                for j in range(dof_count):
+                    rate += jacobian[cable, j] * velocity[j]
+                cable_speed[cable] = rate
+            for dof in range(dof_count):
+                error[dof] = pose[dof] - reference_pose[grid_index, dof]
+                error_rate[dof] = velocity[dof] - reference_velocity[grid_index, dof]
+            commanded_acceleration_into(
+                controller.law, controller.switching_mode, controller.boundary_layer, sliding_slope,
+                switching_gain, stiffness, damping, error, error_rate,
+                reference_acceleration[grid_index], surface, command,
+            )
+            rigid_body_terms_into(model_mass, model_inertia, robot.gravity, full_velocity, rate_matrix, rate_matrix_dot,
+                                  full_mass_matrix, full_bias)
+            restrict_to_class_into(full_mass_matrix, full_bias, coordinates, model_mass_matrix, model_bias)
+            if cable_count == dof_count:
+                solved = motor_torque_command_into(
+                    model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
+                    rotor_inertia, viscous_friction, transposed_factors, pivots, model_tension, torque,
+                )
+                if not solved:
+                    continue  # S_j is singular: the stage's row of `slopes` is left as it was
+            else:
+                feasible, binding_cable, binding_bound = redundant_torque_command_into(
+                    model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
+                    rotor_inertia, viscous_friction, stall_torque, no_load_speed, robot.cap_at_stall,
+                    limits.min_tension, controller.distribution_method, tension_weights, distribution,
+                    generalised_force, commanded_cable_acceleration, tension_lower, tension_upper,
+                    model_tension, torque,
+                )
+                distribution_outcome[0] = 1 if feasible else 0
+                distribution_outcome[1] = binding_cable
+                distribution_outcome[2] = binding_bound
+            for cable in range(cable_count):
+                applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
+            if known_payload:
+                # A controller that knows the payload has the plant's own rigid-body terms.
+                for i in range(dof_count):
+                    plant_bias[i] = model_bias[i]
+                    for j in range(dof_count):
+                        plant_mass_matrix[i, j] = model_mass_matrix[i, j]
+            else:
+                rigid_body_terms_into(plant_mass, plant_inertia, robot.gravity, full_velocity, rate_matrix,
+                                      rate_matrix_dot, full_mass_matrix, full_bias)
+                restrict_to_class_into(full_mass_matrix, full_bias, coordinates, plant_mass_matrix, plant_bias)
+            solved = coupled_acceleration_into(
+                plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
+                drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],
+                coupled_mass_matrix, reflected_mass, drum_load, acceleration,
+            )
+            for dof in range(dof_count):
+                slopes[row, dof] = velocity[dof]
+                slopes[row, dof_count + dof] = acceleration[dof]
+        first_stage, last_stage = 1, 4
+
         condition = np.inf
         if solved:
             condition = _jacobian_condition(jacobian, transposed_factors, pivots, gram, scratch)
@@ -662,10 +610,6 @@ def _integrate_one(
         if step == n_steps:
             break
 
-        solved = _runge_kutta_stages(NEXT_STEP_FIRST_STAGE, NEXT_STEP_LAST_STAGE, step, state, stage_state, slopes,
-                                     robot, controller, limits, excitation, plant_mass, plant_inertia, model_mass,
-                                     model_inertia, work)
-        step += 1
 
     # Element-wise copies: a slice assignment would compile a shape-mismatch error path (seconds of compile).
     for motor in range(cable_count):

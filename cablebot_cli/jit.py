@@ -12,11 +12,16 @@ NaN and inf keep their meaning, which the divergence monitors rely on.
 
 Inlining, as measured (benchmarks/simulate.py): every array that crosses a call between compiled functions costs
 atomic reference-count operations, which were a third of the kernel's time. So the functions that take arrays and
-run at every RK4 stage (rigid-body terms, control law, torque command, coupled solve, 6×6 linear algebra) use
+run at every RK4 stage (rigid-body terms, control law, torque command, coupled solve, n×n linear algebra) use
 `compiled_inline` and become one function with the stage; one run went from 0.035 s to 0.030 s. The scalar helpers
 (motor equations, dot and cross products) take no arrays and stay plain `compiled`: the compiler inlines them for
 free. The cable kinematics stays a separate function: Python calls it too (the start-pose check, the tests), and
 inlining it would compile it twice, 1.4 s more of one-time compile.
+
+The same cost applies to a tuple of arrays (every field is counted) and to each read of an array field of a
+tuple: the closed loop reads the ~70 arrays of its inputs and workspace into locals once per run and evaluates
+the RK4 stages in a loop of its own, with no call per stage or per step (CPU per ICaSbot run 0.074 s -> 0.040 s
+with n DOF x m cables). Un-inlining the stage helpers instead made it slower (0.066 s).
 """
 
 import hashlib
