@@ -19,6 +19,7 @@ from typing import NamedTuple
 import numpy as np
 
 from cablebot_cli.controllers.smc import (
+    LAW_OPEN_LOOP,
     commanded_acceleration_into,
     motor_torque_command_into,
     redundant_torque_command_into,
@@ -112,6 +113,8 @@ class Excitation(NamedTuple):
     reference_acceleration: np.ndarray  # (rows, n) Ẍ_d
     disturbance_torque: np.ndarray  # (rows, m) d added to each motor's commanded torque [N·m]
     disturbance_acceleration: np.ndarray  # (rows, n) added to Ẍ [m/s², rad/s²]
+    feedforward_torque: np.ndarray  # (4·n_steps + 1, m) the torques an open loop replays, one row per RK4 stage
+    #                                 (row 4k + j: stage j of step k); (0, m) for a closed loop
 
 
 class BatchOutput(NamedTuple):
@@ -139,6 +142,7 @@ class BatchOutput(NamedTuple):
     max_condition: np.ndarray  # (B,)
     trace: np.ndarray  # (B, n_rec, trace_width(n, m)), n_rec = 0 when not recording
     trace_length: np.ndarray  # (B,) int, samples written per element
+    stage_torque: np.ndarray  # (B, 4·n_steps + 1, m) commanded τ_c at every RK4 stage when asked for, else (B, 0, m)
 
 
 class _Workspace(NamedTuple):
@@ -330,6 +334,10 @@ def _integrate_one(
     reference_acceleration = excitation.reference_acceleration
     disturbance_torque = excitation.disturbance_torque
     disturbance_acceleration = excitation.disturbance_acceleration
+    feedforward_torque = excitation.feedforward_torque
+    open_loop = controller.law == LAW_OPEN_LOOP
+    stage_torque = out.stage_torque[element]
+    recording_stage_torque = stage_torque.shape[0] > 0
     rotation = work.rotation
     rate_matrix = work.rate_matrix
     rate_matrix_dot = work.rate_matrix_dot
@@ -470,6 +478,16 @@ def _integrate_one(
                 distribution_outcome[0] = 1 if feasible else 0
                 distribution_outcome[1] = binding_cable
                 distribution_outcome[2] = binding_bound
+            stage_slot = 4 * step + row
+            if open_loop:
+                # No feedback: the recorded torques of this stage replace the controller's (which still ran, for
+                # the surfaces and the LU the condition monitor reads); there is no distribution to fail.
+                for cable in range(cable_count):
+                    torque[cable] = feedforward_torque[stage_slot, cable]
+                distribution_outcome[0] = 1
+            if recording_stage_torque:
+                for cable in range(cable_count):
+                    stage_torque[stage_slot, cable] = torque[cable]
             for cable in range(cable_count):
                 applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
             if known_payload:
@@ -727,10 +745,11 @@ def trace_width(dof_count: int, cable_count: int) -> int:
 
 
 def allocate_output(
-    batch_size: int, n_steps: int, record_every: int | None, dof_count: int, cable_count: int
+    batch_size: int, n_steps: int, record_every: int | None, dof_count: int, cable_count: int,
+    *, stage_torque: bool = False,
 ) -> BatchOutput:
     """Output buffers for `integrate_batch` for n DOFs and m cables; `record_every=None` keeps no trace (a DLCC
-    trial)."""
+    trial); `stage_torque` keeps the commanded torque of every RK4 stage (what an open loop replays)."""
     n_trace = 0 if record_every is None else n_steps // record_every + 2
     return BatchOutput(
         status=np.zeros(batch_size, dtype=np.int64),
@@ -755,6 +774,7 @@ def allocate_output(
         max_condition=np.zeros(batch_size),
         trace=np.zeros((batch_size, n_trace, trace_width(dof_count, cable_count))),
         trace_length=np.zeros(batch_size, dtype=np.int64),
+        stage_torque=np.zeros((batch_size, 4 * n_steps + 1 if stage_torque else 0, cable_count)),
     )
 
 

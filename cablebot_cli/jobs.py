@@ -48,12 +48,19 @@ class SimulationJob:
 
 
 def _provenance(scenario: Scenario) -> dict:
-    """What every result file records of where it came from: the resolved scenario and the software versions."""
+    """What every result file records of where it came from: the resolved scenario and the software versions, and
+    for an open loop the controller whose torques it replays (they are its `motor/torque`)."""
+    extra = software_versions()
+    if scenario.controller.law == "open_loop":
+        extra["feedforward"] = (
+            f"open loop: motor/torque replays the torques of the {scenario.controller.open_loop_law} law on the "
+            "nominal plant (the platform without payload, no disturbance), stage by stage"
+        )
     return {
         "scenario_name": scenario.name,
         "scenario_yaml": scenario.to_yaml(),
         "scenario_sha256": scenario.sha256(),
-        "extra_root_attrs": software_versions(),
+        "extra_root_attrs": extra,
     }
 
 

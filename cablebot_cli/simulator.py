@@ -27,11 +27,11 @@ from cablebot_cli.controllers.design import design_gains
 from cablebot_cli.controllers.lqr import GainSet
 from cablebot_cli.controllers.smc import CONTROL_LAWS, SWITCHING_MODES
 from cablebot_cli.errors import InputError
-from cablebot_cli.outcome import BOUND_NAMES, STATUS_CODES, Monitors, Recording, Run
+from cablebot_cli.outcome import BOUND_NAMES, DIVERGENCE_STATUSES, STATUS_CODES, Monitors, Recording, Run
 from cablebot_cli.robot.classes import RobotClass
 from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
-from cablebot_cli.scenario import Scenario, broadcast
+from cablebot_cli.scenario import NoDisturbance, Payload, Scenario, broadcast
 from cablebot_cli.trajectories import ReferenceSamples, circle_reference, set_point_reference, waypoint_reference
 
 
@@ -98,12 +98,42 @@ def prepare(scenario: Scenario) -> PreparedSimulation:
             np.ascontiguousarray(reference.acceleration),
             disturbance_torque,
             disturbance_acceleration,
+            _open_loop_feedforward(scenario) if scenario.controller.law == "open_loop"
+            else np.zeros((0, scenario.robot.cable_count)),
         ),
         n_steps=n_steps,
         initial_state=initial_state,
         platform_mass=scenario.robot.platform.mass,
         platform_inertia=np.zeros(3) if inertia is None else np.array(inertia, dtype=float),
     )
+
+
+def nominal_scenario(scenario: Scenario) -> Scenario:
+    """The closed loop whose torques an open loop replays (docs/model.md §11): the `open_loop_law` on the nominal
+    plant — the controller's model (the platform without payload) and no disturbance — from the same start."""
+    controller = scenario.controller.model_copy(update={"law": scenario.controller.open_loop_law})
+    return scenario.model_copy(
+        update={"controller": controller, "payload": Payload(), "disturbance": NoDisturbance()}
+    )
+
+
+def _open_loop_feedforward(scenario: Scenario) -> np.ndarray:
+    """The torque τ_c [N·m] of every RK4 stage of the nominal closed loop, (4·n_steps + 1, m): what the open loop
+    of `scenario` replays, stage by stage, so that on the nominal plant it retraces the closed-loop path."""
+    nominal = prepare(nominal_scenario(scenario))
+    output = allocate_output(1, nominal.n_steps, None, nominal.dof_count, nominal.cable_count, stage_torque=True)
+    integrate_batch(
+        nominal.initial_state[None, :], nominal.n_steps, nominal.robot, nominal.controller, nominal.limits,
+        nominal.excitation, np.array([nominal.platform_mass]), nominal.platform_inertia[None, :],
+        np.array([nominal.platform_mass]), nominal.platform_inertia[None, :], 1, output, threads=1,
+    )
+    if STATUS_CODES[int(output.status[0])] in DIVERGENCE_STATUSES:
+        raise InputError(
+            f"controller.law: the nominal closed loop that the open loop replays diverges "
+            f"({STATUS_CODES[int(output.status[0])]} at t = {output.event_step[0] * nominal.time_step:g} s), so there "
+            "is no torque history to replay"
+        )
+    return output.stage_torque[0]
 
 
 def simulate(scenario: Scenario, *, record: bool = True) -> Run:
