@@ -359,6 +359,60 @@ def sweep(
 
 
 @app.command()
+def tune(
+    tune_file: Annotated[
+        Path, typer.Argument(metavar="FILE", help="Tune file (YAML naming a base scenario with a dlcc section).",
+                             show_default=False)
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option("--output", "-o", help="Tune file (default: results/<tune name>.tune.h5).", show_default=False),
+    ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", metavar="ADDRESS",
+                     help="Run on this Dask cluster (tcp://host:port or a scheduler file) instead of a local one.",
+                     show_default=False),
+    ] = None,
+    workers: Annotated[
+        int | None,
+        typer.Option("--workers", "-n", min=1, help="Worker processes of the local cluster (default: one per core).",
+                     show_default=False),
+    ] = None,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Continue an interrupted search: recorded evaluations are not repeated.")
+    ] = False,
+    force: ForceOption = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Search the controller gains that maximise the DLCC (differential evolution on Dask); write every
+    evaluation, the best gains and a ready scenario with them."""
+    from cablebot_cli.studies.tune import run_tune
+    from cablebot_cli.studies.tune_description import read_tune
+
+    if scheduler is not None and workers is not None:
+        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+    tuning = read_tune(tune_file)
+    _announce_compile(quiet)
+    try:
+        with _progress_bar(quiet, "tune") as progress:
+            report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
+                              progress=progress)
+    except KeyboardInterrupt:
+        typer.echo(f"interrupted: the finished evaluations are kept; run again with --resume to finish {tune_file}",
+                   err=True)
+        raise typer.Exit(EXIT_INTERRUPTED) from None
+    if not quiet:
+        result = report.result
+        gains = ", ".join(f"{parameter.label} = {value:.6g}" for parameter, value in zip(tuning.parameters, result.best.values))
+        typer.echo(f"{len(result.evaluations)} evaluations ({result.computed} computed, {result.reused} resumed) in "
+                   f"{result.wall_seconds:.1f} s; stopped: {result.stop_reason}")
+        typer.echo(f"DLCC: start {result.start.dlcc:.4f} kg -> best {result.best.dlcc:.4f} kg "
+                   f"(binding: {result.best.binding}); best gains: {gains}")
+        typer.echo(f"wrote {report.tune_path}, {report.csv_path}, {report.best_scenario_path}")
+
+
+@app.command()
 def plot(
     result_file: Annotated[
         Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
@@ -375,9 +429,12 @@ def plot(
     """Draw the figures of a result or study file, one file per view (path, errors, torques, ...; a DLCC search's
     history; a study's figures against its axes, heatmaps, histograms)."""
     from cablebot_cli.studies.study_file import is_study_file
+    from cablebot_cli.studies.tune_file import is_tune_file
 
     if is_study_file(result_file):
         from cablebot_cli.studies.figures import plot_study as plot_result
+    elif is_tune_file(result_file):
+        from cablebot_cli.plots.tune_figures import plot_tune as plot_result
     else:
         from cablebot_cli.plots import plot_result
 

@@ -16,6 +16,7 @@ an ill-conditioned Jacobian, a non-finite state). Four searches over [payload_mi
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -60,8 +61,10 @@ class _SearchLog:
         return trials
 
 
-def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None) -> DlccResult:
+def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None, threads: int | None = None) -> DlccResult:
     """Run the DLCC search the scenario's `dlcc` section asks for and return its answer and history.
+
+    `threads` is the kernel threads of every trial batch (default one per core; a Dask task asks for 1).
 
     Raises InputError when the scenario has no `dlcc` section, or asks for `exact` where it does not apply.
     """
@@ -71,7 +74,7 @@ def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None) -
     if settings.method == "exact":
         require_exact_conditions(scenario)
     started = time.perf_counter()
-    prepared = prepare(scenario)
+    prepared = dataclasses.replace(prepare(scenario), kernel_threads=threads)
     log = _SearchLog(scenario.limits.position_error)
     report = progress or (lambda completed, expected, description: None)
     search = {"linear": _linear_search, "bisect": _bisection, "grid": _grid_refinement, "exact": _exact_search}[settings.method]

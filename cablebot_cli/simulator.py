@@ -49,6 +49,7 @@ class PreparedSimulation:
     initial_state: np.ndarray  # (2n,) [X(0), Ẋ(0)]
     platform_mass: float  # kg
     platform_inertia: np.ndarray  # (3,) kg·m²; zeros for a point mass (its rotations are not modelled)
+    kernel_threads: int | None = None  # default threads of its kernel calls (None: one per core)
 
     @property
     def time_step(self) -> float:
@@ -120,7 +121,8 @@ def run_payloads(
     threads: int | None = None,
 ) -> list[Run]:
     """Integrate one closed loop per payload mass [kg] in a single batched kernel call, on `threads` kernel threads
-    (default: one per core; a sweep task asks for 1, its parallelism being the Dask workers').
+    (default: the prepared simulation's `kernel_threads`, else one per core; a sweep task asks for 1, its
+    parallelism being the Dask workers').
 
     `stop_on_violation` ends each run at its first constraint violation, as a DLCC trial does (divergence
     always ends a run); otherwise violations are reported and the run goes on.
@@ -156,7 +158,7 @@ def run_payloads(
         model_inertia,
         record_every,
         output,
-        threads=threads,
+        threads=threads if threads is not None else prepared.kernel_threads,
     )
     return [
         Run(

@@ -1,0 +1,283 @@
+"""The tune file: a pydantic model of it, and its resolution against the base scenario.
+
+A tune file names a base scenario with a `dlcc` section and the gain fields to search:
+
+    name: p2p_eq24_tune                 # study name: results/<name>.tune.h5 by default
+    base: ../scenarios/icasbot_p2p_eq24_dlcc.yaml   # relative to the tune file
+    set: {dlcc.method: exact}           # fixed overrides of the base, as `--set` (optional)
+    parameters:                         # the search space, one entry per searched value
+      - name: q1_z                      # default: the first field
+        fields: [controller.gains.position_weight.2]   # one field, or several tied to one value
+        bounds: [0.01, 1000.0]
+        scale: log                      # linear (default) or log
+    objective:                          # maximise the DLCC of the scenario's dlcc section under its limits
+      secondary: {figure: rms_position_error, payload: 2.0, weight: 1.0}   # optional, see Secondary
+    budget: {evaluations: 200, wall_time: 600}   # at least one of them
+    optimizer: {popsize: 8, mutation: [0.5, 1.0], recombination: 0.7, tol: 0.01}
+    seed: 2026
+
+Every searched field starts from its value in the base scenario (tied fields must start equal); the start and
+both bounds of every parameter are validated as scenarios before anything runs, so a field that does not exist
+or a bound the schema refuses exits with code 2 naming the tune file, the parameter and the field.
+
+This module stays light (no dask, no numba).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StrictStr, ValidationError, model_validator
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.files import NumberFriendlyYamlLoader
+from cablebot_cli.scenario import Scenario, load_scenario
+from cablebot_cli.studies.description import FieldPath, _validation_message, override_text
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Parameter(_Model):
+    """One searched value, written to every field in `fields` (tied), between `bounds`, searched on `scale`."""
+
+    name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")] | None = Field(
+        None, description="Column name in the output (default: the first field)."
+    )
+    fields: list[FieldPath] = Field(min_length=1, description="Scenario field paths that take this value.")
+    bounds: tuple[float, float] = Field(description="[low, high] of the value, in the field's unit.")
+    scale: Literal["linear", "log"] = Field("linear", description="Search on the value (linear) or its log10.")
+
+    @model_validator(mode="after")
+    def _ordered_bounds(self) -> Parameter:
+        low, high = self.bounds
+        if not (math.isfinite(low) and math.isfinite(high) and low < high):
+            raise ValueError(f"bounds must be finite with low < high, found [{low}, {high}]")
+        if self.scale == "log" and low <= 0:
+            raise ValueError(f"a log scale needs bounds > 0, found low = {low}")
+        if len(set(self.fields)) != len(self.fields):
+            raise ValueError("a field is listed twice")
+        return self
+
+    @property
+    def label(self) -> str:
+        return self.name or self.fields[0]
+
+    def to_search(self, value: float) -> float:
+        """The optimiser's coordinate of a field value: the value, or its log10."""
+        return math.log10(value) if self.scale == "log" else value
+
+    def from_search(self, coordinate: float) -> float:
+        """The field value of an optimiser coordinate."""
+        return 10.0**coordinate if self.scale == "log" else coordinate
+
+    def search_bounds(self) -> tuple[float, float]:
+        return (self.to_search(self.bounds[0]), self.to_search(self.bounds[1]))
+
+
+SECONDARY_FIGURES = ("rms_position_error", "max_position_error")
+
+
+class Secondary(_Model):
+    """A secondary figure, minimised with weight `weight` [kg/m]: the optimiser minimises
+    −DLCC + weight × figure, the figure [m] of one closed-loop run at `payload` [kg]. It separates gains of equal
+    DLCC (e.g. a plateau at a static limit) by how closely they track."""
+
+    figure: Literal["rms_position_error", "max_position_error"] = Field(
+        description="RMS or maximum of ‖e_xyz‖ over the run, m."
+    )
+    payload: float = Field(ge=0, description="Payload of the run, kg.")
+    weight: float = Field(1.0, ge=0, description="kg of DLCC one metre of the figure is worth, kg/m.")
+
+
+class Objective(_Model):
+    """Maximise the DLCC of the base scenario's `dlcc` section under its `limits` (the only objective)."""
+
+    maximise: Literal["dlcc"] = "dlcc"
+    secondary: Secondary | None = None
+
+
+class Budget(_Model):
+    """When the search stops: after `evaluations` (rounded down to whole generations, at least one) and/or
+    after `wall_time` [s] (checked after each generation; a wall-time stop depends on the machine)."""
+
+    evaluations: int | None = Field(None, ge=1)
+    wall_time: float | None = Field(None, gt=0, description="s")
+
+    @model_validator(mode="after")
+    def _some_budget(self) -> Budget:
+        if self.evaluations is None and self.wall_time is None:
+            raise ValueError("give evaluations, wall_time or both")
+        return self
+
+
+class Optimizer(_Model):
+    """scipy.optimize.differential_evolution settings (strategy best1bin, updating deferred, no polish)."""
+
+    popsize: int = Field(10, ge=2, description="Population members per parameter (scipy's popsize).")
+    mutation: tuple[float, float] | float = (0.5, 1.0)
+    recombination: float = Field(0.7, ge=0, le=1)
+    tol: float = Field(0.01, ge=0, description="Relative convergence tolerance of the population's costs.")
+
+
+class TuneDescription(_Model):
+    """The tune file (see the module docstring)."""
+
+    name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")]
+    description: StrictStr = ""
+    base: StrictStr = Field(description="Base scenario file (with a dlcc section), relative to the tune file.")
+    set: dict[FieldPath, Any] = Field(default_factory=dict, description="Fixed overrides of the base scenario.")
+    parameters: list[Parameter] = Field(min_length=1)
+    objective: Objective = Objective()
+    budget: Budget
+    optimizer: Optimizer = Optimizer()
+    seed: int = Field(ge=0)
+
+    @model_validator(mode="after")
+    def _distinct(self) -> TuneDescription:
+        fields = [name for parameter in self.parameters for name in parameter.fields]
+        repeated = sorted({name for name in fields if fields.count(name) > 1})
+        if repeated:
+            raise ValueError(f"fields searched more than once: {', '.join(repeated)}")
+        labels = [parameter.label for parameter in self.parameters]
+        if len(set(labels)) != len(labels):
+            raise ValueError(f"parameter names must differ; found {labels}")
+        return self
+
+    def population_size(self) -> int:
+        """Members of one generation: popsize × number of parameters (scipy's rule)."""
+        return self.optimizer.popsize * len(self.parameters)
+
+    def max_generations(self) -> int:
+        """Generations after the initial one that the evaluation budget allows (scipy's maxiter)."""
+        if self.budget.evaluations is None:
+            return 100_000  # the wall time stops it
+        return max(0, self.budget.evaluations // self.population_size() - 1)
+
+
+@dataclass(frozen=True)
+class Tuning:
+    """A tune file read and resolved: the description, the base scenario (fixed `set` applied), its resolved
+    YAML, and the start value of every parameter (from the base scenario)."""
+
+    path: Path
+    description: TuneDescription
+    text: str
+    base: Scenario
+    base_yaml: str
+    start: tuple[float, ...]
+
+    @property
+    def parameters(self) -> list[Parameter]:
+        return self.description.parameters
+
+    def fingerprint(self) -> str:
+        """SHA-256 of what determines every evaluation and the search path: description and base scenario."""
+        digest = hashlib.sha256(self.description.model_dump_json().encode("utf-8"))
+        digest.update(self.base_yaml.encode("utf-8"))
+        return digest.hexdigest()
+
+    def overrides(self, values: tuple[float, ...]) -> list[str]:
+        """The `--set` overrides that put `values` (one per parameter, field units) into the base scenario."""
+        return [override_text(name, float(value)) for parameter, value in zip(self.parameters, values) for name in parameter.fields]
+
+    def start_coordinates(self) -> np.ndarray:
+        return np.array([parameter.to_search(value) for parameter, value in zip(self.parameters, self.start)])
+
+    def values_of(self, coordinates: np.ndarray) -> tuple[float, ...]:
+        """Field values of an optimiser vector, clipped into the bounds (scipy keeps them inside; 10**log10 may
+        round just outside)."""
+        return tuple(
+            float(min(max(parameter.from_search(float(coordinate)), parameter.bounds[0]), parameter.bounds[1]))
+            for parameter, coordinate in zip(self.parameters, coordinates)
+        )
+
+
+def read_tune(path: str | Path) -> Tuning:
+    """Read a tune file, load its base scenario and check every parameter; InputError on any problem, naming
+    the tune file, the parameter and the field."""
+    source = Path(path)
+    try:
+        text = source.read_text(encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"{source}: cannot read the tune file: {error.strerror or error}") from None
+    try:
+        data = yaml.load(text, Loader=NumberFriendlyYamlLoader)
+    except yaml.YAMLError as error:
+        raise InputError(f"{source}: invalid YAML: {error}") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{source}: expected a mapping with name, base, parameters, budget and seed")
+    try:
+        description = TuneDescription.model_validate(data)
+    except ValidationError as error:
+        raise InputError(f"{source}: {_validation_message(error)}") from None
+    fixed = [override_text(name, value) for name, value in description.set.items()]
+    try:
+        base = load_scenario((source.parent / description.base).resolve(), fixed)
+    except InputError as error:
+        raise InputError(f"{source}: base scenario: {error}") from None
+    if base.dlcc is None:
+        raise InputError(f"{source}: base: the scenario has no dlcc section, which the objective needs (add one with set: {{dlcc.method: grid}})")
+    base_yaml = base.to_yaml()
+    base_data = yaml.load(base_yaml, Loader=NumberFriendlyYamlLoader)
+    start = tuple(_start_value(source, number, parameter, base_data) for number, parameter in enumerate(description.parameters))
+    tuning = Tuning(path=source, description=description, text=text, base=base, base_yaml=base_yaml, start=start)
+    _check_bounds(tuning)
+    return tuning
+
+
+def _start_value(source: Path, number: int, parameter: Parameter, base_data: dict) -> float:
+    """The base scenario's value of the parameter's fields (equal for tied fields), inside the bounds."""
+    where = f"{source}: parameters.{number} ({parameter.label})"
+    values = []
+    for name in parameter.fields:
+        value = _lookup(base_data, name)
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            shown = "absent" if value is None else f"{type(value).__name__} {value!r}"
+            raise InputError(
+                f"{where}: field {name}: expected a number in the base scenario, found {shown} (a per-DOF value "
+                "given as one number has no .N entries: search the whole field, or give one value per DOF in set:)"
+            )
+        values.append(float(value))
+    if len(set(values)) > 1:
+        raise InputError(
+            f"{where}: tied fields start from different values "
+            f"({', '.join(f'{name} = {value:g}' for name, value in zip(parameter.fields, values))}); make them equal in set:"
+        )
+    low, high = parameter.bounds
+    if not low <= values[0] <= high:
+        raise InputError(f"{where}: bounds: the start value {values[0]:g} (field {parameter.fields[0]}) is outside [{low:g}, {high:g}]")
+    return values[0]
+
+
+def _lookup(data: Any, name: str) -> Any:
+    """The value at a dotted field path of scenario data, or None when there is none."""
+    for key in name.split("."):
+        if isinstance(data, dict):
+            data = data.get(key)
+        elif isinstance(data, list) and key.isdigit() and int(key) < len(data):
+            data = data[int(key)]
+        else:
+            return None
+    return data
+
+
+def _check_bounds(tuning: Tuning) -> None:
+    """Each parameter at each bound (the others at their start) is a valid scenario for the schema."""
+    for number, parameter in enumerate(tuning.parameters):
+        for bound in parameter.bounds:
+            values = list(tuning.start)
+            values[number] = bound
+            try:
+                Scenario.from_yaml(tuning.base_yaml, "the base scenario", tuning.overrides(tuple(values)))
+            except InputError as error:
+                raise InputError(
+                    f"{tuning.path}: parameters.{number} ({parameter.label}): bounds: {bound:g} is not a valid value: {error}"
+                ) from None
