@@ -12,6 +12,6 @@ base: ../scenarios/icasbot_circle_dlcc.yaml
 parameters:
   - {name: lambda, fields: [controller.gains.sliding_slope], bounds: [2.0, 200.0], scale: log}
   - {name: k, fields: [controller.gains.switching_gain], bounds: [20.0, 5000.0], scale: log}
-budget: {evaluations: 96, wall_time: 540}
-optimizer: {popsize: 8}
+budget: {evaluations: 60, wall_time: 540}
+optimizer: {popsize: 6}
 seed: 2026

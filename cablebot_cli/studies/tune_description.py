@@ -59,11 +59,11 @@ class Parameter(_Model):
     def _ordered_bounds(self) -> Parameter:
         low, high = self.bounds
         if not (math.isfinite(low) and math.isfinite(high) and low < high):
-            raise ValueError(f"bounds must be finite with low < high, found [{low}, {high}]")
+            raise ValueError(f"bounds: expected finite values with low < high, found [{low}, {high}]")
         if self.scale == "log" and low <= 0:
-            raise ValueError(f"a log scale needs bounds > 0, found low = {low}")
+            raise ValueError(f"bounds: a log scale needs bounds > 0, found low = {low}")
         if len(set(self.fields)) != len(self.fields):
-            raise ValueError("a field is listed twice")
+            raise ValueError("fields: a field is listed twice")
         return self
 
     @property
@@ -152,8 +152,8 @@ class TuneDescription(_Model):
         return self
 
     def population_size(self) -> int:
-        """Members of one generation: popsize × number of parameters (scipy's rule)."""
-        return self.optimizer.popsize * len(self.parameters)
+        """Members of one generation: popsize × number of parameters, at least 5 (scipy's rule)."""
+        return max(5, self.optimizer.popsize * len(self.parameters))
 
     def max_generations(self) -> int:
         """Generations after the initial one that the evaluation budget allows (scipy's maxiter)."""

@@ -1,0 +1,201 @@
+"""`cablebot tune`: the best is never worse than the start, the best scenario reproduces its DLCC, the same seed
+gives the same search, `--resume` serves recorded evaluations instead of recomputing them, an evaluation that
+cannot run is a DLCC of 0, and bad tune files exit 2 naming the field.
+
+Searches here are tiny (a 4 s point-to-point move with the exact DLCC, 2 generations of 4) so that the file runs
+in well under a minute on two cores; the library-level tests share one LocalCluster (`cluster_address`).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import h5py
+import pytest
+from typer.testing import CliRunner
+
+from cablebot_cli.cli import app
+from cablebot_cli.dlcc import find_dlcc
+from cablebot_cli.scenario import load_scenario
+from cablebot_cli.studies.tune import STATUS_ERROR, evaluate, run_tune, search
+from cablebot_cli.studies.tune_description import Secondary, read_tune
+from cablebot_cli.studies.tune_file import (
+    EvaluationRecord,
+    best_scenario_path,
+    csv_path,
+    read_tune_file,
+    record_path,
+)
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+P2P = REPOSITORY / "scenarios" / "icasbot_p2p_eq24_dlcc.yaml"
+CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle_dlcc.yaml"
+runner = CliRunner()
+
+SMALL_TUNE = f"""\
+name: small
+base: {P2P}
+set: {{dlcc.method: exact, trajectory.duration: 4.0}}
+parameters:
+  - {{name: q1_z, fields: [controller.gains.position_weight.2], bounds: [1.0, 1000.0], scale: log}}
+  - {{name: q2_z, fields: [controller.gains.velocity_weight.2], bounds: [1.0, 1000.0], scale: log}}
+budget: {{evaluations: 10}}
+optimizer: {{popsize: 2}}
+seed: 1
+"""
+"""Start: Eq. 24 (q_z = 700, 500), whose DLCC on this 4 s move is 2.918 kg, bound at t = 0."""
+
+
+@pytest.fixture(scope="module")
+def cluster_address():
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
+                      scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster:
+        yield cluster.scheduler_address
+
+
+@pytest.fixture(scope="module")
+def small_tune_file(tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("tune") / "small.yaml"
+    path.write_text(SMALL_TUNE, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def finished(small_tune_file, cluster_address):
+    """One uninterrupted small search, written to disk."""
+    tuning = read_tune(small_tune_file)
+    report = run_tune(tuning, small_tune_file.parent / "out" / "small.tune.h5", scheduler=cluster_address)
+    return tuning, report
+
+
+def test_the_best_is_never_worse_than_the_start_and_beats_eq24(finished):
+    tuning, report = finished
+    result = report.result
+    assert result.start.values == (700.0, 500.0)  # the base scenario's own values, not a rounded log10
+    assert result.start.dlcc == pytest.approx(2.918, abs=0.001)  # docs/model.md §7 check 12
+    assert all(result.best.dlcc >= evaluation.dlcc for _, evaluation in result.evaluations)
+    assert result.best.dlcc > result.start.dlcc + 0.3  # even two generations find a gentler z loop
+    # The start, then 2 generations of max(5, popsize 2 × 2 parameters) members (fewer when a trial repeats one).
+    assert [generation for generation, _ in result.evaluations[:2]] == [-1, 0] and len(result.evaluations) <= 11
+    assert {generation for generation, _ in result.evaluations} == {-1, 0, 1}
+
+
+def test_the_file_holds_every_evaluation_and_the_best_scenario_reproduces_it(finished):
+    tuning, report = finished
+    stored = read_tune_file(report.tune_path)
+    assert stored["attrs"]["best_dlcc"] == report.result.best.dlcc
+    assert stored["attrs"]["start_dlcc"] == report.result.start.dlcc
+    assert list(stored["evaluations"]["DLCC"]) == [evaluation.dlcc for _, evaluation in report.result.evaluations]
+    assert tuple(stored["parameters"]["best"]) == report.result.best.values
+    assert set(stored["evaluations"]["binding constraint"]) <= {"torque_limit", "error_bound", "none"}
+    assert csv_path(report.tune_path).read_text().startswith("evaluation,generation,q1_z,q2_z,DLCC [kg]")
+    assert not record_path(report.tune_path).exists()  # removed once the set is written
+    again = find_dlcc(load_scenario(best_scenario_path(report.tune_path)))
+    assert again.capacity == report.result.best.dlcc  # bit for bit: every batch element is independent
+
+
+def test_resume_serves_recorded_evaluations_and_follows_the_same_path(finished, small_tune_file, cluster_address):
+    tuning, report = finished
+    target = small_tune_file.parent / "resumed" / "small.tune.h5"
+    record = EvaluationRecord(record_path(target), tuning.fingerprint())
+
+    class Interrupted(Exception):
+        pass
+
+    def append_then_stop(evaluations):
+        record.append(evaluations)
+        if len(record.read()) >= 4:
+            raise Interrupted
+
+    with pytest.raises(Interrupted):
+        search(tuning, {}, append_then_stop, scheduler=cluster_address)
+    recorded = record.read()
+    assert len(recorded) == 4
+    refused = runner.invoke(app, ["tune", str(small_tune_file), "-o", str(target), "-q"])
+    assert refused.exit_code == 2 and "--resume" in refused.output
+    resumed = run_tune(tuning, target, scheduler=cluster_address, resume=True).result
+    assert resumed.reused == 4 and resumed.computed == len(resumed.evaluations) - 4
+    served = [evaluation for _, evaluation in resumed.evaluations if evaluation.key in recorded]
+    assert served == [recorded[evaluation.key] for evaluation in served]  # wall times too: not recomputed
+    same_seed = [(generation, evaluation.key, evaluation.dlcc) for generation, evaluation in report.result.evaluations]
+    assert [(generation, evaluation.key, evaluation.dlcc) for generation, evaluation in resumed.evaluations] == same_seed
+    assert resumed.best.dlcc == report.result.best.dlcc
+
+
+def test_gains_the_model_cannot_run_are_an_evaluation_of_dlcc_zero():
+    # smc law from (k_p, k_d) = (1, 0.1): complex Eq. 20 roots, refused when the scenario is prepared.
+    scenario = load_scenario(CIRCLE)
+    overrides = ["controller.gains={design: linear, stiffness: 1.0, damping: 0.1}"]
+    evaluation = evaluate(scenario.to_yaml(), overrides, (1.0,), "k", None)
+    assert evaluation.outcome == STATUS_ERROR and evaluation.dlcc == 0.0 and "Eq. 20" in evaluation.message
+
+
+def test_the_secondary_figure_adds_to_the_cost():
+    scenario = load_scenario(P2P, ["dlcc.method=exact", "trajectory.duration=4.0"])
+    secondary = Secondary(figure="rms_position_error", payload=1.0, weight=10.0)
+    evaluation = evaluate(scenario.to_yaml(), [], (700.0,), "k", secondary)
+    assert 0 < evaluation.secondary < 0.35  # the RMS of ‖e‖ on a 0.35 m move
+    assert evaluation.cost == pytest.approx(-evaluation.dlcc + 10.0 * evaluation.secondary, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("change", "expected"),
+    [
+        (("bounds: [1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "bounds: [1000.0, 1.0], scale: log}}\n  - {{name: q2_z"),
+         "parameters.0: bounds: expected finite values with low < high"),
+        (("position_weight.2], bounds: [1.0, 1000.0], scale: log", "position_weight.2], bounds: [-1.0, 1000.0], scale: log"),
+         "parameters.0: bounds: a log scale needs bounds > 0"),
+        (("controller.gains.position_weight.2]", "controller.gains.position_wieght.2]"),
+         "parameters.0 (q1_z): field controller.gains.position_wieght.2: expected a number"),
+        (("controller.gains.position_weight.2]", "controller.gains.position_weight.2, controller.gains.position_weight.0]"),
+         "parameters.0 (q1_z): tied fields start from different values"),
+        (("bounds: [1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "bounds: [1.0, 100.0], scale: log}}\n  - {{name: q2_z"),
+         "parameters.0 (q1_z): bounds: the start value 700 (field controller.gains.position_weight.2) is outside"),
+        (("budget: {{evaluations: 10}}", "budget: {{}}"), "budget: Value error, give evaluations, wall_time or both"),
+        (("seed: 1", "seed: -1"), "seed: Input should be greater than or equal to 0"),
+        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, speed: 3}}"), "optimizer.speed: Extra inputs"),
+    ],
+)
+def test_a_bad_tune_file_exits_2_naming_the_field(tmp_path, change, expected):
+    old, new = (text.replace("{{", "{").replace("}}", "}") for text in change)
+    assert old in SMALL_TUNE
+    path = tmp_path / "bad.yaml"
+    path.write_text(SMALL_TUNE.replace(old, new), encoding="utf-8")
+    output = tmp_path / "out" / "bad.tune.h5"
+    result = runner.invoke(app, ["tune", str(path), "-o", str(output), "-q"])
+    assert result.exit_code == 2, result.output
+    message = " ".join(result.output.split())
+    assert str(path) in message and expected.replace("Value error, ", "") in message, message
+    assert not output.parent.exists()
+
+
+def test_a_bound_the_schema_refuses_exits_2_naming_the_parameter(tmp_path):
+    text = SMALL_TUNE.replace("bounds: [1.0, 1000.0], scale: log}\n  - {name: q2_z", "bounds: [-5.0, 1000.0]}\n  - {name: q2_z")
+    assert text != SMALL_TUNE
+    path = tmp_path / "bad.yaml"
+    path.write_text(text, encoding="utf-8")
+    result = runner.invoke(app, ["tune", str(path), "-o", str(tmp_path / "bad.tune.h5"), "-q"])
+    message = " ".join(result.output.split())
+    assert result.exit_code == 2 and "parameters.0 (q1_z): bounds: -5 is not a valid value" in message, message
+    assert "position_weight" in message
+
+
+def test_a_base_scenario_without_a_dlcc_section_exits_2(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(SMALL_TUNE.replace(str(P2P), str(REPOSITORY / "scenarios" / "icasbot_p2p.yaml"))
+                    .replace("dlcc.method: exact, ", ""), encoding="utf-8")
+    result = runner.invoke(app, ["tune", str(path), "-o", str(tmp_path / "bad.tune.h5"), "-q"])
+    assert result.exit_code == 2 and "no dlcc section" in result.output, result.output
+
+
+def test_plot_draws_the_convergence_and_the_dlcc_over_the_parameters(finished, tmp_path):
+    pytest.importorskip("matplotlib")
+    _, report = finished
+    result = runner.invoke(app, ["plot", str(report.tune_path), "-o", str(tmp_path / "figures"), "-q"])
+    assert result.exit_code == 0, result.output
+    assert sorted(path.name for path in (tmp_path / "figures").iterdir()) == ["convergence.png", "dlcc_over_parameters.png"]
+    with h5py.File(report.tune_path) as file:
+        assert file.attrs["kind"] == "tune" and not math.isnan(file.attrs["best_dlcc"])
