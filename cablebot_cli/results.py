@@ -481,7 +481,8 @@ def _write_result_file(
             _write_result_file(
                 target, kind=kind, status=status, write_body=write_body, scenario_name=scenario_name,
                 scenario_yaml=scenario_yaml, scenario_sha256=scenario_sha256, gains=gains,
-                summary_rows=summary_rows, extra_root_attrs=extra_root_attrs, force=force, output_set=output,
+                summary_rows=summary_rows, extra_root_attrs=extra_root_attrs, force=force, dof_names=dof_names,
+                cable_count=cable_count, output_set=output,
             )
         return target
     staged = output_set.staged(target)

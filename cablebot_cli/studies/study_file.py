@@ -76,8 +76,11 @@ def is_study_file(path: StrPath) -> bool:
     source = Path(path)
     if not source.is_file() or not h5py.is_hdf5(source):
         return False
-    with h5py.File(source, "r") as file:
-        return file.attrs.get("kind") == STUDY_KIND
+    try:
+        with h5py.File(source, "r") as file:
+            return file.attrs.get("kind") == STUDY_KIND
+    except OSError:  # truncated or damaged: not this kind; the result reader reports the damage
+        return False
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -67,8 +67,11 @@ def is_tune_file(path: StrPath) -> bool:
     source = Path(path)
     if not source.is_file() or not h5py.is_hdf5(source):
         return False
-    with h5py.File(source, "r") as file:
-        return file.attrs.get("kind") == TUNE_KIND
+    try:
+        with h5py.File(source, "r") as file:
+            return file.attrs.get("kind") == TUNE_KIND
+    except OSError:  # truncated or damaged: not this kind; the result reader reports the damage
+        return False
 
 
 class EvaluationRecord:
