@@ -347,9 +347,11 @@ def sweep(
         with _progress_bar(quiet, "sweep") as progress:
             report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                                progress=progress)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Interrupted) as interruption:
         typer.echo(f"interrupted: the finished points are kept; run again with --resume to finish {sweep_file}",
                    err=True)
+        if isinstance(interruption, Interrupted):
+            raise  # the command group prints the signal and exits with its code
         raise typer.Exit(EXIT_INTERRUPTED) from None
     if not quiet:
         statuses = ", ".join(f"{count} {status}" for status, count in sorted(report.statuses.items()))
@@ -398,9 +400,11 @@ def tune(
         with _progress_bar(quiet, "tune") as progress:
             report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                               progress=progress)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Interrupted) as interruption:
         typer.echo(f"interrupted: the finished evaluations are kept; run again with --resume to finish {tune_file}",
                    err=True)
+        if isinstance(interruption, Interrupted):
+            raise  # the command group prints the signal and exits with its code
         raise typer.Exit(EXIT_INTERRUPTED) from None
     if not quiet:
         result = report.result

@@ -430,7 +430,7 @@ def test_a_real_cluster_gives_the_local_table_and_survives_a_lost_worker(
 STUDIES = REPOSITORY / "studies"
 
 
-@pytest.mark.parametrize("study", sorted(path.name for path in STUDIES.glob("*.yaml")))
+@pytest.mark.parametrize("study", sorted(path.name for path in STUDIES.glob("*.yaml") if not path.stem.endswith("_tune")))
 def test_every_shipped_study_is_valid_and_says_what_it_reproduces(study):
     sweep = read_sweep(STUDIES / study)
     assert sweep.text.startswith("# ") and "Reproduces:" in sweep.text

@@ -183,6 +183,20 @@ def test_a_bound_the_schema_refuses_exits_2_naming_the_parameter(tmp_path):
     assert "position_weight" in message
 
 
+@pytest.mark.parametrize("study", sorted(path.name for path in (REPOSITORY / "studies").glob("*_tune.yaml")))
+def test_every_shipped_tuning_study_is_valid_and_says_what_it_reproduces(study):
+    tuning = read_tune(REPOSITORY / "studies" / study)
+    assert tuning.text.startswith("# ") and "Reproduces:" in tuning.text
+    assert tuning.description.budget.evaluations is not None  # a reproducible stop, not a wall-time one
+
+
+def test_a_sweep_file_and_a_tune_file_are_told_apart(tmp_path):
+    swept = runner.invoke(app, ["sweep", str(REPOSITORY / "studies" / "p2p_eq24_tune.yaml"), "-o", str(tmp_path / "s.h5")])
+    assert swept.exit_code == 2 and "run it with cablebot tune" in swept.output, swept.output
+    tuned = runner.invoke(app, ["tune", str(REPOSITORY / "studies" / "p2p_gain_qz.yaml"), "-o", str(tmp_path / "t.h5")])
+    assert tuned.exit_code == 2 and "run it with cablebot sweep" in tuned.output, tuned.output
+
+
 def test_a_base_scenario_without_a_dlcc_section_exits_2(tmp_path):
     path = tmp_path / "bad.yaml"
     path.write_text(SMALL_TUNE.replace(str(P2P), str(REPOSITORY / "scenarios" / "icasbot_p2p.yaml"))

@@ -274,6 +274,8 @@ def read_sweep(path: str | Path) -> Sweep:
         raise InputError(f"{source}: invalid YAML: {error}") from None
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, command and grid or random")
+    if "parameters" in data and not ({"grid", "random"} & set(data)):
+        raise InputError(f"{source}: this is a tune file (it has parameters, no grid or random): run it with cablebot tune")
     try:
         description = SweepDescription.model_validate(data)
     except ValidationError as error:

@@ -214,6 +214,8 @@ def read_tune(path: str | Path) -> Tuning:
         raise InputError(f"{source}: invalid YAML: {error}") from None
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, parameters, budget and seed")
+    if {"grid", "random"} & set(data):
+        raise InputError(f"{source}: this is a sweep file (it has a grid or random section): run it with cablebot sweep")
     try:
         description = TuneDescription.model_validate(data)
     except ValidationError as error:
