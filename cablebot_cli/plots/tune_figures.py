@@ -85,8 +85,8 @@ def figure_dlcc_over_parameters(path: Path, tune: dict[str, Any]) -> Figure:
         axes.grid(True, alpha=0.3)
     if len(names) >= 2:
         axes = grid[-1]
-        plane = axes.scatter(np.asarray(evaluations[names[0]], dtype=float), np.asarray(evaluations[names[1]], dtype=float),
-                             c=dlcc, s=14, cmap="viridis")
+        first, second = (np.asarray(evaluations[name], dtype=float) for name in names[:2])
+        plane = axes.scatter(first, second, c=dlcc, s=14, cmap="viridis")
         axes.scatter([parameters["best"][0]], [parameters["best"][1]], marker="*", s=120, color="gold", edgecolors="k")
         axes.set_xscale(scales[0])
         axes.set_yscale(scales[1])

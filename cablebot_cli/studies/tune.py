@@ -68,7 +68,9 @@ def vector_key(coordinates: Iterable[float]) -> str:
     return ",".join(float(value).hex() for value in coordinates)
 
 
-def evaluate(base_yaml: str, overrides: Sequence[str], values: tuple[float, ...], key: str, secondary: Secondary | None) -> Evaluation:
+def evaluate(
+    base_yaml: str, overrides: Sequence[str], values: tuple[float, ...], key: str, secondary: Secondary | None
+) -> Evaluation:
     """One evaluation (on a worker): the base scenario with the overrides, validated, and its DLCC search on one
     kernel thread. A scenario the model refuses is an evaluation with DLCC 0 and the message, never a crash."""
     from cablebot_cli.dlcc import find_dlcc
@@ -137,7 +139,8 @@ class GenerationEvaluator:
 
     def __call__(self, function: Callable, population: Iterable[np.ndarray]) -> list[float]:
         vectors = [np.asarray(vector, dtype=float) for vector in population]
-        return self.evaluate([vector_key(vector) for vector in vectors], [self.tuning.values_of(vector) for vector in vectors])
+        keys = [vector_key(vector) for vector in vectors]
+        return self.evaluate(keys, [self.tuning.values_of(vector) for vector in vectors])
 
     def evaluate(self, keys: list[str], values: list[tuple[float, ...]]) -> list[float]:
         """The costs of one generation: its missing vectors computed on the cluster, each recorded on arrival."""
@@ -237,7 +240,9 @@ def run_tune(
         )
     if not record_file.exists():
         if resume and target.exists() and not force:
-            raise InputError(f"{target}: the search is complete, there is nothing to resume; pass --force to run it again")
+            raise InputError(
+                f"{target}: the search is complete, there is nothing to resume; pass --force to run it again"
+            )
         refuse_overwrite(outputs, force=force)
     record = EvaluationRecord(record_file, tuning.fingerprint())
     known = record.read() if resume else {}

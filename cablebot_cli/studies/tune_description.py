@@ -186,7 +186,11 @@ class Tuning:
 
     def overrides(self, values: tuple[float, ...]) -> list[str]:
         """The `--set` overrides that put `values` (one per parameter, field units) into the base scenario."""
-        return [override_text(name, float(value)) for parameter, value in zip(self.parameters, values) for name in parameter.fields]
+        return [
+            override_text(name, float(value))
+            for parameter, value in zip(self.parameters, values)
+            for name in parameter.fields
+        ]
 
     def start_coordinates(self) -> np.ndarray:
         return np.array([parameter.to_search(value) for parameter, value in zip(self.parameters, self.start)])
@@ -215,7 +219,9 @@ def read_tune(path: str | Path) -> Tuning:
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, parameters, budget and seed")
     if {"grid", "random"} & set(data):
-        raise InputError(f"{source}: this is a sweep file (it has a grid or random section): run it with cablebot sweep")
+        raise InputError(
+            f"{source}: this is a sweep file (it has a grid or random section): run it with cablebot sweep"
+        )
     try:
         description = TuneDescription.model_validate(data)
     except ValidationError as error:
@@ -226,10 +232,15 @@ def read_tune(path: str | Path) -> Tuning:
     except InputError as error:
         raise InputError(f"{source}: base scenario: {error}") from None
     if base.dlcc is None:
-        raise InputError(f"{source}: base: the scenario has no dlcc section, which the objective needs (add one with set: {{dlcc.method: grid}})")
+        raise InputError(
+            f"{source}: base: the scenario has no dlcc section, which the objective needs "
+            "(add one with set: {dlcc.method: grid})"
+        )
     base_yaml = base.to_yaml()
     base_data = yaml.load(base_yaml, Loader=NumberFriendlyYamlLoader)
-    start = tuple(_start_value(source, number, parameter, base_data) for number, parameter in enumerate(description.parameters))
+    start = tuple(
+        _start_value(source, number, parameter, base_data) for number, parameter in enumerate(description.parameters)
+    )
     tuning = Tuning(path=source, description=description, text=text, base=base, base_yaml=base_yaml, start=start)
     _check_bounds(tuning)
     return tuning
@@ -255,7 +266,9 @@ def _start_value(source: Path, number: int, parameter: Parameter, base_data: dic
         )
     low, high = parameter.bounds
     if not low <= values[0] <= high:
-        raise InputError(f"{where}: bounds: the start value {values[0]:g} (field {parameter.fields[0]}) is outside [{low:g}, {high:g}]")
+        raise InputError(
+            f"{where}: bounds: the start value {values[0]:g} (field {parameter.fields[0]}) is outside [{low:g}, {high:g}]"
+        )
     return values[0]
 
 

@@ -165,7 +165,8 @@ def write_tune(target: Path, tuning: Tuning, result: TuneResult, *, force: bool)
     best_row = next(number for number, (_, evaluation) in enumerate(result.evaluations) if evaluation is result.best)
     outputs = [target, csv_path(target), best_scenario_path(target)]
     with OutputSet(target.parent, expected=outputs, force=force) as output:
-        best_scenario_path(output.staged(target)).write_text(_best_header(tuning, result) + best.to_yaml(), encoding="utf-8")
+        best_text = _best_header(tuning, result) + best.to_yaml()
+        best_scenario_path(output.staged(target)).write_text(best_text, encoding="utf-8")
         csv_path(output.staged(target)).write_text(_csv_text(columns), encoding="utf-8")
         with h5py.File(output.staged(target), "w", track_order=True) as file:
             attributes = {
