@@ -40,6 +40,7 @@ from typing import NamedTuple
 import numpy as np
 
 from cablebot_cli.jit import compiled, compiled_inline
+from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 
 DISTRIBUTION_QUADRATIC = 0
 DISTRIBUTION_CLOSED_FORM = 1
@@ -167,56 +168,19 @@ def _cholesky_solve_leading(factor: np.ndarray, rhs: np.ndarray, size: int) -> N
 
 @compiled_inline
 def _solve_transposed_square(jacobian: np.ndarray, rhs: np.ndarray, work: DistributionWorkspace, solution: np.ndarray) -> bool:
-    """solution = S_j⁻ᵀ rhs for square S_j (n×n) by LU with partial pivoting, the same operations in the same order
-    as linalg.lu_factor_in_place / lu_solve_in_place (so m = n reproduces the Part I controller). False if singular.
-    """
+    """solution = S_j⁻ᵀ rhs for square S_j (n×n) by the LU of `linalg`, as the Part I controller solves it (so m = n
+    reproduces it). False if singular."""
     size = jacobian.shape[1]
     factors = work.normal_matrix
     pivots = work.pivots
     for i in range(size):
         for j in range(size):
             factors[i, j] = jacobian[j, i]
-    for col in range(size):
-        best_row = col
-        best_abs = abs(factors[col, col])
-        for row in range(col + 1, size):
-            candidate = abs(factors[row, col])
-            if candidate > best_abs:
-                best_abs = candidate
-                best_row = row
-        pivots[col] = best_row
-        if best_abs == 0.0:
-            return False
-        if best_row != col:
-            for j in range(size):
-                swap = factors[col, j]
-                factors[col, j] = factors[best_row, j]
-                factors[best_row, j] = swap
-        inverse_pivot = 1.0 / factors[col, col]
-        for row in range(col + 1, size):
-            factor = factors[row, col] * inverse_pivot
-            factors[row, col] = factor
-            for j in range(col + 1, size):
-                factors[row, j] -= factor * factors[col, j]
-        factors[col, col] = inverse_pivot
+    if not lu_factor_in_place(factors, pivots):
+        return False
     for i in range(size):
         solution[i] = rhs[i]
-    for col in range(size):
-        swap_row = pivots[col]
-        if swap_row != col:
-            swap = solution[col]
-            solution[col] = solution[swap_row]
-            solution[swap_row] = swap
-    for row in range(size):
-        accumulated = solution[row]
-        for j in range(row):
-            accumulated -= factors[row, j] * solution[j]
-        solution[row] = accumulated
-    for row in range(size - 1, -1, -1):
-        accumulated = solution[row]
-        for j in range(row + 1, size):
-            accumulated -= factors[row, j] * solution[j]
-        solution[row] = accumulated * factors[row, row]
+    lu_solve_in_place(factors, pivots, solution)
     return True
 
 
