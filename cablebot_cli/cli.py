@@ -612,6 +612,13 @@ def _format_pole(pole: complex) -> str:
     return f"{pole.real:.6g}{pole.imag:+.6g}j"
 
 
+_LAW_NAMES = {
+    "smc": "smc (sliding mode, Eq. 12)",
+    "lqr": "lqr (feedback linearisation: a = Xdd_d - k_d de - k_p e)",
+    "open_loop": "open_loop (replays a closed loop's nominal torques)",
+}
+
+
 def _gain_table(gain_set: object, scenario: Scenario) -> str:
     """Aligned table of GainSet.table_rows(), with the law and units in the header."""
     controller = scenario.controller
@@ -623,7 +630,7 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
     ]
     widths = [max(len(line[column]) for line in [header, *rows]) for column in range(len(header))]
     lines = [
-        f"gains of {scenario.name!r}: law {controller.law}, switching {controller.switching}, "
+        f"gains of {scenario.name!r}: law {_LAW_NAMES[controller.law]}, switching {controller.switching}, "
         f"boundary layer {controller.boundary_layer:g} m/s, design {controller.gains.design}",
         "  ".join(cell.ljust(width) for cell, width in zip(header, widths)),
     ]
