@@ -599,7 +599,7 @@ def _announce_compile(quiet: bool) -> None:
 
     if not quiet and not kernel_cache_is_warm():
         typer.echo(
-            "compiling the simulation kernel (first run after an install or an edit of the physics; about 15-25 s, cached for later runs)...",
+            "compiling the simulation kernel (first run after an install or an edit of the physics; about a minute, cached for later runs)...",
             err=True,
         )
 
