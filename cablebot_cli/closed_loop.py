@@ -182,7 +182,6 @@ class _Workspace(NamedTuple):
     tension_lower: np.ndarray  # (m,)
     tension_upper: np.ndarray  # (m,)
     gram: np.ndarray  # (n,n) S_jᵀS_j
-    distribution: DistributionWorkspace
     distribution_outcome: np.ndarray  # (3,) int: feasible (1/0), binding cable, smc.BOUND_FROM_* at the last stage
 
 
@@ -223,7 +222,6 @@ def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
         np.empty(cable_count),
         np.empty(cable_count),
         np.empty((dof_count, dof_count)),
-        new_distribution_workspace(dof_count, cable_count),
         np.zeros(3, dtype=np.int64),
     )
 
@@ -299,6 +297,7 @@ def _integrate_one(
     model_inertia: np.ndarray,
     record_every: int,
     out: BatchOutput,
+    distribution: DistributionWorkspace | None,
 ) -> None:
     """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of docs/model.md §6 at every step.
 
@@ -372,7 +371,6 @@ def _integrate_one(
     tension_lower = work.tension_lower
     tension_upper = work.tension_upper
     gram = work.gram
-    distribution = work.distribution
     distribution_outcome = work.distribution_outcome
     dt = excitation.time_step
     tension = np.empty(cable_count)
@@ -460,7 +458,7 @@ def _integrate_one(
             rigid_body_terms_into(model_mass, model_inertia, robot.gravity, full_velocity, rate_matrix, rate_matrix_dot,
                                   full_mass_matrix, full_bias)
             restrict_to_class_into(full_mass_matrix, full_bias, coordinates, model_mass_matrix, model_bias)
-            if cable_count == dof_count:
+            if distribution is None:  # as many cables as DOFs: numba compiles this branch alone
                 solved = motor_torque_command_into(
                     model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
                     rotor_inertia, viscous_friction, transposed_factors, pivots, model_tension, torque,
@@ -671,12 +669,14 @@ def _integrate_share(
     model_inertia: np.ndarray,
     record_every: int,
     out: BatchOutput,
+    distribution: DistributionWorkspace | None,
 ) -> None:
-    """Integrate elements first, first + stride, … of the batch (one thread's share)."""
+    """Integrate elements first, first + stride, … of the batch (one thread's share), with the thread's tension
+    distribution workspace (None for as many cables as DOFs)."""
     for element in range(first, initial_state.shape[0], stride):
         _integrate_one(element, initial_state[element], n_steps, robot, controller, limits, excitation,
                        plant_mass[element], plant_inertia[element], model_mass[element], model_inertia[element],
-                       record_every, out)
+                       record_every, out, distribution)
 
 
 def integrate_batch(
@@ -715,14 +715,25 @@ def integrate_batch(
     arguments = (initial_state, n_steps, robot, controller, limits, excitation, plant_mass, plant_inertia,
                  model_mass, model_inertia, record_every, out)
     if threads == 1:
-        _integrate_share(0, 1, *arguments)
+        _integrate_share(0, 1, *arguments, _distribution_workspace(robot))
         return
     with ThreadPoolExecutor(max_workers=threads) as pool:
         shares = [
-            pool.submit(_integrate_share, first, threads, *_private_inputs(arguments)) for first in range(threads)
+            pool.submit(_integrate_share, first, threads, *_private_inputs(arguments), _distribution_workspace(robot))
+            for first in range(threads)
         ]
         for finished in shares:
             finished.result()
+
+
+def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
+    """One thread's tension-distribution buffers, or None when the robot has as many cables as DOFs.
+
+    None is a type of its own to numba: the kernel is then compiled without the distribution (whose fallbacks
+    are most of its machine code), so a 6 × 6 robot's first run compiles only what it runs.
+    """
+    dof_count, cable_count = robot.coordinates.shape[0], robot.base_points.shape[0]
+    return None if cable_count == dof_count else new_distribution_workspace(dof_count, cable_count)
 
 
 def _private_inputs(arguments: tuple) -> tuple:
