@@ -6,14 +6,16 @@
   signal handler until it returns. `run_interruptibly(work)` therefore runs long work in a worker thread while
   the main thread waits in short slices, so the handler runs within a fraction of a second. The abandoned work
   goes on in the background until the process ends (`abandoned_work()` tells `cli.main` to end it at once).
-* An exception raised while h5py is in a callback is printed as "Exception ignored in ..." and dropped. The
-  handler therefore also records the signal, and `raise_if_interrupted()` (called after each write) raises it
-  again.
+* An exception raised while h5py is in a callback (a weakref finalizer) is dropped, and Python prints it as
+  "Exception ignored in ...". The handler therefore also records the signal, `raise_if_interrupted()` (called
+  after each write) raises it again, and while the handlers are installed such a dropped `Interrupted` is not
+  printed: the command's one line says what happened.
 """
 
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -48,6 +50,16 @@ def _raise_interrupted(signal_number: int, _frame: object) -> None:
     raise Interrupted(signal_number)
 
 
+def _quiet_about_interruptions(default_hook: Callable) -> Callable:
+    """An unraisable-exception hook that drops a recorded `Interrupted` silently and reports anything else."""
+
+    def hook(unraisable: sys.UnraisableHookArgs) -> None:
+        if not isinstance(unraisable.exc_value, Interrupted):
+            default_hook(unraisable)
+
+    return hook
+
+
 @contextmanager
 def handling_interrupts() -> Iterator[None]:
     """Raise `Interrupted` on SIGINT and SIGTERM inside the block (main thread only; a no-op elsewhere)."""
@@ -57,9 +69,12 @@ def handling_interrupts() -> Iterator[None]:
         return
     _pending = None
     previous = {number: signal.signal(number, _raise_interrupted) for number in EXIT_CODES}
+    previous_hook = sys.unraisablehook
+    sys.unraisablehook = _quiet_about_interruptions(previous_hook)
     try:
         yield
     finally:
+        sys.unraisablehook = previous_hook
         for number, handler in previous.items():
             signal.signal(number, handler)
 
