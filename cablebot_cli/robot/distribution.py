@@ -40,7 +40,12 @@ from typing import NamedTuple
 import numpy as np
 
 from cablebot_cli.jit import compiled, compiled_inline
-from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
+from cablebot_cli.robot.linalg import (
+    cholesky_factor_leading_in_place,
+    cholesky_solve_leading_in_place,
+    lu_factor_in_place,
+    lu_solve_in_place,
+)
 
 DISTRIBUTION_QUADRATIC = 0
 DISTRIBUTION_CLOSED_FORM = 1
@@ -120,50 +125,18 @@ def new_distribution_workspace(n_dof: int, n_cables: int) -> DistributionWorkspa
 
 
 # ---------------------------------------------------------------------------------------------------------------
-# Small dense linear algebra with the size as an argument (robot/linalg.py is fixed at 6×6).
+# Cholesky of a leading block, singular to working precision below PIVOT_TOLERANCE of its largest diagonal.
 
 
 @compiled_inline
 def _cholesky_factor_leading(matrix: np.ndarray, size: int) -> bool:
-    """Overwrite the lower triangle of the leading size×size block of the symmetric `matrix` with L, A = L Lᵀ,
-    the diagonal holding 1/l_ii (as in linalg.cholesky_factor_in_place).
-
-    Returns False when a pivot is at most PIVOT_TOLERANCE times the largest diagonal entry: the matrix is
-    singular to working precision (for a Gram matrix, its vectors do not span).
-    """
+    """linalg's Cholesky of the leading size×size block of `matrix`, refusing (False) a pivot at most
+    PIVOT_TOLERANCE times the largest diagonal entry: singular to working precision (for a Gram matrix, its
+    vectors do not span)."""
     largest_diagonal = 0.0
     for k in range(size):
         largest_diagonal = max(largest_diagonal, matrix[k, k])
-    smallest_pivot = PIVOT_TOLERANCE * largest_diagonal
-    for col in range(size):
-        diagonal = matrix[col, col]
-        for k in range(col):
-            diagonal -= matrix[col, k] * matrix[col, k]
-        if not diagonal > smallest_pivot:
-            return False
-        inverse_diagonal = 1.0 / np.sqrt(diagonal)
-        matrix[col, col] = inverse_diagonal
-        for row in range(col + 1, size):
-            accumulated = matrix[row, col]
-            for k in range(col):
-                accumulated -= matrix[row, k] * matrix[col, k]
-            matrix[row, col] = accumulated * inverse_diagonal
-    return True
-
-
-@compiled_inline
-def _cholesky_solve_leading(factor: np.ndarray, rhs: np.ndarray, size: int) -> None:
-    """Overwrite rhs[:size] with the solution of A x = rhs, given A's factor from `_cholesky_factor_leading`."""
-    for row in range(size):
-        accumulated = rhs[row]
-        for k in range(row):
-            accumulated -= factor[row, k] * rhs[k]
-        rhs[row] = accumulated * factor[row, row]
-    for row in range(size - 1, -1, -1):
-        accumulated = rhs[row]
-        for k in range(row + 1, size):
-            accumulated -= factor[k, row] * rhs[k]
-        rhs[row] = accumulated * factor[row, row]
+    return cholesky_factor_leading_in_place(matrix, size, PIVOT_TOLERANCE * largest_diagonal)
 
 
 @compiled_inline
@@ -314,7 +287,7 @@ def _minimum_norm_start_into(
     _weighted_normal_matrix(jacobian, weights, False, tensions, lower, upper, 1.0, matrix)
     if not _cholesky_factor_leading(matrix, n_dof):
         return -1
-    _cholesky_solve_leading(matrix, multiplier, n_dof)
+    cholesky_solve_leading_in_place(matrix, multiplier, n_dof)
     _dual_value_into(jacobian, target, lower, upper, weights, multiplier, tensions)
     return 1 if _relative_residual(jacobian, force, tensions, work.residual) <= NEWTON_TOLERANCE else 0
 
@@ -360,7 +333,7 @@ def _dual_newton_into(
             break
         for j in range(n_dof):
             step[j] = residual[j]
-        _cholesky_solve_leading(matrix, step, n_dof)
+        cholesky_solve_leading_in_place(matrix, step, n_dof)
         slope = 0.0
         for j in range(n_dof):
             slope += residual[j] * step[j]
@@ -476,7 +449,7 @@ def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: D
                     matrix[k, col] = product
             solved = _cholesky_factor_leading(matrix, free_count)
             if solved:
-                _cholesky_solve_leading(matrix, rhs, free_count)
+                cholesky_solve_leading_in_place(matrix, rhs, free_count)
                 for k in range(free_count):
                     candidate[free[k]] = rhs[k]
             if first_pass == 0:
@@ -599,7 +572,7 @@ def _primal_active_set_into(
             return
         for j in range(n_dof):
             multiplier[j] = target[j]
-        _cholesky_solve_leading(basis, multiplier, n_dof)
+        cholesky_solve_leading_in_place(basis, multiplier, n_dof)
         fraction = 1.0
         blocking = -1
         blocking_at_lower = False
@@ -753,7 +726,7 @@ def _closed_form_into(
     step = work.step
     for j in range(n_dof):
         step[j] = work.residual[j]
-    _cholesky_solve_leading(matrix, step, n_dof)
+    cholesky_solve_leading_in_place(matrix, step, n_dof)
     for i in range(n_cables):
         correction = 0.0
         for j in range(n_dof):

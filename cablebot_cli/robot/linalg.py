@@ -97,18 +97,17 @@ def one_norm_condition(matrix: np.ndarray, factors: np.ndarray, pivots: np.ndarr
 
 
 @compiled_inline
-def cholesky_factor_in_place(matrix: np.ndarray) -> bool:
-    """Overwrite the lower triangle of the symmetric positive definite `matrix` (n×n) with L, A = L Lᵀ,
+def cholesky_factor_leading_in_place(matrix: np.ndarray, size: int, smallest_pivot: float) -> bool:
+    """Overwrite the lower triangle of the leading size×size block of the symmetric `matrix` with L, A = L Lᵀ,
     except that the diagonal holds the reciprocals 1/l_ii (see `lu_factor_in_place` for why).
 
-    Returns False when a pivot is not positive (the matrix is not positive definite).
+    Returns False when a pivot is not above `smallest_pivot` (0: the block is not positive definite).
     """
-    size = matrix.shape[0]
     for col in range(size):
         diagonal = matrix[col, col]
         for k in range(col):
             diagonal -= matrix[col, k] * matrix[col, k]
-        if not diagonal > 0.0:
+        if not diagonal > smallest_pivot:
             return False
         inverse_diagonal = 1.0 / np.sqrt(diagonal)
         matrix[col, col] = inverse_diagonal
@@ -121,9 +120,9 @@ def cholesky_factor_in_place(matrix: np.ndarray) -> bool:
 
 
 @compiled_inline
-def cholesky_solve_in_place(factor: np.ndarray, rhs: np.ndarray) -> None:
-    """Overwrite `rhs` (n,) with the solution of A x = rhs, given the factor from `cholesky_factor_in_place`."""
-    size = rhs.shape[0]
+def cholesky_solve_leading_in_place(factor: np.ndarray, rhs: np.ndarray, size: int) -> None:
+    """Overwrite rhs[:size] with the solution of A x = rhs, given the factor of A's leading size×size block from
+    `cholesky_factor_leading_in_place`."""
     for row in range(size):
         accumulated = rhs[row]
         for k in range(row):
@@ -134,3 +133,16 @@ def cholesky_solve_in_place(factor: np.ndarray, rhs: np.ndarray) -> None:
         for k in range(row + 1, size):
             accumulated -= factor[k, row] * rhs[k]
         rhs[row] = accumulated * factor[row, row]
+
+
+@compiled_inline
+def cholesky_factor_in_place(matrix: np.ndarray) -> bool:
+    """`cholesky_factor_leading_in_place` of the whole symmetric positive definite `matrix` (n×n); False when a
+    pivot is not positive."""
+    return cholesky_factor_leading_in_place(matrix, matrix.shape[0], 0.0)
+
+
+@compiled_inline
+def cholesky_solve_in_place(factor: np.ndarray, rhs: np.ndarray) -> None:
+    """Overwrite `rhs` (n,) with the solution of A x = rhs, given the factor from `cholesky_factor_in_place`."""
+    cholesky_solve_leading_in_place(factor, rhs, rhs.shape[0])
