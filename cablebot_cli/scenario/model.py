@@ -1,0 +1,169 @@
+"""The top-level `Scenario`: its sections, the checks across them, its YAML echo and the JSON Schema.
+
+A `Scenario` is frozen, fully validated and in SI units; it is the only thing that crosses from input to
+computation. Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of docs/model.md §1.1: origin at
+the base centroid, z pointing DOWN from the base plane [R1], so the floor lies at z = robot.frame_height.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Iterator, Sequence
+from typing import Annotated, Any
+
+import yaml
+from pydantic import Field, StrictStr, model_validator
+
+from cablebot_cli.presets import ROBOT_PRESETS
+from cablebot_cli.robot.classes import RobotClass
+from cablebot_cli.scenario.controller import Controller
+from cablebot_cli.scenario.disturbance import Disturbance, NoDisturbance
+from cablebot_cli.scenario.fields import MAX_DOFS, FieldError, Section
+from cablebot_cli.scenario.robot import Payload, Robot
+from cablebot_cli.scenario.simulation import Dlcc, Limits, Simulation
+from cablebot_cli.scenario.trajectory import Trajectory
+
+
+class Scenario(Section):
+    """A complete, validated scenario: what to simulate and which constraints to check."""
+
+    name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")] = Field(
+        description="Scenario name (letters, digits, '_', '.', '-'), used in output file names."
+    )
+    description: StrictStr = Field("", description="Free text describing the scenario.")
+    robot: Robot = Field(description="The robot: a preset name (e.g. icasbot) or an explicit mapping.")
+    payload: Payload = Field(Payload(), description="The payload carried by the plant.")
+    controller: Controller = Field(description="The controller.")
+    trajectory: Trajectory = Field(description="The reference trajectory, selected by `kind`.")
+    disturbance: Disturbance = Field(NoDisturbance(), description="The disturbance, selected by `kind`.")
+    simulation: Simulation = Field(Simulation(), description="Integration settings.")
+    limits: Limits = Field(Limits(), description="Constraints and divergence bounds.")
+    dlcc: Dlcc | None = Field(None, description="Settings of a DLCC payload search; null = no search requested.")
+
+    @property
+    def duration(self) -> float:
+        """Simulated time, s: simulation.duration, or else the trajectory's duration."""
+        return self.trajectory.duration if self.simulation.duration is None else self.simulation.duration
+
+    def to_yaml(self) -> str:
+        """The fully resolved scenario (presets expanded, every default filled) as YAML `load_scenario` accepts."""
+        return yaml.dump(
+            self.model_dump(mode="json"), Dumper=_ScenarioDumper, sort_keys=False, allow_unicode=True, width=120
+        )
+
+    def sha256(self) -> str:
+        """Hex SHA-256 digest of `to_yaml()`: equal digests mean equal resolved scenarios."""
+        return hashlib.sha256(self.to_yaml().encode("utf-8")).hexdigest()
+
+    @classmethod
+    def from_yaml(cls, text: str, source: str = "<string>", overrides: Sequence[str] = ()) -> Scenario:
+        """Validate scenario YAML text (e.g. a result file's `scenario_yaml`); `source` names it in errors."""
+        # Imported here: the loader builds a `Scenario`, so it imports this module.
+        from cablebot_cli.scenario.loader import scenario_from_text
+
+        return scenario_from_text(text, source, overrides)
+
+    @property
+    def robot_class(self) -> RobotClass:
+        return self.robot.robot_class
+
+    @model_validator(mode="after")
+    def _check_class_sizes(self) -> Scenario:
+        """Every per-DOF list has the class's n entries and every per-motor list the robot's m."""
+        robot_class = self.robot.robot_class
+        dof_wanted = (robot_class.dof_count, f"one per DOF of a {self.robot.kind} robot: {', '.join(robot_class.dof_names)}")
+        motor_wanted = (self.robot.cable_count, "one per cable, in cable order")
+        for path, value, (count, meaning) in self._sized_values(dof_wanted, motor_wanted):
+            if isinstance(value, tuple) and len(value) != count:
+                raise FieldError(path, f"expected {count} values ({meaning}), got {len(value)}")
+        if self.trajectory.kind == "circle":
+            if robot_class.planar and self.trajectory.plane != "xz":
+                raise FieldError(
+                    ("trajectory", "plane"),
+                    f"expected 'xz' for a {self.robot.kind} robot (it moves in the vertical x-z plane), found "
+                    f"{self.trajectory.plane!r}",
+                )
+            if robot_class.planar and self.trajectory.center[1] != 0.0:
+                raise FieldError(
+                    ("trajectory", "center"),
+                    f"expected y = 0 for a {self.robot.kind} robot, found y = {self.trajectory.center[1]} m",
+                )
+        return self
+
+    def _sized_values(self, per_dof: tuple, per_motor: tuple) -> Iterator[tuple[tuple, Any, tuple]]:
+        """(path, value, wanted) of every field whose count depends on the robot."""
+        gains = self.controller.gains
+        for name in type(gains).model_fields:
+            if name != "design":
+                yield ("controller", "gains", name), getattr(gains, name), per_dof
+        yield ("controller", "tension_weights"), self.controller.tension_weights, per_motor
+        if self.trajectory.kind != "circle":
+            for path, pose in self.trajectory._key_poses():
+                yield ("trajectory", *path), pose, per_dof
+        for name in ("initial_pose", "initial_velocity"):
+            yield ("simulation", name), getattr(self.simulation, name), per_dof
+        yield ("limits", "dof_error"), self.limits.dof_error, per_dof
+        disturbance = self.disturbance
+        for name in getattr(disturbance, "per_dof_fields", ()):
+            yield ("disturbance", name), getattr(disturbance, name), per_dof
+        for name in getattr(disturbance, "per_motor_fields", ()):
+            yield ("disturbance", name), getattr(disturbance, name), per_motor
+
+    @model_validator(mode="after")
+    def _check_workspace(self) -> Scenario:
+        coordinates = self.robot.robot_class.coordinates
+        poses = [(("trajectory", *path), pose) for path, pose in self.trajectory._key_poses()]
+        if self.trajectory.kind != "circle":
+            poses = [(path, _full_pose(pose, coordinates)) for path, pose in poses]
+        if self.simulation.initial_pose is not None:
+            poses.append((("simulation", "initial_pose"), _full_pose(self.simulation.initial_pose, coordinates)))
+        for path, pose in poses:
+            problem = _workspace_problem(pose, self.robot.frame_height, self.limits.max_pitch)
+            if problem:
+                raise FieldError(path, problem)
+        return self
+
+
+class _ScenarioDumper(yaml.SafeDumper):
+    """SafeDumper that writes lists of numbers on one line (`[0.0, 0.0, 0.45]`) and mappings as blocks."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, items: list) -> yaml.Node:
+    of_scalars = not any(isinstance(item, (list, dict)) for item in items)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", items, flow_style=of_scalars)
+
+
+_ScenarioDumper.add_representer(list, _represent_list)
+
+
+def _full_pose(pose: Sequence[float], coordinates: Sequence[int]) -> tuple[float, ...]:
+    """The full X (6,) of a class's pose, the coordinates it lacks at zero."""
+    full = [0.0] * MAX_DOFS
+    for value, coordinate in zip(pose, coordinates):
+        full[coordinate] = value
+    return tuple(full)
+
+
+def _workspace_problem(pose: Sequence[float], frame_height_m: float, max_pitch_rad: float) -> str | None:
+    """Why `pose` (frame F, z down) lies outside the workspace, or None when it lies inside."""
+    z_m, pitch_rad = pose[2], pose[4]
+    if not 0.0 < z_m < frame_height_m:
+        return f"z = {z_m} m is outside the workspace (0 < z < {frame_height_m:g} m)"
+    if abs(pitch_rad) >= max_pitch_rad:
+        return (
+            f"pitch θ = {pitch_rad} rad is outside the workspace (|θ| < limits.max_pitch = {max_pitch_rad:.4g} rad)"
+        )
+    return None
+
+
+def scenario_json_schema() -> dict:
+    """JSON Schema (draft 2020-12) of the scenario file, with every field's description and unit.
+
+    The `robot` section also accepts a preset name, which the loader expands before validation.
+    """
+    schema = Scenario.model_json_schema()
+    robot = schema["properties"]["robot"]
+    explicit_robot = {key: value for key, value in robot.items() if key != "description"}
+    preset_name = {"type": "string", "enum": sorted(ROBOT_PRESETS), "description": "Name of a robot preset."}
+    schema["properties"]["robot"] = {"description": robot["description"], "anyOf": [explicit_robot, preset_name]}
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema", **schema}
