@@ -127,9 +127,7 @@ def _global_options(
 @app.command()
 def validate(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
     """Check a scenario file as `simulate` (and `dlcc`, with a dlcc section) would; print warnings and a summary."""
-    from cablebot_cli.scenario import load_scenario
-
-    scenario = load_scenario(scenario_file, overrides or ())
+    scenario = _load_scenario(scenario_file, overrides, quiet=False)
     commands = ("simulate", "dlcc") if scenario.dlcc is not None else ("simulate",)
     reports = [_preflight(scenario, command, scenario_file, quiet=True) for command in commands]
     for warning in dict.fromkeys(warning for report in reports for warning in report.warnings):
@@ -190,9 +188,8 @@ def simulate(
 ) -> None:
     """Run the closed loop of a scenario and write the HDF5 result and its summary tables."""
     from cablebot_cli.jobs import simulate_to_file
-    from cablebot_cli.scenario import load_scenario
 
-    scenario = load_scenario(scenario_file, overrides or ())
+    scenario = _load_scenario(scenario_file, overrides, quiet)
     _preflight(scenario, "simulate", scenario_file, quiet)
     _announce_compile(quiet)
     _report_job(simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file)), quiet)
@@ -202,9 +199,8 @@ def simulate(
 def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
     """Print the controller gains of every DOF: k_p, k_d, the SMC λ and k (Eq. 20) and the closed-loop poles."""
     from cablebot_cli.controllers.design import design_gains
-    from cablebot_cli.scenario import load_scenario
 
-    scenario = load_scenario(scenario_file, overrides or ())
+    scenario = _load_scenario(scenario_file, overrides, quiet=False)
     try:
         gain_set = design_gains(scenario.controller, scenario.robot_class)
     except InputError as error:
@@ -227,9 +223,8 @@ def dlcc(
 ) -> None:
     """Search the Dynamic Load Carrying Capacity of a scenario (its `dlcc` section) and write the result."""
     from cablebot_cli.jobs import dlcc_to_file
-    from cablebot_cli.scenario import load_scenario
 
-    scenario = load_scenario(scenario_file, overrides or ())
+    scenario = _load_scenario(scenario_file, overrides, quiet)
     _preflight(scenario, "dlcc", scenario_file, quiet)
     _announce_compile(quiet)
     with _progress_bar(quiet) as progress:
@@ -242,8 +237,9 @@ def statics(
     scenario_file: ScenarioArgument,
     pose: Annotated[
         str | None,
-        typer.Option("--pose", help="Pose at rest, one value per DOF of the robot class, e.g. '0, 0, 0.45, 0, 0, 0' "
-                     "(default: the scenario's start pose).", show_default=False),
+        typer.Option("--pose", help="Pose at rest in frame F (z down, also for a frame: z_up file), one value per "
+                     "DOF of the robot class, e.g. '0, 0, 0.45, 0, 0, 0' (default: the scenario's start pose).",
+                     show_default=False),
     ] = None,
     payload: Annotated[
         float | None,
@@ -254,10 +250,9 @@ def statics(
     """Print the tensions, motor torques and verdict that hold the robot at rest at one pose."""
     from cablebot_cli.jobs import static_capacity_of
     from cablebot_cli.statics import statics_of
-    from cablebot_cli.scenario import load_scenario
     from cablebot_cli.summary import format_table, statics_summary
 
-    scenario = load_scenario(scenario_file, overrides or ())
+    scenario = _load_scenario(scenario_file, overrides, quiet=False)
     equilibrium = statics_of(scenario, None if pose is None else _parse_pose(pose), payload)
     capacity = static_capacity_of(scenario, equilibrium.pose)
     typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
@@ -542,6 +537,19 @@ def main() -> None:
         except Interrupted as interruption:
             typer.echo(f"interrupted by {interruption.signal.name}; no output written", err=True)
             sys.exit(interruption.exit_code)
+
+
+def _load_scenario(scenario_file: Path, overrides: list[str] | None, quiet: bool) -> Scenario:
+    """The validated scenario of a file; unless `quiet`, one `note:` line on stderr when it was converted from
+    `frame: z_up`."""
+    from cablebot_cli.scenario import load_scenario
+
+    # Positional arguments only, as the tests' stand-ins for load_scenario take them.
+    return load_scenario(scenario_file, overrides or (), None if quiet else _print_note)
+
+
+def _print_note(line: str) -> None:
+    typer.echo(f"note: {line}", err=True)
 
 
 def _preflight(scenario: Scenario, command: str, scenario_file: Path, quiet: bool) -> PreflightReport:

@@ -81,7 +81,8 @@ def _frame_warnings(scenario: Scenario) -> Iterator[str]:
         yield (
             f"robot.cables: the base_point of cable(s) {', '.join(map(str, below))} lies at or below the platform "
             f"(z ≥ {start_z:g} m in frame F, where z points down from the base plane): those cables would push, not "
-            "pull. Check that the anchors are not given in a z-up frame (docs/model.md §1.1)"
+            "pull. Check that the anchors are not given in a z-up frame (a z-up file needs frame: z_up, docs/model.md "
+            "§1.1)"
         )
 
 

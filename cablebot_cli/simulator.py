@@ -206,7 +206,9 @@ def reference_samples(scenario: Scenario, times: np.ndarray) -> ReferenceSamples
     trajectory = scenario.trajectory
     coordinates = list(scenario.robot_class.coordinates)
     if trajectory.kind == "circle":
-        full = circle_reference(times, trajectory.center, trajectory.radius, trajectory.duration, trajectory.plane)
+        full = circle_reference(
+            times, trajectory.center, trajectory.radius, trajectory.duration, trajectory.plane, trajectory.sense
+        )
     elif trajectory.kind == "set_point":
         full = set_point_reference(times, _full_pose(trajectory.target, coordinates))
     else:

@@ -65,15 +65,21 @@ CIRCLE_PLANES = {"xy": 1, "xz": 2}
 """Plane of a circle → the coordinate of X that carries its ρ sin ϑ (the other is always x)."""
 
 
+CIRCLE_SENSES = {"positive": 1.0, "negative": -1.0}
+"""Sense of a circle → the sign s of its ρ sin ϑ: positive turns from +x towards the plane's second axis of F."""
+
+
 def circle_reference(
-    times: ArrayLike, center: ArrayLike, radius: float, duration: float, plane: str = "xy"
+    times: ArrayLike, center: ArrayLike, radius: float, duration: float, plane: str = "xy", sense: str = "positive"
 ) -> ReferenceSamples:
     """One circle, rest to rest, zero orientation (Table 1, docs/model.md §5).
 
-    x = c_x + ρ cos ϑ and, in the plane `xy` (horizontal, Table 1), y = c_y + ρ sin ϑ, or in the plane `xz`
-    (vertical), z = c_z + ρ sin ϑ; the third coordinate stays at the centre's. The phase ϑ goes from 0 to 2π
-    under constant angular acceleration for the first half of `duration` and constant deceleration for the
-    second half. The path starts and ends at the centre + (ρ, 0, 0); the peak speed 4πρ/T is reached at T/2.
+    x = c_x + ρ cos ϑ and, in the plane `xy` (horizontal, Table 1), y = c_y + s ρ sin ϑ, or in the plane `xz`
+    (vertical), z = c_z + s ρ sin ϑ; the third coordinate stays at the centre's. The sign s is +1 for the sense
+    `positive` (ϑ turns from +x towards +y, or +z) and −1 for `negative`, the mirror image of the positive circle
+    in its second axis. The phase ϑ goes from 0 to 2π under constant angular acceleration for the first half of
+    `duration` and constant deceleration for the second half. The path starts and ends at the centre + (ρ, 0, 0);
+    the peak speed 4πρ/T is reached at T/2.
 
     Parameters
     ----------
@@ -86,6 +92,7 @@ def circle_reference(
     duration : float
         T, s; > 0.
     plane : "xy" or "xz"
+    sense : "positive" or "negative"
 
     Returns
     -------
@@ -97,6 +104,7 @@ def circle_reference(
     sine_axis = CIRCLE_PLANES[plane]
     phase, rate, phase_acceleration = _bang_bang_phase(times, duration, 2.0 * np.pi)
     cos_phase, sin_phase = np.cos(phase), np.sin(phase)
+    sense_sign = CIRCLE_SENSES[sense]
     centripetal = radius * rate**2
     tangential = radius * phase_acceleration
     pose = np.zeros(times.shape + (POSE_SIZE,))
@@ -104,11 +112,11 @@ def circle_reference(
     acceleration = np.zeros_like(pose)
     pose[..., :3] = center
     pose[..., 0] = center[0] + radius * cos_phase
-    pose[..., sine_axis] = center[sine_axis] + radius * sin_phase
+    pose[..., sine_axis] = center[sine_axis] + sense_sign * radius * sin_phase
     velocity[..., 0] = -radius * rate * sin_phase
-    velocity[..., sine_axis] = radius * rate * cos_phase
+    velocity[..., sine_axis] = sense_sign * radius * rate * cos_phase
     acceleration[..., 0] = -centripetal * cos_phase - tangential * sin_phase
-    acceleration[..., sine_axis] = -centripetal * sin_phase + tangential * cos_phase
+    acceleration[..., sine_axis] = sense_sign * (-centripetal * sin_phase + tangential * cos_phase)
     return ReferenceSamples(pose, velocity, acceleration)
 
 

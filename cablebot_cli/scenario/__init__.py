@@ -2,12 +2,14 @@
 
 A `Scenario` is frozen, fully validated and in SI units; it is the only thing that crosses from input to
 computation. Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of docs/model.md §1.1: origin at
-the base centroid, z pointing DOWN from the base plane [R1], so the floor lies at z = robot.frame_height.
+the base centroid, z pointing DOWN from the base plane [R1], so the floor lies at z = robot.frame_height; a file
+with `frame: z_up` is converted to F while it is validated.
 
 The modules, by job: `fields` (field types and the base section), `robot`, `controller`, `trajectory`,
 `disturbance` and `simulation` (the sections), `model` (the top-level `Scenario`, its echo and JSON Schema),
-`yaml_reading` (YAML text with its defences against hostile input), `overrides` (`--set`), `origins` and
-`messages` (where a bad value is and the one-paragraph message about it), and `loader` (`load_scenario`).
+`frames` (a `frame: z_up` file converted to frame F), `yaml_reading` (YAML text with its defences against hostile
+input), `overrides` (`--set`), `origins` and `messages` (where a bad value is and the one-paragraph message about
+it), and `loader` (`load_scenario`).
 
 Defaults live in the section models, once. This package stays light (pydantic, PyYAML, numpy; never numba, scipy
 or h5py), so that `cablebot schema` and reading a scenario never pay for the kernel.

@@ -31,7 +31,9 @@ class AccelerationDisturbance(Section):
     kind: Literal["acceleration"] = Field("acceleration", description="Selects a sinusoidal acceleration per DOF.")
     per_dof_fields: ClassVar[tuple[str, ...]] = ("amplitude", "frequency", "phase")
     amplitude: PerDof = Field(
-        0.5, description="Amplitude A_j, m/s² (x, y, z) or rad/s² (angles); one value or one per DOF."
+        0.5,
+        description="Amplitude A_j, m/s² (x, y, z) or rad/s² (angles); one value or one per DOF. With frame: z_up "
+        "in the z-up frame, converted as (x, −y, −z, ψ, −θ, −φ) (frequency and phase do not change).",
     )
     frequency: PerDof = Field(5.0, description="Angular frequency ω_j, rad/s; one value or one per DOF.")
     phase: PerDof = Field(0.0, description="Phase φ_j, rad; one value or one per DOF.")

@@ -3,6 +3,8 @@
 A `Scenario` is frozen, fully validated and in SI units; it is the only thing that crosses from input to
 computation. Poses are X = (x, y, z [m], ψ, θ, φ [rad]) in frame F of docs/model.md §1.1: origin at
 the base centroid, z pointing DOWN from the base plane [R1], so the floor lies at z = robot.frame_height.
+Data written with `frame: z_up` is validated in that frame and converted to F as part of its validation
+(frames.py), so every `Scenario` holds F values and says `frame: z_down`.
 """
 
 from __future__ import annotations
@@ -12,13 +14,16 @@ from collections.abc import Iterator, Sequence
 from typing import Annotated, Any
 
 import yaml
-from pydantic import Field, StrictStr, model_validator
+from pydantic import Field, ModelWrapValidatorHandler, StrictStr, ValidationError, ValidationInfo, model_validator
 
 from cablebot_cli.presets import ROBOT_PRESETS
 from cablebot_cli.robot.classes import RobotClass
 from cablebot_cli.scenario.controller import Controller
 from cablebot_cli.scenario.disturbance import Disturbance, NoDisturbance
 from cablebot_cli.scenario.fields import MAX_DOFS, FieldError, Section
+from cablebot_cli.scenario.frames import GIVEN_IN_FRAME_F, InputFrame, scenario_data_in_frame_f, z_up_rule
+from cablebot_cli.scenario.messages import validation_message
+from cablebot_cli.scenario.origins import DataPath, Origins
 from cablebot_cli.scenario.robot import Payload, Robot
 from cablebot_cli.scenario.simulation import Dlcc, Limits, Simulation
 from cablebot_cli.scenario.trajectory import Trajectory
@@ -31,6 +36,14 @@ class Scenario(Section):
         description="Scenario name (letters, digits, '_', '.', '-'), used in output file names."
     )
     description: StrictStr = Field("", description="Free text describing the scenario.")
+    frame: InputFrame = Field(
+        "z_down",
+        description="Frame of every point, pose, velocity and signed per-DOF value in this file: z_down = frame F "
+        "(origin at the base centroid, z down, floor at z = robot.frame_height H); z_up = origin on the floor below "
+        "the base centroid, z up, converted to F on load: " + z_up_rule() + ". "
+        "A robot preset is in F already and is not converted (docs/model.md §1.1). The loaded scenario and its "
+        "echo are in F (frame: z_down).",
+    )
     robot: Robot = Field(description="The robot: a preset name (e.g. icasbot) or an explicit mapping.")
     payload: Payload = Field(Payload(), description="The payload carried by the plant.")
     controller: Controller = Field(description="The controller.")
@@ -122,6 +135,30 @@ class Scenario(Section):
             if problem:
                 raise FieldError(path, problem)
         return self
+
+    @model_validator(mode="wrap")
+    @classmethod
+    def _convert_to_frame_f(
+        cls, data: Any, handler: ModelWrapValidatorHandler[Scenario], info: ValidationInfo
+    ) -> Scenario:
+        # Defined last, so that it wraps every other check: they run in the file's frame first (see frames.py).
+        scenario = handler(data)
+        if scenario.frame == "z_down":
+            return scenario
+        given_in_frame_f = (info.context or {}).get(GIVEN_IN_FRAME_F, _nothing_given_in_frame_f)
+        converted = scenario_data_in_frame_f(scenario, given_in_frame_f)
+        try:
+            return cls.model_validate(converted)
+        except ValidationError as error:
+            # Only rounding can fail here (every check holds in both frames): a value within 1 ulp of a bound.
+            problem = validation_message(error, converted, Origins("in frame F", {}))
+            rule = z_up_rule(scenario.robot.frame_height)
+            raise FieldError(("frame",), f"the values converted from z_up ({rule}) fail a check {problem}") from None
+
+
+def _nothing_given_in_frame_f(path: DataPath) -> bool:
+    """Without a loader's context every value of a z_up scenario is in U."""
+    return False
 
 
 class _ScenarioDumper(yaml.SafeDumper):

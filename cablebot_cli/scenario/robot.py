@@ -30,10 +30,12 @@ class Cable(Section):
     """One cable: where it leaves the base and where it attaches to the platform."""
 
     base_point: Point3 = Field(
-        description="Exit point A_i of the cable on the base, in frame F (z down from the base plane [R1]), m."
+        description="Exit point A_i of the cable on the base, in frame F (z down from the base plane [R1]), m. With "
+        "frame: z_up in the z-up frame (floor at z = 0), converted as (x, −y, H − z); a preset's points are in F."
     )
     platform_point: Point3 = Field(
-        description="Attachment point b_i on the platform, in the body frame relative to the centre of mass, m."
+        description="Attachment point b_i on the platform, in the body frame relative to the centre of mass, m. With "
+        "frame: z_up in a z-up body frame, converted as (x, −y, −z)."
     )
 
 

@@ -27,12 +27,14 @@ class Simulation(Section):
     initial_pose: Pose | None = Field(
         None,
         description="Initial pose X(0) in frame F (z down [R1]), one value per DOF of the robot class (spatial: "
-        "x, y, z in m, ψ, θ, φ in rad); null = the reference at t = 0 (set_point: its start).",
+        "x, y, z in m, ψ, θ, φ in rad); null = the reference at t = 0 (set_point: its start). With frame: z_up in "
+        "the z-up frame, converted as (x, −y, H − z, ψ, −θ, −φ).",
     )
     initial_velocity: Pose | None = Field(
         None,
         description="Initial velocity Ẋ(0), one value per DOF of the robot class (spatial: ẋ, ẏ, ż in m/s, "
-        "ψ̇, θ̇, φ̇ in rad/s); null = at rest.",
+        "ψ̇, θ̇, φ̇ in rad/s); null = at rest. With frame: z_up in the z-up frame, converted as "
+        "(ẋ, −ẏ, −ż, ψ̇, −θ̇, −φ̇).",
     )
     record_every: PositiveInt = Field(1, description="Keep every n-th integration step in the result file (count).")
 

@@ -14,13 +14,24 @@ class CircleTrajectory(Section):
     """Table 1: one turn of a circle, rest to rest, phase ϑ(t) accelerating then decelerating, angles at zero."""
 
     kind: Literal["circle"] = Field("circle", description="Selects the Table 1 circle.")
-    center: Point3 = Field((0.0, 0.0, 0.45), description="Centre of the circle in frame F (z down [R1]), m.")
+    center: Point3 = Field(
+        (0.0, 0.0, 0.45),
+        description="Centre of the circle in frame F (z down [R1]), m. With frame: z_up in the z-up frame, converted "
+        "as (x, −y, H − z).",
+    )
     radius: PositiveFloat = Field(0.05, description="Radius ρ of the circle, m.")
     duration: PositiveFloat = Field(8.0, description="Time for the full turn, s.")
     plane: Literal["xy", "xz"] = Field(
         "xy",
         description="Plane of the circle: xy = horizontal (x = ρ cos ϑ, y = ρ sin ϑ about the centre, Table 1); "
         "xz = vertical (x = ρ cos ϑ, z = ρ sin ϑ), the one a planar robot can follow.",
+    )
+    sense: Literal["positive", "negative"] = Field(
+        "positive",
+        description="Sense of the turn: positive = ϑ turns from +x towards +y (plane xy) or +z (plane xz); "
+        "negative = the mirror image, y = −ρ sin ϑ (or z = −ρ sin ϑ) about the centre. With frame: z_up it is read "
+        "in the z-up frame and flipped on conversion, so the robot follows the circle as drawn (docs/model.md "
+        "§1.1).",
     )
 
     def _key_poses(self) -> Iterator[tuple[tuple[str, ...], tuple[float, ...]]]:
@@ -37,9 +48,13 @@ class SetPointTrajectory(Section):
     kind: Literal["set_point"] = Field("set_point", description="Selects point-to-point regulation.")
     start: Pose = Field(
         description="Initial pose X(0) in frame F (z down [R1]), one value per DOF of the robot class (spatial: "
-        "x, y, z in m, ψ, θ, φ in rad)."
+        "x, y, z in m, ψ, θ, φ in rad). With frame: z_up in the z-up frame, converted as "
+        "(x, −y, H − z, ψ, −θ, −φ)."
     )
-    target: Pose = Field(description="Constant reference pose X_d in frame F, one value per DOF of the robot class.")
+    target: Pose = Field(
+        description="Constant reference pose X_d in frame F, one value per DOF of the robot class. With "
+        "frame: z_up in the z-up frame, converted as (x, −y, H − z, ψ, −θ, −φ)."
+    )
     duration: PositiveFloat = Field(description="Simulated time, s (docs/model.md §5 uses 15 s).")
 
     def _key_poses(self) -> Iterator[tuple[tuple[str, ...], tuple[float, ...]]]:
@@ -53,7 +68,7 @@ class Waypoint(Section):
     time: NonNegativeFloat = Field(description="Time at which the reference is at rest at `pose`, s.")
     pose: Pose = Field(
         description="Pose in frame F (z down [R1]), one value per DOF of the robot class (spatial: x, y, z in m, "
-        "ψ, θ, φ in rad)."
+        "ψ, θ, φ in rad). With frame: z_up in the z-up frame, converted as (x, −y, H − z, ψ, −θ, −φ)."
     )
 
 
