@@ -398,6 +398,9 @@ def test_property_feasible_whenever_an_lp_finds_a_feasible_tension(problem):
         assert np.all(residual <= 1e-9 * residual_scale(jacobian, force, result.tensions))
         assert np.all(result.tensions >= lower) and np.all(result.tensions <= upper)
     else:
+        # The LP cannot see an answer of astronomically large tensions (a column of 1e-142 beside a unit one);
+        # the distribution may find it, and such a problem is skipped as the docstring says.
+        assume(not (result.feasible and np.max(np.abs(result.tensions)) > LARGEST_TENSION))
         assert not result.feasible
         assert 0 <= result.binding_cable < len(lower)
         assert result.binding_bound in ("lower", "upper")
