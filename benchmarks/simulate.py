@@ -1,19 +1,27 @@
-"""Wall-time figures of the simulation kernel (issue: `cablebot simulate`). Run: python benchmarks/simulate.py
+"""Speed and memory of the simulation kernel, each beside its target. Run: python benchmarks/simulate.py [--yardstick DIR]
 
-Prints, for the shipped Table 1 circle (8 s at dt = 1 ms):
-1. one run in a warm process (best of several),
-2. a batch of 32 payloads in one call (best of several),
-3. `cablebot simulate scenarios/icasbot_circle.yaml` end to end as a fresh process, compiled kernel cached,
-4. the same with an empty kernel cache (the one-time compile after an install);
-and beside them one warm run of each of the other robot classes (8 s at dt = 1 ms): the 8-cable spatial robot
-(tension distribution in the loop), the planar bar on four cables and the planar point mass on three.
+For the shipped Table 1 circle (8 s at dt = 1 ms), in this process unless said otherwise:
 
-Wall times; on a loaded machine the CPU time of the calling thread (`time.thread_time()` around one run, which
-runs in that thread) is the steadier figure, and is printed beside the warm single runs.
+1. one run (best of several, wall and CPU time of the calling thread);
+2. a batch of 32 payloads (0–5 kg) in one call, on every core;
+3. one run of each of the other robot classes and its ratio to the ICaSbot run: the 8-cable spatial robot
+   (tension distribution in the loop), the planar bar on four cables and the planar point mass on three;
+4. the circle DLCC (grid, nominal controller model, E = 0.1 m) and its ratio to one run;
+5. `cablebot simulate scenarios/icasbot_circle.yaml` end to end as a fresh process, with the compiled kernel
+   cached and with an empty cache (the first run after an install);
+6. the peak memory of a fresh `cablebot simulate` of a 600 000-step recorded run, beside the bytes it records
+   (its HDF5 datasets) and beside the same command for a 1-step run (the interpreter and libraries).
+
+`--yardstick DIR` names a directory holding a standalone compiled kernel of the same closed loop
+(`reference_kernel.py`, with `simulate`, `batch_par`, `make_params` and `geometry`); its one run and its batch of
+32 are then timed in this process, beside the project's, and the ratio targets are checked against them.
+Timings on a shared machine vary: compare figures measured back to back.
 """
 
 from __future__ import annotations
 
+import argparse
+import importlib.util
 import os
 import subprocess
 import sys
@@ -22,20 +30,26 @@ import time
 import timeit
 from pathlib import Path
 
+import h5py
 import numpy as np
 
+from cablebot_cli.dlcc import find_dlcc
 from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SCENARIO = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
+DLCC_SCENARIO = REPOSITORY / "scenarios" / "icasbot_circle_dlcc.yaml"
 OTHER_CLASSES = (
-    ("8-cable spatial move", "spatial_8cable_move.yaml"),
-    ("planar bar, 4 cables, circle", "planar_4cable_circle.yaml"),
-    ("planar point, 3 cables, circle", "fig9_planar_point.yaml"),
+    ("8-cable spatial move", "spatial_8cable_move.yaml", 1.61),
+    ("planar bar, 4 cables, circle", "planar_4cable_circle.yaml", 0.98),
+    ("planar point, 3 cables, circle", "fig9_planar_point.yaml", 0.98),
 )
-"""Label and scenario file of each further robot class, all 8 s at dt = 1 ms."""
+"""Label, scenario file and the run's time as a multiple of the ICaSbot run before the constant-size kernel
+(measured back to back at commit 00ddde9: 0.0725, 0.0442 and 0.0442 s against 0.0450 s), all 8 s at dt = 1 ms."""
+MEMORY_STEPS = 600_000
+PAYLOADS = np.linspace(0.0, 5.0, 32)
 
 
 def best_of(function, repeat: int) -> float:
@@ -46,13 +60,13 @@ def best_cpu_of(function, repeat: int) -> float:
     """Least CPU time of the calling thread over `repeat` calls of `function`."""
     best = float("inf")
     for _ in range(repeat):
-        start = time.thread_time()
+        started = time.thread_time()
         function()
-        best = min(best, time.thread_time() - start)
+        best = min(best, time.thread_time() - started)
     return best
 
 
-def one_run_seconds(scenario_path: Path, repeat: int) -> tuple[float, float]:
+def one_run_seconds(scenario_path: Path, repeat: int = 15) -> tuple[float, float]:
     """Best wall and best thread-CPU seconds of one unrecorded run of `scenario_path` in this (warm) process."""
     prepared = prepare(load_scenario(scenario_path))
 
@@ -63,6 +77,30 @@ def one_run_seconds(scenario_path: Path, repeat: int) -> tuple[float, float]:
     return best_of(run, repeat), best_cpu_of(run, repeat)
 
 
+def yardstick_seconds(directory: Path) -> tuple[float, float]:
+    """One run and the batch of 32 of the standalone reference kernel in `directory`, best of several."""
+    specification = importlib.util.spec_from_file_location("reference_kernel", directory / "reference_kernel.py")
+    kernel = importlib.util.module_from_spec(specification)
+    specification.loader.exec_module(kernel)
+    parameters = kernel.make_params()
+    base_points, platform_points = kernel.geometry()
+    start = np.array([0.05, 0, 0.45, 0, 0, 0.0])
+    empty = np.empty((0, 6))
+    platform_mass = 1.1
+
+    def one() -> None:
+        kernel.simulate(platform_mass, 1.0, start, 8.0, 1e-3, parameters, base_points, platform_points, False,
+                        False, empty, empty, empty)
+
+    def batch() -> None:
+        kernel.batch_par(platform_mass + PAYLOADS, 1.0, start, 8.0, 1e-3, parameters, base_points, platform_points,
+                         False)
+
+    one()
+    batch()
+    return best_of(one, 15), best_of(batch, 5)
+
+
 def end_to_end_seconds(cache_directory: str | None) -> float:
     environment = dict(os.environ)
     if cache_directory is not None:
@@ -70,30 +108,88 @@ def end_to_end_seconds(cache_directory: str | None) -> float:
     with tempfile.TemporaryDirectory() as output_directory:
         command = [sys.executable, "-m", "cablebot_cli", "simulate", str(SCENARIO), "-q",
                    "-o", str(Path(output_directory) / "circle.h5")]
-        start = time.perf_counter()
+        started = time.perf_counter()
         subprocess.run(command, check=True, env=environment, cwd=output_directory)
-        return time.perf_counter() - start
+        return time.perf_counter() - started
+
+
+def peak_memory_bytes(steps: int) -> tuple[int, int]:
+    """Peak resident memory of a fresh `cablebot simulate` of the circle integrated for `steps` steps of 1 ms,
+    recording every step, and the bytes of the datasets its HDF5 file holds."""
+    script = (
+        "import resource, sys\n"
+        "from cablebot_cli.cli import main\n"
+        "sys.argv = ['cablebot', *sys.argv[1:]]\n"
+        "try:\n    main()\nexcept SystemExit:\n    pass\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024)\n"
+    )
+    with tempfile.TemporaryDirectory() as output_directory:
+        result_path = Path(output_directory) / "long.h5"
+        command = [sys.executable, "-c", script, "simulate", str(SCENARIO), "-q", "-o", str(result_path),
+                   "--set", f"simulation.duration={steps * 1e-3}", "--set", "limits.position_error=1e3"]
+        finished = subprocess.run(command, check=True, capture_output=True, text=True)
+        peak = int(finished.stdout.strip().splitlines()[-1])
+        with h5py.File(result_path, "r") as result:
+            datasets: list[h5py.Dataset] = []
+            result.visititems(lambda _name, item: datasets.append(item) if isinstance(item, h5py.Dataset) else None)
+            recorded = sum(dataset.size * dataset.dtype.itemsize for dataset in datasets)
+    return peak, recorded
+
+
+def verdict(value: float, target: float) -> str:
+    return "met" if value <= target else "MISSED"
 
 
 def main() -> None:
-    scenario = load_scenario(SCENARIO)
-    prepared = prepare(scenario)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--yardstick", type=Path, help="directory of a standalone reference kernel to time beside")
+    arguments = parser.parse_args()
+
+    prepared = prepare(load_scenario(SCENARIO))
     run_payloads(prepared, [0.0], record=False)  # compile or load the kernel
-    single = best_of(lambda: run_payloads(prepared, [0.0], record=False), repeat=7)
-    single_cpu = best_cpu_of(lambda: run_payloads(prepared, [0.0], record=False), repeat=7)
+    single = best_of(lambda: run_payloads(prepared, [0.0], record=False), repeat=15)
+    single_cpu = best_cpu_of(lambda: run_payloads(prepared, [0.0], record=False), repeat=15)
     recorded = best_of(lambda: run_payloads(prepared, [0.0], record=True), repeat=5)
-    payloads = np.linspace(0.0, 5.0, 32)
-    batch = best_of(lambda: run_payloads(prepared, payloads, record=False), repeat=3)
+    batch = best_of(lambda: run_payloads(prepared, PAYLOADS, record=False), repeat=5)
+    # After the project's figures: the yardstick's parallel batch may leave its worker threads spinning a while.
+    yardstick = yardstick_seconds(arguments.yardstick) if arguments.yardstick else None
+
     print(f"cores: {os.cpu_count()}, steps per run: {prepared.n_steps} (dt = {prepared.time_step:g} s)")
-    print(f"1. one 8 s circle run, warm process:              {single:.4f} s  (CPU {single_cpu:.4f} s; "
-          f"recording every step: {recorded:.4f} s)")
-    print(f"2. batch of 32 payloads in one call:              {batch:.4f} s")
-    for label, file_name in OTHER_CLASSES:
-        wall, cpu = one_run_seconds(REPOSITORY / "scenarios" / file_name, repeat=7)
-        print(f"   one 8 s run, {label + ':':<34} {wall:.4f} s  (CPU {cpu:.4f} s)")
-    print(f"3. cablebot simulate, fresh process, warm cache:  {end_to_end_seconds(None):.2f} s")
+    if yardstick:
+        print(f"   yardstick, one run:                            {yardstick[0]:.4f} s")
+        print(f"   yardstick, batch of 32:                        {yardstick[1]:.4f} s")
+    one_target = f"target <= 1.2 x yardstick = {1.2 * yardstick[0]:.4f} s: {verdict(single, 1.2 * yardstick[0])}" \
+        if yardstick else "target <= 1.2 x the yardstick (give --yardstick)"
+    print(f"1. one 8 s circle run:                            {single:.4f} s  (CPU {single_cpu:.4f} s; "
+          f"recording every step {recorded:.4f} s); {one_target}")
+    batch_target = min(0.4, 1.2 * yardstick[1]) if yardstick else 0.4
+    print(f"2. batch of 32 payloads in one call:              {batch:.4f} s; target <= {batch_target:.3f} s "
+          f"(0.4 s{' and 1.2 x yardstick' if yardstick else ''}): {verdict(batch, batch_target)}")
+    for label, file_name, ratio_before in OTHER_CLASSES:
+        wall, cpu = one_run_seconds(REPOSITORY / "scenarios" / file_name)
+        ratio = cpu / single_cpu
+        print(f"3. one run, {label + ':':<37} {wall:.4f} s  (CPU {cpu:.4f} s) = {ratio:.2f} x the ICaSbot run; "
+              f"before {ratio_before:.2f} x: {verdict(ratio, ratio_before * 1.05)}")
+
+    time.sleep(1.0)  # let any spinning worker threads of the yardstick's batch go idle
+    dlcc_scenario = load_scenario(DLCC_SCENARIO)
+    find_dlcc(dlcc_scenario)
+    dlcc = best_of(lambda: find_dlcc(dlcc_scenario), repeat=3)
+    print(f"4. circle DLCC (grid, B = {dlcc_scenario.dlcc.batch_size}, nominal, E = 0.1 m):      {dlcc:.3f} s = "
+          f"{dlcc / single:.1f} x one run; target <= 10 x: {verdict(dlcc / single, 10.0)}")
+
+    warm = end_to_end_seconds(None)
+    print(f"5. cablebot simulate, fresh process, warm cache:  {warm:.2f} s; target <= 1.0 s: {verdict(warm, 1.0)}")
     with tempfile.TemporaryDirectory() as empty_cache:
-        print(f"4. cablebot simulate, fresh process, no cache:    {end_to_end_seconds(empty_cache):.2f} s")
+        cold = end_to_end_seconds(empty_cache)
+    print(f"   cablebot simulate, fresh process, no cache:    {cold:.2f} s; target <= 10 s: {verdict(cold, 10.0)}")
+
+    baseline_peak, _ = peak_memory_bytes(1)
+    peak, recorded_bytes = peak_memory_bytes(MEMORY_STEPS)
+    above_interpreter = peak - baseline_peak
+    print(f"6. peak memory of a {MEMORY_STEPS}-step recorded simulate: {peak / 2**20:.0f} MiB, "
+          f"{above_interpreter / 2**20:.0f} MiB above a 1-step run, for {recorded_bytes / 2**20:.0f} MiB recorded "
+          f"= {above_interpreter / recorded_bytes:.2f} x; target <= 2 x: {verdict(above_interpreter, 2 * recorded_bytes)}")
 
 
 if __name__ == "__main__":

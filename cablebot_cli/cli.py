@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -192,7 +192,9 @@ def simulate(
     scenario = _load_scenario(scenario_file, overrides, quiet)
     _preflight(scenario, "simulate", scenario_file, quiet)
     _announce_compile(quiet)
-    _report_job(simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file)), quiet)
+    with _progress_bar(quiet, "simulate (steps)") as progress:
+        job = simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file), progress=progress)
+    _report_job(job, quiet)
 
 
 @app.command()
@@ -296,7 +298,7 @@ def check(
         "every_scenario": not scenario_files,
         "on_progress": None if quiet else lambda *progress: typer.echo(regression.format_progress(*progress), err=True),
     }
-    _announce_compile(quiet)
+    _announce_compile_in_workers(quiet, paths)
     if update:
         typer.echo(regression.format_update_report(regression.update_baselines(paths, baseline, **options)))
         return
@@ -440,7 +442,6 @@ def workspace(
     from cablebot_cli.summary import format_table
 
     workspace_map = read_map(map_file)
-    _announce_compile(quiet)
     with _progress_bar(quiet, "workspace") as progress:
         job = workspace_to_file(workspace_map, output, force=force, scheduler=scheduler, progress=progress)
     if not quiet:
@@ -601,15 +602,37 @@ def _report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
         typer.echo(f"wrote {len(job.figures)} figures in {job.figures[0].parent}")
 
 
-def _announce_compile(quiet: bool) -> None:
-    """Say why the first run after an install takes a while (numba compiles the kernel once, then caches it)."""
-    from cablebot_cli.jit import kernel_cache_is_warm
+_COMPILE_NOTICE = (
+    "compiling the simulation kernel for this robot's size (first run after an install or an edit of the physics; "
+    "15 s to a minute, cached for later runs)..."
+)
 
-    if not quiet and not kernel_cache_is_warm():
-        typer.echo(
-            "compiling the simulation kernel (first run after an install or an edit of the physics; about a minute, cached for later runs)...",
-            err=True,
-        )
+
+def _announce_compile(quiet: bool) -> None:
+    """Say why the first run of a robot size takes a while, just before the kernel compiles it (numba compiles
+    the kernel once per size of robot, then caches it)."""
+    from cablebot_cli.jit import notify_before_compiling
+
+    if not quiet:
+        notify_before_compiling(lambda: typer.echo(_COMPILE_NOTICE, err=True))
+
+
+def _announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
+    """`_announce_compile` for scenarios that run in worker processes (`check`), which cannot print it: up front,
+    when the kernel of any of them is not cached. A file that does not load is left to the command to report."""
+    from cablebot_cli.jit import kernel_cache_is_warm, kernel_specialisation
+    from cablebot_cli.scenario import load_scenario
+
+    if quiet:
+        return
+    for path in paths:
+        try:
+            scenario = load_scenario(path)
+        except InputError:
+            continue
+        if not kernel_cache_is_warm(kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)):
+            typer.echo(_COMPILE_NOTICE, err=True)
+            return
 
 
 def _format_pole(pole: complex) -> str:
@@ -651,14 +674,17 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
 
 @contextmanager
 def _progress_bar(quiet: bool, title: str = "DLCC search") -> Iterator[Callable[[int, int, str], None] | None]:
-    """A rich progress bar on stderr while a search runs, when stderr is a terminal and not `--quiet`."""
+    """A rich progress bar on stderr while a run or a search goes on, when stderr is a terminal and not `--quiet`."""
     if quiet or not sys.stderr.isatty():
         yield None
         return
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import (
+        BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn,
+    )
 
-    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+               TimeRemainingColumn())
     with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task(title, total=None)
 

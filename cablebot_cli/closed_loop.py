@@ -13,10 +13,13 @@ Batch axis: element b carries payload b (its own plant mass/inertia and controll
 slices of the batch run in parallel on the cores.
 """
 
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor, wait
 from typing import NamedTuple
 
+import numba
 import numpy as np
+from numba.core import types
 
 from cablebot_cli.controllers.smc import (
     LAW_OPEN_LOOP,
@@ -24,7 +27,10 @@ from cablebot_cli.controllers.smc import (
     motor_torque_command_into,
     redundant_torque_command_into,
 )
-from cablebot_cli.jit import available_cores, compiled, compiled_nogil
+from cablebot_cli.jit import (
+    announce_compile, available_cores, compiled, compiled_inline, compiled_nogil, kernel_specialisation,
+    mark_kernel_cached,
+)
 from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics_into, embed_coordinates_into
@@ -143,6 +149,13 @@ class BatchOutput(NamedTuple):
     trace: np.ndarray  # (B, n_rec, trace_width(n, m)), n_rec = 0 when not recording
     trace_length: np.ndarray  # (B,) int, samples written per element
     stage_torque: np.ndarray  # (B, 4·n_steps + 1, m) commanded τ_c at every RK4 stage when asked for, else (B, 0, m)
+    steps_done: np.ndarray  # (B,) int, steps integrated so far (PROGRESS_STRIDE apart), n_steps once finished
+
+
+PROGRESS_STRIDE = 1024
+"""Steps between the kernel's updates of `BatchOutput.steps_done`, which a waiting thread reads for progress."""
+PROGRESS_INTERVAL_S = 0.1
+"""How often `integrate_batch` reports progress, s."""
 
 
 class _Workspace(NamedTuple):
@@ -185,7 +198,7 @@ class _Workspace(NamedTuple):
     distribution_outcome: np.ndarray  # (3,) int: feasible (1/0), binding cable, smc.BOUND_FROM_* at the last stage
 
 
-@compiled
+@compiled_inline
 def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
     return _Workspace(
         np.empty((3, 3)),
@@ -226,7 +239,7 @@ def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
     )
 
 
-@compiled
+@compiled_inline
 def _jacobian_condition(
     jacobian: np.ndarray, transposed_factors: np.ndarray, pivots: np.ndarray, gram: np.ndarray, scratch: np.ndarray
 ) -> float:
@@ -298,17 +311,22 @@ def _integrate_one(
     record_every: int,
     out: BatchOutput,
     distribution: DistributionWorkspace | None,
+    dof_count: int,
+    cable_count: int,
 ) -> None:
     """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of docs/model.md §6 at every step.
 
     The RK4 stages are evaluated here rather than in a function of their own: a call would take every array of
     the robot, controller, excitation and workspace tuples (about 70) through its entry at each step.
     """
-    dof_count = robot.coordinates.shape[0]
-    cable_count = robot.base_points.shape[0]
     state_size = 2 * dof_count
     translational_count = robot.translational_count
     work = _new_workspace(dof_count, cable_count)
+    distribution_work = distribution
+    if distribution is not None:
+        # This run's own buffers at the kernel's constant sizes (the argument only selects the compiled variant),
+        # so that the distribution's loops unroll like the rest of the stage.
+        distribution_work = new_distribution_workspace(dof_count, cable_count)
     state = initial_state.copy()
     stage_state = np.empty(state_size)
     slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4
@@ -469,7 +487,7 @@ def _integrate_one(
                 feasible, binding_cable, binding_bound = redundant_torque_command_into(
                     model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
                     rotor_inertia, viscous_friction, stall_torque, no_load_speed, robot.cap_at_stall,
-                    limits.min_tension, controller.distribution_method, tension_weights, distribution,
+                    limits.min_tension, controller.distribution_method, tension_weights, distribution_work,
                     generalised_force, commanded_cable_acceleration, tension_lower, tension_upper,
                     model_tension, torque,
                 )
@@ -625,6 +643,8 @@ def _integrate_one(
             break
         if step == n_steps:
             break
+        if step % PROGRESS_STRIDE == 0:
+            out.steps_done[element] = step
 
 
     # Element-wise copies: a slice assignment would compile a shape-mismatch error path (seconds of compile).
@@ -651,6 +671,7 @@ def _integrate_one(
     out.first_slack_step[element] = first_slack_step
     out.max_condition[element] = max_condition
     out.trace_length[element] = n_recorded
+    out.steps_done[element] = n_steps  # a run that stopped early leaves nothing more to do
 
 
 @compiled_nogil
@@ -670,13 +691,15 @@ def _integrate_share(
     record_every: int,
     out: BatchOutput,
     distribution: DistributionWorkspace | None,
+    dof_count: int,
+    cable_count: int,
 ) -> None:
-    """Integrate elements first, first + stride, … of the batch (one thread's share), with the thread's tension
-    distribution workspace (None for as many cables as DOFs)."""
+    """Integrate elements first, first + stride, … of the batch (one thread's share); `distribution` is None for
+    as many cables as DOFs, else a tension-distribution workspace (whose type selects the kernel that has one)."""
     for element in range(first, initial_state.shape[0], stride):
         _integrate_one(element, initial_state[element], n_steps, robot, controller, limits, excitation,
                        plant_mass[element], plant_inertia[element], model_mass[element], model_inertia[element],
-                       record_every, out, distribution)
+                       record_every, out, distribution, dof_count, cable_count)
 
 
 def integrate_batch(
@@ -693,12 +716,15 @@ def integrate_batch(
     record_every: int,
     out: BatchOutput,
     threads: int | None = None,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> None:
     """Integrate B closed loops, filling `out` (allocate it with `allocate_output`), on `threads` threads
     (default: one per core), each running its share of the batch in compiled code without the GIL.
 
     Thread k takes elements k, k + threads, …: in a DLCC grid the light (feasible, full-length) and heavy
     (infeasible, stopped early) payloads sit at opposite ends of the batch, and interleaving balances them.
+    `on_progress(steps_done, steps_in_all)` is called from the calling thread about every PROGRESS_INTERVAL_S
+    while the batch runs, and once at its end.
 
     Parameters
     ----------
@@ -714,16 +740,44 @@ def integrate_batch(
     threads = min(batch_size, threads or available_cores())
     arguments = (initial_state, n_steps, robot, controller, limits, excitation, plant_mass, plant_inertia,
                  model_mass, model_inertia, record_every, out)
+    sizes = (robot.coordinates.shape[0], robot.base_points.shape[0])
     if threads == 1:
-        _integrate_share(0, 1, *arguments, _distribution_workspace(robot))
-        return
-    with ThreadPoolExecutor(max_workers=threads) as pool:
-        shares = [
-            pool.submit(_integrate_share, first, threads, *_private_inputs(arguments), _distribution_workspace(robot))
+        every_share = [(0, 1, *arguments, _distribution_workspace(robot), *sizes)]
+    else:
+        every_share = [
+            (first, threads, *_private_inputs(arguments), _distribution_workspace(robot), *sizes)
             for first in range(threads)
         ]
+    kernel = _specialised_kernel(every_share[0])
+    if threads == 1 and on_progress is None:
+        kernel(*every_share[0])
+        return
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        shares = [pool.submit(kernel, *share) for share in every_share]
+        steps_in_all = batch_size * n_steps
+        while wait(shares, timeout=PROGRESS_INTERVAL_S).not_done:
+            if on_progress is not None:
+                on_progress(int(out.steps_done.sum()), steps_in_all)
         for finished in shares:
             finished.result()
+    if on_progress is not None:
+        on_progress(steps_in_all, steps_in_all)
+
+
+def _specialised_kernel(share_arguments: tuple) -> Callable[..., None]:
+    """`_integrate_share` compiled (or loaded from the cache) for these arguments' types, with the DOF and cable
+    counts (its last two arguments) as compile-time constants (jit.py: sizes as constants).
+
+    The signature is named rather than left to the dispatcher, which types plain ints as int64 and would compile
+    a kernel with runtime sizes.
+    """
+    *leading, dof_count, cable_count = share_arguments
+    signature = tuple(numba.typeof(value) for value in leading) + (types.literal(dof_count), types.literal(cable_count))
+    specialisation = kernel_specialisation(dof_count, cable_count)
+    announce_compile(specialisation)
+    kernel = _integrate_share.compile(signature)
+    mark_kernel_cached(specialisation)
+    return kernel
 
 
 def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
@@ -786,6 +840,7 @@ def allocate_output(
         trace=np.zeros((batch_size, n_trace, trace_width(dof_count, cable_count))),
         trace_length=np.zeros(batch_size, dtype=np.int64),
         stage_torque=np.zeros((batch_size, 4 * n_steps + 1 if stage_torque else 0, cable_count)),
+        steps_done=np.zeros(batch_size, dtype=np.int64),
     )
 
 

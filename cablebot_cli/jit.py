@@ -22,12 +22,19 @@ The same cost applies to a tuple of arrays (every field is counted) and to each 
 tuple: the closed loop reads the ~70 arrays of its inputs and workspace into locals once per run and evaluates
 the RK4 stages in a loop of its own, with no call per stage or per step (CPU per ICaSbot run 0.074 s -> 0.040 s
 with n DOF x m cables). Un-inlining the stage helpers instead made it slower (0.066 s).
+
+Sizes as constants: the kernel is compiled for each robot size, n DOFs and m cables being literal types of its
+signature (`kernel_specialisation`), and every loop of the stage takes its bound from an array the kernel
+allocates at those sizes, so the compiler unrolls the n×n algebra and the per-cable loops (ICaSbot run 0.045 s
+-> 0.027 s; planar bar 0.044 s -> 0.025 s). The cable kinematics keeps its runtime loops: inlined and unrolled it
+made the stage slower (0.060 s), its code too large.
 """
 
 import hashlib
 import os
 import shutil
 import tempfile
+from collections.abc import Callable
 from functools import partial
 from pathlib import Path
 
@@ -103,6 +110,44 @@ def available_cores() -> int:
     return os.cpu_count() or 1
 
 
-def kernel_cache_is_warm() -> bool:
-    """Whether the compiled closed loop for these exact sources is already on disk."""
-    return any(KERNEL_CACHE_DIRECTORY.rglob("closed_loop._integrate_share-*.nbi"))
+def kernel_specialisation(dof_count: int, cable_count: int) -> str:
+    """The name of the compiled kernel that integrates n DOFs on m cables, "6x8": the kernel takes both sizes as
+    compile-time constants, so each robot size compiles once."""
+    return f"{dof_count}x{cable_count}"
+
+
+_compile_notice: Callable[[], None] | None = None
+
+
+def notify_before_compiling(notice: Callable[[], None] | None) -> None:
+    """Have `notice()` called, once in this process, just before the kernel compiles a robot size that is not
+    cached (None: compile silently). The command line uses it to say why the first run takes a while."""
+    global _compile_notice
+    _compile_notice = notice
+
+
+def announce_compile(specialisation: str) -> None:
+    """Called by the kernel before it compiles or loads `specialisation`: the notice, when it is not cached."""
+    global _compile_notice
+    if _compile_notice is not None and not kernel_cache_is_warm(specialisation):
+        notice, _compile_notice = _compile_notice, None
+        notice()
+
+
+def kernel_cache_is_warm(specialisation: str) -> bool:
+    """Whether the closed loop's kernel for `specialisation` (`closed_loop.kernel_specialisation`) of these exact
+    sources is already on disk. numba's cache index does not say which signatures it holds (not publicly), so
+    the kernel leaves a marker of its own beside it once compiled."""
+    return _kernel_marker(specialisation).exists()
+
+
+def mark_kernel_cached(specialisation: str) -> None:
+    """Record that the kernel for `specialisation` is compiled and cached (see `kernel_cache_is_warm`)."""
+    try:
+        _kernel_marker(specialisation).touch()
+    except OSError:  # a read-only cache: the next run announces a compile that is not needed, nothing worse
+        pass
+
+
+def _kernel_marker(specialisation: str) -> Path:
+    return KERNEL_CACHE_DIRECTORY / f"kernel-{specialisation}.cached"

@@ -104,19 +104,24 @@ def simulate_to_file(
     force: bool = False,
     plot: bool = False,
     source: str | None = None,
+    progress: ProgressCallback | None = None,
 ) -> SimulationJob:
     """Run `cablebot simulate`: one closed-loop run with the scenario's payload, written as one output set (the
     HDF5 file, its summary tables and, with `plot`, its figures; `cablebot_cli.output_set`).
 
     Refuses (InputError) before any computation what `preflight` refuses, and an output that exists when
-    `force` is False. `source` names the scenario in messages (default: its name).
+    `force` is False. `source` names the scenario in messages (default: its name). `progress(steps_done,
+    steps_in_all, "simulate (steps)")` follows the integration.
     """
     preflight(scenario, "simulate", source or scenario.name)
     result_path = Path(output) if output is not None else default_output_path(scenario)
     table_paths = summary_table_paths(result_path)
     with OutputSet(result_path.parent, expected=_planned_outputs(result_path, "simulation", plot), force=force) as files:
         prepared = run_interruptibly(lambda: prepare(scenario))
-        (run,) = run_interruptibly(lambda: run_payloads(prepared, [scenario.payload.mass], record=True))
+        on_progress = None if progress is None else lambda done, in_all: progress(done, in_all, "simulate (steps)")
+        (run,) = run_interruptibly(
+            lambda: run_payloads(prepared, [scenario.payload.mass], record=True, on_progress=on_progress)
+        )
         summary = simulation_summary(run, position_error_bound=scenario.limits.position_error)
         write_simulation(
             result_path,

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -149,13 +149,15 @@ def run_payloads(
     record: bool,
     stop_on_violation: bool = False,
     threads: int | None = None,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> list[Run]:
     """Integrate one closed loop per payload mass [kg] in a single batched kernel call, on `threads` kernel threads
     (default: the prepared simulation's `kernel_threads`, else one per core; a sweep task asks for 1, its
     parallelism being the Dask workers').
 
     `stop_on_violation` ends each run at its first constraint violation, as a DLCC trial does (divergence
-    always ends a run); otherwise violations are reported and the run goes on.
+    always ends a run); otherwise violations are reported and the run goes on. `on_progress(steps_done,
+    steps_in_all)` is called about every 0.1 s while the batch integrates (`closed_loop.integrate_batch`).
 
     The plant carries platform + payload (a point mass at the CoM, or with the inertia scaled by (m+m_p)/m when
     `payload.inertia_scaling`); the controller's model carries the platform alone (`model_mass: nominal`) or
@@ -189,6 +191,7 @@ def run_payloads(
         record_every,
         output,
         threads=threads if threads is not None else prepared.kernel_threads,
+        on_progress=on_progress,
     )
     return [
         Run(

@@ -118,6 +118,25 @@ def test_a_batch_of_payloads_gives_the_same_numbers_as_separate_runs():
         np.testing.assert_array_equal(batched.monitors.max_torque_ratio, single.monitors.max_torque_ratio)
 
 
+def test_progress_reports_every_step_once_and_changes_nothing():
+    """`on_progress` sees the steps of the whole batch, never decreasing, ending at B·N; the runs are bitwise those
+    without it (the kernel only publishes its step count)."""
+    prepared = prepare(load_scenario(CIRCLE, ["trajectory.duration=40", "limits.position_error=1.0"]))
+    payloads = [0.0, 2.0, 4.0]
+    reports = []
+    with_progress = run_payloads(prepared, payloads, record=False,
+                                 on_progress=lambda done, in_all: reports.append((done, in_all)))
+    without = run_payloads(prepared, payloads, record=False)
+    steps_in_all = len(payloads) * prepared.n_steps
+    assert reports[-1] == (steps_in_all, steps_in_all)
+    assert all(in_all == steps_in_all for _, in_all in reports)
+    done = [count for count, _ in reports]
+    assert done == sorted(done) and 0 <= done[0]
+    for reported, plain in zip(with_progress, without):
+        assert reported.monitors.max_position_error == plain.monitors.max_position_error
+        np.testing.assert_array_equal(reported.monitors.min_tension, plain.monitors.min_tension)
+
+
 def test_recording_and_monitors_agree():
     run = simulate(load_scenario(CIRCLE, ["controller.model_mass=nominal", "payload.mass=2.0", "limits.position_error=1.0"]))
     recording, monitors = run.recording, run.monitors

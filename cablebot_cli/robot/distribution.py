@@ -103,7 +103,7 @@ class DistributionWorkspace(NamedTuple):
     blocked: np.ndarray  # (m,) bool, cables refused entry until the iterate moves
 
 
-@compiled
+@compiled_inline
 def new_distribution_workspace(n_dof: int, n_cables: int) -> DistributionWorkspace:
     """Allocate the scratch arrays for `distribute_tensions_into` with n_dof DOFs and n_cables ≥ n_dof cables."""
     return DistributionWorkspace(

@@ -79,9 +79,9 @@ def restrict_to_class_into(
 ) -> None:
     """Keep the rows and columns `coordinates` (n,) of the spatial D (6×6) and c + g (6,): a class's D (n×n)
     and bias (n,) (docs/model.md §9). Exact because the class's geometry exerts nothing along the other coordinates."""
-    for i in range(coordinates.shape[0]):
+    for i in range(bias.shape[0]):
         bias[i] = full_bias[coordinates[i]]
-        for j in range(coordinates.shape[0]):
+        for j in range(bias.shape[0]):
             mass_matrix[i, j] = full_mass_matrix[coordinates[i], coordinates[j]]
 
 

@@ -153,7 +153,7 @@ def embed_coordinates_into(values: np.ndarray, coordinates: np.ndarray, full: np
     """Fill the full 6-vector `full` from a class's n `values` at indices `coordinates`, zeros elsewhere."""
     for index in range(6):
         full[index] = 0.0
-    for k in range(coordinates.shape[0]):
+    for k in range(values.shape[0]):
         full[coordinates[k]] = values[k]
 
 
