@@ -325,7 +325,7 @@ def sweep(
     ] = None,
     workers: Annotated[
         int | None,
-        typer.Option("--workers", "-n", min=1, help="Worker processes of the local cluster (default: one per core).",
+        typer.Option("--workers", "-n", min=1, help="Threads of the local cluster, in this process (default: one per core).",
                      show_default=False),
     ] = None,
     resume: Annotated[
@@ -377,7 +377,7 @@ def tune(
     ] = None,
     workers: Annotated[
         int | None,
-        typer.Option("--workers", "-n", min=1, help="Worker processes of the local cluster (default: one per core).",
+        typer.Option("--workers", "-n", min=1, help="Threads of the local cluster, in this process (default: one per core).",
                      show_default=False),
     ] = None,
     resume: Annotated[

@@ -6,7 +6,7 @@ one batched kernel call (`run_payloads`, on one kernel thread: the parallelism i
 `dlcc` commands and returns, per point, its summary rows, status and message, so a row is what the command
 would print. A point that raises is a row with status `error` and the message; the other tasks go on.
 
-The executor is Dask distributed: a `LocalCluster` of processes, one single-threaded worker per core, started
+The executor is Dask distributed: a `LocalCluster` in this process, one worker with a thread per core, started
 and stopped with the sweep, or an existing cluster by address (or scheduler file). Every point's result depends
 only on its scenario (each batch element is integrated independently), so the table is the same on any executor.
 """
@@ -14,7 +14,6 @@ only on its scenario (each batch element is integrated independently), so the ta
 from __future__ import annotations
 
 import logging
-import signal
 import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -176,22 +175,18 @@ def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Client]:
         return
     from cablebot_cli.jit import available_cores
 
-    # Ctrl-C on a terminal reaches the whole process group: the worker processes start with SIGINT ignored, so
-    # that only this process handles it (keeping the finished points) and then stops them.
-    previous_handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        cluster = LocalCluster(
-            n_workers=workers or available_cores(),
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-            # Its HTTP routes (health, metrics) still listen: on any free port, so two sweeps at once do not clash.
-            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-            host="127.0.0.1",
-            silence_logs=logging.ERROR,
-        )
-    finally:
-        signal.signal(signal.SIGINT, previous_handler)
+    # Threads in this process, not worker processes: the kernel releases the GIL, so threads run tasks on every
+    # core, and they share this process's loaded kernel instead of each starting an interpreter and loading it
+    # (about 2 s a worker, as long as a 256-run sweep takes on two cores).
+    cluster = LocalCluster(
+        n_workers=1,
+        threads_per_worker=workers or available_cores(),
+        processes=False,
+        dashboard_address=None,
+        # Its HTTP routes (health, metrics) still listen: on any free port, so two sweeps at once do not clash.
+        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+        silence_logs=logging.ERROR,
+    )
     with cluster, Client(cluster) as client:
         yield client
 

@@ -63,7 +63,7 @@ def run_sweep(
     force: bool = False,
     progress: ProgressCallback | None = None,
 ) -> SweepReport:
-    """Run the sweep's pending points on Dask (a LocalCluster of `workers` processes, or the cluster at
+    """Run the sweep's pending points on Dask (a LocalCluster of `workers` threads in this process, or the cluster at
     `scheduler`) and write the study file `output` (default `results/<name>.study.h5`) and its CSV.
 
     Raises InputError before computing anything when an output exists (without `force`), or when partial results
