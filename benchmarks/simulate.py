@@ -21,13 +21,13 @@ Timings on a shared machine vary: compare figures measured back to back.
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import importlib
 import os
 import subprocess
 import sys
 import tempfile
 import time
-import timeit
+from collections.abc import Callable
 from pathlib import Path
 
 import h5py
@@ -49,39 +49,25 @@ OTHER_CLASSES = (
 """Label, scenario file and the run's time as a multiple of the ICaSbot run before the constant-size kernel
 (measured back to back at commit 00ddde9: 0.0725, 0.0442 and 0.0442 s against 0.0450 s), all 8 s at dt = 1 ms."""
 MEMORY_STEPS = 600_000
+ROUNDS = 5
 PAYLOADS = np.linspace(0.0, 5.0, 32)
 
 
-def best_of(function, repeat: int) -> float:
-    return min(timeit.repeat(function, number=1, repeat=repeat))
-
-
-def best_cpu_of(function, repeat: int) -> float:
-    """Least CPU time of the calling thread over `repeat` calls of `function`."""
-    best = float("inf")
-    for _ in range(repeat):
-        started = time.thread_time()
-        function()
-        best = min(best, time.thread_time() - started)
-    return best
-
-
-def one_run_seconds(scenario_path: Path, repeat: int = 15) -> tuple[float, float]:
-    """Best wall and best thread-CPU seconds of one unrecorded run of `scenario_path` in this (warm) process."""
+def one_run(scenario_path: Path) -> Callable[[], None]:
+    """One unrecorded run of `scenario_path`, its kernel compiled or loaded."""
     prepared = prepare(load_scenario(scenario_path))
 
     def run() -> None:
         run_payloads(prepared, [0.0], record=False)
 
-    run()  # compile or load the kernel
-    return best_of(run, repeat), best_cpu_of(run, repeat)
+    run()
+    return run
 
 
-def yardstick_seconds(directory: Path) -> tuple[float, float]:
-    """One run and the batch of 32 of the standalone reference kernel in `directory`, best of several."""
-    specification = importlib.util.spec_from_file_location("reference_kernel", directory / "reference_kernel.py")
-    kernel = importlib.util.module_from_spec(specification)
-    specification.loader.exec_module(kernel)
+def yardstick_runs(directory: Path) -> tuple[Callable[[], None], Callable[[], None]]:
+    """One run and the batch of 32 of the standalone reference kernel in `directory`, compiled."""
+    sys.path.insert(0, str(directory))  # imported by name, as numba's cache of it expects
+    kernel = importlib.import_module("reference_kernel")
     parameters = kernel.make_params()
     base_points, platform_points = kernel.geometry()
     start = np.array([0.05, 0, 0.45, 0, 0, 0.0])
@@ -98,7 +84,30 @@ def yardstick_seconds(directory: Path) -> tuple[float, float]:
 
     one()
     batch()
-    return best_of(one, 15), best_of(batch, 5)
+    return one, batch
+
+
+def interleaved_best(functions: dict[str, Callable[[], None]], repeat: int, timer: Callable[[Callable], float]) -> dict[str, float]:
+    """The least time of each function over ROUNDS rounds that take turns, `repeat` calls per round: on a shared
+    machine whose speed drifts, figures compared with each other must be measured in the same stretch."""
+    best = {name: float("inf") for name in functions}
+    for _ in range(ROUNDS):
+        for name, function in functions.items():
+            best[name] = min(best[name], min(timer(function) for _ in range(repeat)))
+    return best
+
+
+def wall_seconds(function: Callable[[], None]) -> float:
+    started = time.perf_counter()
+    function()
+    return time.perf_counter() - started
+
+
+def cpu_seconds(function: Callable[[], None]) -> float:
+    """CPU time of the calling thread (the single runs run in it)."""
+    started = time.thread_time()
+    function()
+    return time.thread_time() - started
 
 
 def end_to_end_seconds(cache_directory: str | None) -> float:
@@ -145,47 +154,56 @@ def main() -> None:
     parser.add_argument("--yardstick", type=Path, help="directory of a standalone reference kernel to time beside")
     arguments = parser.parse_args()
 
-    prepared = prepare(load_scenario(SCENARIO))
-    run_payloads(prepared, [0.0], record=False)  # compile or load the kernel
-    single = best_of(lambda: run_payloads(prepared, [0.0], record=False), repeat=15)
-    single_cpu = best_cpu_of(lambda: run_payloads(prepared, [0.0], record=False), repeat=15)
-    recorded = best_of(lambda: run_payloads(prepared, [0.0], record=True), repeat=5)
-    batch = best_of(lambda: run_payloads(prepared, PAYLOADS, record=False), repeat=5)
-    # After the project's figures: the yardstick's parallel batch may leave its worker threads spinning a while.
-    yardstick = yardstick_seconds(arguments.yardstick) if arguments.yardstick else None
+    # Memory first, in fresh processes, before this one has compiled or loaded anything it could share.
+    baseline_peak = min(peak_memory_bytes(1)[0] for _ in range(2))
+    peak, recorded_bytes = peak_memory_bytes(MEMORY_STEPS)
 
-    print(f"cores: {os.cpu_count()}, steps per run: {prepared.n_steps} (dt = {prepared.time_step:g} s)")
-    if yardstick:
-        print(f"   yardstick, one run:                            {yardstick[0]:.4f} s")
-        print(f"   yardstick, batch of 32:                        {yardstick[1]:.4f} s")
-    one_target = f"target <= 1.2 x yardstick = {1.2 * yardstick[0]:.4f} s: {verdict(single, 1.2 * yardstick[0])}" \
-        if yardstick else "target <= 1.2 x the yardstick (give --yardstick)"
-    print(f"1. one 8 s circle run:                            {single:.4f} s  (CPU {single_cpu:.4f} s; "
-          f"recording every step {recorded:.4f} s); {one_target}")
-    batch_target = min(0.4, 1.2 * yardstick[1]) if yardstick else 0.4
-    print(f"2. batch of 32 payloads in one call:              {batch:.4f} s; target <= {batch_target:.3f} s "
-          f"(0.4 s{' and 1.2 x yardstick' if yardstick else ''}): {verdict(batch, batch_target)}")
+    prepared = prepare(load_scenario(SCENARIO))
+    singles = {"one run": one_run(SCENARIO)}
+    batches = {"batch": lambda: run_payloads(prepared, PAYLOADS, record=False)}
+    if arguments.yardstick:
+        singles["yardstick one run"], batches["yardstick batch"] = yardstick_runs(arguments.yardstick)
+    single = interleaved_best(singles, 5, wall_seconds)
+    batch = interleaved_best(batches, 2, wall_seconds)
+    recorded = min(wall_seconds(lambda: run_payloads(prepared, [0.0], record=True)) for _ in range(5))
+
+    print(f"cores: {os.cpu_count()}, steps per run: {prepared.n_steps} (dt = {prepared.time_step:g} s); "
+          f"best of {ROUNDS} interleaved rounds")
+    if arguments.yardstick:
+        print(f"   yardstick, one run:                            {single['yardstick one run']:.4f} s")
+        print(f"   yardstick, batch of 32:                        {batch['yardstick batch']:.4f} s")
+        one_target = 1.2 * single["yardstick one run"]
+        print(f"1. one 8 s circle run:                            {single['one run']:.4f} s (recording every step "
+              f"{recorded:.4f} s); target <= 1.2 x yardstick = {one_target:.4f} s: {verdict(single['one run'], one_target)}")
+        batch_target = min(0.4, 1.2 * batch["yardstick batch"])
+    else:
+        print(f"1. one 8 s circle run:                            {single['one run']:.4f} s (recording every step "
+              f"{recorded:.4f} s); target <= 1.2 x the yardstick (give --yardstick)")
+        batch_target = 0.4
+    print(f"2. batch of 32 payloads in one call:              {batch['batch']:.4f} s; target <= {batch_target:.3f} s "
+          f"(0.4 s{' and 1.2 x yardstick' if arguments.yardstick else ''}): {verdict(batch['batch'], batch_target)}")
     for label, file_name, ratio_before in OTHER_CLASSES:
-        wall, cpu = one_run_seconds(REPOSITORY / "scenarios" / file_name)
-        ratio = cpu / single_cpu
-        print(f"3. one run, {label + ':':<37} {wall:.4f} s  (CPU {cpu:.4f} s) = {ratio:.2f} x the ICaSbot run; "
-              f"before {ratio_before:.2f} x: {verdict(ratio, ratio_before * 1.05)}")
+        cpu = interleaved_best({"icasbot": singles["one run"], label: one_run(REPOSITORY / "scenarios" / file_name)},
+                               5, cpu_seconds)
+        ratio = cpu[label] / cpu["icasbot"]
+        print(f"3. one run, {label + ':':<37} CPU {cpu[label]:.4f} s = {ratio:.2f} x the ICaSbot run "
+              f"({cpu['icasbot']:.4f} s); before {ratio_before:.2f} x: {verdict(ratio, ratio_before * 1.05)}")
 
     time.sleep(1.0)  # let any spinning worker threads of the yardstick's batch go idle
     dlcc_scenario = load_scenario(DLCC_SCENARIO)
     find_dlcc(dlcc_scenario)
-    dlcc = best_of(lambda: find_dlcc(dlcc_scenario), repeat=3)
-    print(f"4. circle DLCC (grid, B = {dlcc_scenario.dlcc.batch_size}, nominal, E = 0.1 m):      {dlcc:.3f} s = "
-          f"{dlcc / single:.1f} x one run; target <= 10 x: {verdict(dlcc / single, 10.0)}")
+    figures = interleaved_best({"dlcc": lambda: find_dlcc(dlcc_scenario), "one run": singles["one run"]}, 2,
+                               wall_seconds)
+    ratio = figures["dlcc"] / figures["one run"]
+    print(f"4. circle DLCC (grid, B = {dlcc_scenario.dlcc.batch_size}, nominal, E = 0.1 m):      {figures['dlcc']:.3f} s"
+          f" = {ratio:.1f} x one run; target <= 10 x: {verdict(ratio, 10.0)}")
 
-    warm = end_to_end_seconds(None)
+    warm = min(end_to_end_seconds(None) for _ in range(3))
     print(f"5. cablebot simulate, fresh process, warm cache:  {warm:.2f} s; target <= 1.0 s: {verdict(warm, 1.0)}")
     with tempfile.TemporaryDirectory() as empty_cache:
         cold = end_to_end_seconds(empty_cache)
     print(f"   cablebot simulate, fresh process, no cache:    {cold:.2f} s; target <= 10 s: {verdict(cold, 10.0)}")
 
-    baseline_peak, _ = peak_memory_bytes(1)
-    peak, recorded_bytes = peak_memory_bytes(MEMORY_STEPS)
     above_interpreter = peak - baseline_peak
     print(f"6. peak memory of a {MEMORY_STEPS}-step recorded simulate: {peak / 2**20:.0f} MiB, "
           f"{above_interpreter / 2**20:.0f} MiB above a 1-step run, for {recorded_bytes / 2**20:.0f} MiB recorded "

@@ -9,7 +9,7 @@ Memory is dominated by two arrays whose size follows from the scenario alone:
   recording built from it: `RECORD_BYTES_PER_SAMPLE` per sample and recorded run (measured peak).
 
 Wall time is `SECONDS_PER_STEP` per step and payload on one core (6-cable robot, measured on the 2-core
-development machine: 7.4 µs for one payload, 3.6 µs per payload for batches of 2 and 8 on two cores).
+development machine: 3.5 µs for one payload, 1.75 µs per payload for a batch of 32 on two cores).
 
 A command is refused (InputError naming the field and the largest value that fits) when its memory would exceed
 `MEMORY_FRACTION` of the memory available to the process (MemAvailable of /proc/meminfo, or the cgroup limit
@@ -32,7 +32,7 @@ RECORD_BYTES_PER_SAMPLE = 720.0
 """Peak bytes per recorded sample and recorded run: kernel trace (440 B) and the recording built from it."""
 TRIAL_BYTES = 2048.0
 """Bytes per DLCC trial kept in the search history (a `Trial` and its row in the result file), generous."""
-SECONDS_PER_STEP = 7.5e-6
+SECONDS_PER_STEP = 3.6e-6
 """Wall time of one RK4 step of one payload on one core, s (6-cable robot; see the module docstring)."""
 MEMORY_FRACTION = 0.5
 """Share of the available memory a command may plan to use."""
