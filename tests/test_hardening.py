@@ -3,6 +3,7 @@ validation path for `validate`, `simulate` and `dlcc`; size estimates and their 
 DLCC searches that stop when their bracket stops shrinking; `--version`, short reprs, `export`."""
 
 import os
+import re
 from pathlib import Path
 
 import h5py
@@ -147,7 +148,9 @@ def test_validate_refuses_what_the_command_refuses_with_the_same_message(tmp_pat
     refused = runner.invoke(app, [command, CIRCLE, *overrides, "-o", str(output)])
     validated = runner.invoke(app, ["validate", CIRCLE, *overrides])
     assert_input_error(refused, f"error: {CIRCLE}: {field}: ", words)
-    assert validated.stderr == refused.stderr
+    # The machine's available memory, quoted by the size refusals, moves between the two commands.
+    available = re.compile(r"has [0-9.]+ [KMGT]?i?B available")
+    assert available.sub("has … available", validated.stderr) == available.sub("has … available", refused.stderr)
     assert validated.exit_code == 2
     assert not output.parent.exists()
 
