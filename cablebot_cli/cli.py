@@ -98,6 +98,17 @@ OutputOption = Annotated[
     typer.Option("--output", "-o", help="Result file (default: results/<scenario name>.h5).", show_default=False),
 ]
 QuietOption = Annotated[bool, typer.Option("--quiet", "-q", help="Print nothing but errors.")]
+SchedulerOption = Annotated[
+    str | None,
+    typer.Option("--scheduler", metavar="ADDRESS",
+                 help="Run on this Dask cluster (tcp://host:port or a scheduler file) instead of a local one.",
+                 show_default=False),
+]
+WorkersOption = Annotated[
+    int | None,
+    typer.Option("--workers", "-n", min=1, help="Threads of the local cluster, in this process (default: one per core).",
+                 show_default=False),
+]
 PlotOption = Annotated[
     bool, typer.Option("--plot", help="Also write the figures beside the result (<stem>_plots/, needs matplotlib).")
 ]
@@ -317,17 +328,8 @@ def sweep(
         Path | None,
         typer.Option("--output", "-o", help="Study file (default: results/<sweep name>.study.h5).", show_default=False),
     ] = None,
-    scheduler: Annotated[
-        str | None,
-        typer.Option("--scheduler", metavar="ADDRESS",
-                     help="Run on this Dask cluster (tcp://host:port or a scheduler file) instead of a local one.",
-                     show_default=False),
-    ] = None,
-    workers: Annotated[
-        int | None,
-        typer.Option("--workers", "-n", min=1, help="Threads of the local cluster, in this process (default: one per core).",
-                     show_default=False),
-    ] = None,
+    scheduler: SchedulerOption = None,
+    workers: WorkersOption = None,
     resume: Annotated[
         bool, typer.Option("--resume", help="Continue an interrupted sweep: compute only the missing points.")
     ] = False,
@@ -338,20 +340,12 @@ def sweep(
     from cablebot_cli.studies.description import read_sweep
     from cablebot_cli.studies.sweep import run_sweep
 
-    if scheduler is not None and workers is not None:
-        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+    _refuse_workers_with_scheduler(scheduler, workers)
     study = read_sweep(sweep_file)
     _announce_compile(quiet)
-    try:
-        with _progress_bar(quiet, "sweep") as progress:
-            report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
-                               progress=progress)
-    except (KeyboardInterrupt, Interrupted) as interruption:
-        signal_name = interruption.signal.name if isinstance(interruption, Interrupted) else "SIGINT"
-        typer.echo(f"interrupted by {signal_name}: the finished points are kept; run again with --resume to finish "
-                   f"{sweep_file}", err=True)
-        code = interruption.exit_code if isinstance(interruption, Interrupted) else EXIT_INTERRUPTED
-        raise typer.Exit(code) from None
+    with _keeping_finished("points", sweep_file), _progress_bar(quiet, "sweep") as progress:
+        report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
+                           progress=progress)
     if not quiet:
         statuses = ", ".join(f"{count} {status}" for status, count in sorted(report.statuses.items()))
         typer.echo(f"{len(study.points)} points ({report.computed} computed, {report.reused} resumed) in "
@@ -369,17 +363,8 @@ def tune(
         Path | None,
         typer.Option("--output", "-o", help="Tune file (default: results/<tune name>.tune.h5).", show_default=False),
     ] = None,
-    scheduler: Annotated[
-        str | None,
-        typer.Option("--scheduler", metavar="ADDRESS",
-                     help="Run on this Dask cluster (tcp://host:port or a scheduler file) instead of a local one.",
-                     show_default=False),
-    ] = None,
-    workers: Annotated[
-        int | None,
-        typer.Option("--workers", "-n", min=1, help="Threads of the local cluster, in this process (default: one per core).",
-                     show_default=False),
-    ] = None,
+    scheduler: SchedulerOption = None,
+    workers: WorkersOption = None,
     resume: Annotated[
         bool, typer.Option("--resume", help="Continue an interrupted search: recorded evaluations are not repeated.")
     ] = False,
@@ -391,20 +376,12 @@ def tune(
     from cablebot_cli.studies.tune import run_tune
     from cablebot_cli.studies.tune_description import read_tune
 
-    if scheduler is not None and workers is not None:
-        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+    _refuse_workers_with_scheduler(scheduler, workers)
     tuning = read_tune(tune_file)
     _announce_compile(quiet)
-    try:
-        with _progress_bar(quiet, "tune") as progress:
-            report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
-                              progress=progress)
-    except (KeyboardInterrupt, Interrupted) as interruption:
-        typer.echo(f"interrupted: the finished evaluations are kept; run again with --resume to finish {tune_file}",
-                   err=True)
-        if isinstance(interruption, Interrupted):
-            raise  # the command group prints the signal and exits with its code
-        raise typer.Exit(EXIT_INTERRUPTED) from None
+    with _keeping_finished("evaluations", tune_file), _progress_bar(quiet, "tune") as progress:
+        report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
+                          progress=progress)
     if not quiet:
         result = report.result
         gains = ", ".join(f"{parameter.label} = {value:.6g}" for parameter, value in zip(tuning.parameters, result.best.values))
@@ -670,6 +647,25 @@ def _gain_table(gain_set: object, scenario: Scenario) -> str:
         lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
     lines.append("Rotational DOFs: k in rad/s^2.")
     return "\n".join(lines)
+
+
+def _refuse_workers_with_scheduler(scheduler: str | None, workers: int | None) -> None:
+    if scheduler is not None and workers is not None:
+        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+
+
+@contextmanager
+def _keeping_finished(finished: str, study_file: Path) -> Iterator[None]:
+    """End an interrupted study with one line naming the signal and saying that its finished `finished` (points,
+    evaluations) are kept for `--resume`, and the signal's exit code."""
+    try:
+        yield
+    except (KeyboardInterrupt, Interrupted) as interruption:
+        signal_name = interruption.signal.name if isinstance(interruption, Interrupted) else "SIGINT"
+        typer.echo(f"interrupted by {signal_name}: the finished {finished} are kept; run again with --resume to "
+                   f"finish {study_file}", err=True)
+        code = interruption.exit_code if isinstance(interruption, Interrupted) else EXIT_INTERRUPTED
+        raise typer.Exit(code) from None
 
 
 @contextmanager

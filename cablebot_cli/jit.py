@@ -129,7 +129,9 @@ def notify_before_compiling(notice: Callable[[], None] | None) -> None:
 def announce_compile(specialisation: str) -> None:
     """Called by the kernel before it compiles or loads `specialisation`: the notice, when it is not cached."""
     global _compile_notice
-    if _compile_notice is not None and not kernel_cache_is_warm(specialisation):
+    if _compile_notice is None or specialisation in _marked_in_this_process:
+        return
+    if not kernel_cache_is_warm(specialisation):
         notice, _compile_notice = _compile_notice, None
         notice()
 
@@ -141,8 +143,15 @@ def kernel_cache_is_warm(specialisation: str) -> bool:
     return _kernel_marker(specialisation).exists()
 
 
+_marked_in_this_process: set[str] = set()
+
+
 def mark_kernel_cached(specialisation: str) -> None:
-    """Record that the kernel for `specialisation` is compiled and cached (see `kernel_cache_is_warm`)."""
+    """Record that the kernel for `specialisation` is compiled and cached (see `kernel_cache_is_warm`): once
+    per process, not at every kernel call."""
+    if specialisation in _marked_in_this_process:
+        return
+    _marked_in_this_process.add(specialisation)
     try:
         _kernel_marker(specialisation).touch()
     except OSError:  # a read-only cache: the next run announces a compile that is not needed, nothing worse
