@@ -29,6 +29,7 @@ _WAIT_SLICE_S = 0.1
 """How long the main thread waits for the worker between chances to run a signal handler, s."""
 
 _pending: signal.Signals | None = None
+_deferring = False
 _abandoned = False
 
 
@@ -47,7 +48,27 @@ class Interrupted(BaseException):
 def _raise_interrupted(signal_number: int, _frame: object) -> None:
     global _pending
     _pending = signal.Signals(signal_number)
+    if _deferring:
+        return  # `interruptions_deferred` raises it when its block ends
     raise Interrupted(signal_number)
+
+
+@contextmanager
+def interruptions_deferred() -> Iterator[None]:
+    """Hold back `Interrupted` inside the block (an output set's renames) and raise it when the block ends.
+
+    Blocking the signals in the calling thread is not enough: the kernel delivers a process-directed signal to
+    any thread that does not block it, and CPython then runs the handler in the main thread all the same.
+    """
+    global _deferring
+    already_deferring = _deferring
+    _deferring = True
+    try:
+        yield
+    finally:
+        _deferring = already_deferring
+    if not already_deferring:
+        raise_if_interrupted()
 
 
 def _quiet_about_interruptions(default_hook: Callable) -> Callable:

@@ -31,6 +31,7 @@ from pathlib import Path
 from types import TracebackType
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.interrupts import interruptions_deferred
 
 STAGING_PREFIX = ".cablebot-tmp-"
 """Name prefix of a staging directory: `.cablebot-tmp-<pid>-<random>`."""
@@ -73,10 +74,12 @@ def directory_lock(directory: Path) -> Iterator[None]:
 
 @contextmanager
 def signals_deferred() -> Iterator[None]:
-    """Block SIGINT and SIGTERM in this thread; a signal sent meanwhile is delivered when the block ends."""
+    """Block SIGINT and SIGTERM in this thread, and hold back the `Interrupted` a signal that reached another
+    thread raises (`interrupts.interruptions_deferred`); a signal sent meanwhile takes effect when the block ends."""
     previous = signal.pthread_sigmask(signal.SIG_BLOCK, _BLOCKED_SIGNALS)
     try:
-        yield
+        with interruptions_deferred():
+            yield
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.interrupts import Interrupted, handling_interrupts
 from cablebot_cli.output_set import STAGING_PREFIX, OutputSet, clean_debris
 from cablebot_cli.results import read_result
 from cablebot_cli.summary import read_summary_csv
@@ -145,6 +146,39 @@ def test_a_signal_ends_the_command_promptly_and_keeps_the_old_set(tmp_path, old_
     now = read_result(target).attrs["created_utc"]
     assert now == before or "written completely" in message
     assert_consistent_set(target)
+    assert debris(tmp_path) == []
+
+
+def test_a_signal_that_reaches_another_thread_waits_for_the_renames(tmp_path):
+    """The commit blocks the signals in its own thread; a SIGTERM the kernel hands to another thread still runs
+    its handler in the main thread, which must not interrupt the renames (the set would be half old, half new)."""
+    staged = []
+    parked = threading.Event()
+    bystander = threading.Thread(target=parked.wait, daemon=True)  # like a kernel or progress thread
+    bystander.start()
+    try:
+        with handling_interrupts(), pytest.raises(Interrupted) as interruption:
+            with OutputSet(tmp_path, expected=[tmp_path / "run.summary.csv", tmp_path / "run.h5"]) as files:
+                for name in ("run.summary.csv", "run.h5"):
+                    files.staged(tmp_path / name).write_text(name, encoding="utf-8")
+                real_replace = os.replace
+
+                def replace_after_a_signal(source, target):
+                    os.kill(os.getpid(), signal.SIGTERM)  # delivered to the bystander: the committer blocks it
+                    time.sleep(0.05)  # time for the handler to run, were it going to
+                    real_replace(source, target)
+                    staged.append(Path(target).name)
+
+                os.replace = replace_after_a_signal
+                try:
+                    files.commit()
+                finally:
+                    os.replace = real_replace
+    finally:
+        parked.set()
+    assert interruption.value.signal == signal.SIGTERM
+    assert staged == ["run.summary.csv", "run.h5"]  # both renames ran before the interruption took effect
+    assert (tmp_path / "run.h5").read_text(encoding="utf-8") == "run.h5"
     assert debris(tmp_path) == []
 
 
