@@ -98,6 +98,7 @@ def handling_interrupts() -> Iterator[None]:
         sys.unraisablehook = previous_hook
         for number, handler in previous.items():
             signal.signal(number, handler)
+        _pending = None  # a signal belongs to the command it ended, not to what the process does next
 
 
 def raise_if_interrupted() -> None:
