@@ -473,9 +473,17 @@ def _integrate_one(
                 switching_gain, stiffness, damping, error, error_rate,
                 reference_acceleration[grid_index], surface, command,
             )
-            rigid_body_terms_into(model_mass, model_inertia, robot.gravity, full_velocity, rate_matrix, rate_matrix_dot,
-                                  full_mass_matrix, full_bias)
-            restrict_to_class_into(full_mass_matrix, full_bias, coordinates, model_mass_matrix, model_bias)
+            # The rigid-body terms of the controller's model (body 0) and, when it does not know the payload, of the
+            # plant (body 1), from one inlined copy of their code: a second copy made the stage's machine code
+            # larger and the ICaSbot run 12% slower (jit.py).
+            for body in range(1 if known_payload else 2):
+                body_mass = model_mass if body == 0 else plant_mass
+                body_inertia = model_inertia if body == 0 else plant_inertia
+                body_mass_matrix = model_mass_matrix if body == 0 else plant_mass_matrix
+                body_bias = model_bias if body == 0 else plant_bias
+                rigid_body_terms_into(body_mass, body_inertia, robot.gravity, full_velocity, rate_matrix,
+                                      rate_matrix_dot, full_mass_matrix, full_bias)
+                restrict_to_class_into(full_mass_matrix, full_bias, coordinates, body_mass_matrix, body_bias)
             if distribution is None:  # as many cables as DOFs: numba compiles this branch alone
                 solved = motor_torque_command_into(
                     model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
@@ -512,10 +520,6 @@ def _integrate_one(
                     plant_bias[i] = model_bias[i]
                     for j in range(dof_count):
                         plant_mass_matrix[i, j] = model_mass_matrix[i, j]
-            else:
-                rigid_body_terms_into(plant_mass, plant_inertia, robot.gravity, full_velocity, rate_matrix,
-                                      rate_matrix_dot, full_mass_matrix, full_bias)
-                restrict_to_class_into(full_mass_matrix, full_bias, coordinates, plant_mass_matrix, plant_bias)
             solved = coupled_acceleration_into(
                 plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
                 drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],

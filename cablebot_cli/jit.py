@@ -23,6 +23,10 @@ tuple: the closed loop reads the ~70 arrays of its inputs and workspace into loc
 the RK4 stages in a loop of its own, with no call per stage or per step (CPU per ICaSbot run 0.074 s -> 0.040 s
 with n DOF x m cables). Un-inlining the stage helpers instead made it slower (0.066 s).
 
+The large inlined helpers appear once in the stage: the rigid-body terms of the controller's model and of
+the plant come from one copy of their code in a loop over the two bodies, where a second copy had made the stage's
+machine code larger (ICaSbot run 0.0284 s -> 0.0249 s, measured back to back).
+
 Sizes as constants: the kernel is compiled for each robot size, n DOFs and m cables being literal types of its
 signature (`kernel_specialisation`), and every loop of the stage takes its bound from an array the kernel
 allocates at those sizes, so the compiler unrolls the n×n algebra and the per-cable loops (ICaSbot run 0.045 s
