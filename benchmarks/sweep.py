@@ -12,7 +12,10 @@ slopes λ (10–25 1/s), controller model nominal. Prints:
 3. a shell loop of `cablebot simulate --set ... -q -o ...` (what users did before), timed over the first
    `--shell-points` points (default 8) and scaled to 256, and the speed-up of `cablebot sweep` over it;
 4. the machine's own ceiling: the same tasks on a plain `multiprocessing` pool of one process per core (warm, no
-   Dask, no files) — on a shared or throttled machine this, not Dask, bounds the efficiency of figure 2.
+   Dask, no files) — on a shared or throttled machine this, not Dask, bounds the efficiency of figure 2;
+5. the start-up a fresh `cablebot sweep` pays whatever its size (a 2-point sweep end to end: interpreter, imports,
+   numba's first cached load, the cluster, the files), and the end-to-end efficiency that start-up alone leaves
+   for these 256 points even if they ran at the machine's full speed on every core.
 """
 
 from __future__ import annotations
@@ -32,6 +35,13 @@ from cablebot_cli.studies.executor import plan_tasks, run_task
 from cablebot_cli.studies.sweep import run_sweep
 
 REPOSITORY = Path(__file__).resolve().parents[1]
+SMALL_SWEEP = f"""\
+name: benchmark_2
+base: {REPOSITORY / "scenarios" / "icasbot_circle.yaml"}
+set: {{controller.model_mass: nominal}}
+grid:
+  - {{field: payload.mass, values: [0, 1]}}
+"""
 SWEEP = f"""\
 name: benchmark_256
 base: {REPOSITORY / "scenarios" / "icasbot_circle.yaml"}
@@ -107,12 +117,15 @@ def main() -> None:
         sweep_path = work / "benchmark_256.yaml"
         sweep_path.write_text(textwrap.dedent(SWEEP), encoding="utf-8")
         sweep = read_sweep(sweep_path)
+        small_path = work / "benchmark_2.yaml"
+        small_path.write_text(textwrap.dedent(SMALL_SWEEP), encoding="utf-8")
         points = len(sweep.points)
         single = single_process_seconds(sweep)
         end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5", cores)
         one_worker = cli_sweep_seconds(sweep_path, work / "one.h5", 1)
         warm = warm_cluster_seconds(sweep, work / "warm.h5")
         pool = pool_seconds(sweep, cores)
+        start_up = min(cli_sweep_seconds(small_path, work / f"small{attempt}.h5", cores) for attempt in range(3))
         shell = shell_loop_seconds(sweep, work, arguments.shell_points) * points / arguments.shell_points
 
     def efficiency(seconds: float) -> float:
@@ -130,6 +143,9 @@ def main() -> None:
           f"{shell:7.1f} s; cablebot sweep is {shell / end_to_end:.0f}x faster")
     print(f"4. multiprocessing pool, same tasks, warm:       {pool:7.2f} s  ({points / pool:6.1f} points/s)"
           f"  parallel efficiency {efficiency(pool):.0%} (the machine's ceiling)")
+    bound = single / (cores * (start_up + single / cores))
+    print(f"5. start-up of a fresh cablebot sweep (2 points end to end, best of 3): {start_up:5.2f} s; with it, "
+          f"256 points at full speed on {cores} cores would reach at most {bound:.0%} end to end")
     print(f"load average at the end: {os.getloadavg()[0]:.2f} on {cores} cores (other processes slow every figure)")
 
 
