@@ -287,7 +287,7 @@ def _record_sample(trace_row: np.ndarray, state: np.ndarray, surface: np.ndarray
     trace_row[column + 6 * cable_count] = condition
 
 
-@compiled
+@compiled_inline
 def _all_finite(values: np.ndarray) -> bool:
     for value in values:
         if not np.isfinite(value):
@@ -328,7 +328,10 @@ def _integrate_one(
         # so that the distribution's loops unroll like the rest of the stage.
         distribution_work = new_distribution_workspace(dof_count, cable_count)
     state = initial_state.copy()
-    stage_state = np.empty(state_size)
+    # The stage's X and Ẋ in arrays of their own: views of one state vector would cost a reference-count pair
+    # each per stage (jit.py).
+    pose = np.empty(dof_count)
+    velocity = np.empty(dof_count)
     slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4
     # Every array field used below, out of its tuple once: each read of an array field of a tuple and each array
     # that enters a compiled call costs an atomic reference-count pair (jit.py), and the loop runs 4·n_steps stages.
@@ -440,20 +443,20 @@ def _integrate_one(
                     state[i] += dt / 6.0 * (slopes[0, i] + 2.0 * slopes[1, i] + 2.0 * slopes[2, i] + slopes[3, i])
                 step += 1
             if stage == 0 or stage == 4:
-                for i in range(state_size):
-                    stage_state[i] = state[i]
+                for i in range(dof_count):
+                    pose[i] = state[i]
+                    velocity[i] = state[dof_count + i]
                 grid_index = 2 * step
                 row = 0
             else:
                 # Stages 1 and 2 at t_k + dt/2 (grid row 2k + 1), stage 3 at t_k + dt.
                 fraction = 0.5 if stage < 3 else 1.0
-                for i in range(state_size):
-                    stage_state[i] = state[i] + fraction * dt * slopes[stage - 1, i]
+                for i in range(dof_count):
+                    pose[i] = state[i] + fraction * dt * slopes[stage - 1, i]
+                    velocity[i] = state[dof_count + i] + fraction * dt * slopes[stage - 1, dof_count + i]
                 grid_index = 2 * step + (1 if stage < 3 else 2)
                 row = stage
 
-            pose = stage_state[:dof_count]
-            velocity = stage_state[dof_count:]
             embed_coordinates_into(pose, coordinates, full_pose)
             embed_coordinates_into(velocity, coordinates, full_velocity)
             cable_kinematics_into(
