@@ -31,6 +31,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import h5py
+import numba
 import numpy as np
 
 from cablebot_cli.dlcc import find_dlcc
@@ -67,7 +68,14 @@ def one_run(scenario_path: Path) -> Callable[[], None]:
 def yardstick_runs(directory: Path) -> tuple[Callable[[], None], Callable[[], None]]:
     """One run and the batch of 32 of the standalone reference kernel in `directory`, compiled."""
     sys.path.insert(0, str(directory))  # imported by name, as numba's cache of it expects
-    kernel = importlib.import_module("reference_kernel")
+    # numba's cache directory is one setting for the process, and cablebot's lies inside the package: the
+    # yardstick's machine code goes to a directory of its own (the setting is read when a function is decorated).
+    package_cache = numba.config.CACHE_DIR
+    numba.config.CACHE_DIR = str(Path(tempfile.gettempdir()) / "cablebot-yardstick-cache")
+    try:
+        kernel = importlib.import_module("reference_kernel")
+    finally:
+        numba.config.CACHE_DIR = package_cache
     parameters = kernel.make_params()
     base_points, platform_points = kernel.geometry()
     start = np.array([0.05, 0, 0.45, 0, 0, 0.0])

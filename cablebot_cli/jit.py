@@ -28,7 +28,8 @@ the plant come from one copy of their code in a loop over the two bodies, where 
 machine code larger (ICaSbot run 0.0284 s -> 0.0249 s, measured back to back).
 A view is an array too: the stage's X and Ẋ live in arrays of their own rather than as slices of one state
 vector, and the finiteness check is inlined (ICaSbot run CPU 0.0238 s -> 0.0206 s, planar point 0.021 s ->
-0.017 s). Under perf, numba's NRT_incref/NRT_decref still take about a third of the kernel's time.
+0.017 s). Under perf, before this, numba's NRT_incref/NRT_decref took about a third of the kernel's time (half for
+the 8-cable robot).
 
 Sizes as constants: the kernel is compiled for each robot size, n DOFs and m cables being literal types of its
 signature (`kernel_specialisation`), and every loop of the stage takes its bound from an array the kernel
