@@ -667,6 +667,27 @@ def _least_squares_fallback(
 # The methods and the kernel's entry point.
 
 
+@compiled
+def _square_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, work: DistributionWorkspace,
+    tensions: np.ndarray,
+) -> bool:
+    """m = n: T = −S_j⁻ᵀF (m,) into `tensions`; True when S_j is regular and T lies in the box.
+
+    Not inlined: the kernel distributes only for m > n, where this branch is dead, and inlining it there cost
+    8 s of its first compile (jit.py).
+    """
+    n_cables, n_dof = jacobian.shape
+    for j in range(n_dof):
+        work.target[j] = -force[j]
+    if not _solve_transposed_square(jacobian, work.target, work, tensions):
+        return False
+    inside = True
+    for i in range(n_cables):
+        inside = inside and lower[i] <= tensions[i] <= upper[i]
+    return inside
+
+
 @compiled_inline
 def _quadratic_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
@@ -680,14 +701,8 @@ def _quadratic_into(
             break
     if crossed_cable < 0:
         if n_cables == n_dof:
-            for j in range(n_dof):
-                work.target[j] = -force[j]
-            if _solve_transposed_square(jacobian, work.target, work, tensions):
-                inside = True
-                for i in range(n_cables):
-                    inside = inside and lower[i] <= tensions[i] <= upper[i]
-                if inside:
-                    return True, -1, -1
+            if _square_into(jacobian, force, lower, upper, work, tensions):
+                return True, -1, -1
         else:
             start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work, tensions)
             if start == 1 or (start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, work, tensions)):
@@ -695,11 +710,16 @@ def _quadratic_into(
     return _least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, work, tensions)
 
 
-@compiled_inline
+@compiled
 def _closed_form_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray,
-    work: DistributionWorkspace, tensions: np.ndarray,
+    residual: np.ndarray, matrix: np.ndarray, step: np.ndarray, tensions: np.ndarray,
 ) -> tuple:
+    """Pott's closed form (module docstring), with `residual` (n,), `matrix` (n×n) and `step` (n,) as workspace.
+
+    Not inlined, and given only the arrays it uses: inlined into the kernel it cost 5 s of the first compile, and
+    each array that enters the call costs a reference-count pair (jit.py); a closed-form run is ~7% slower for it.
+    """
     n_cables, n_dof = jacobian.shape
     for i in range(n_cables):
         # T_m, the middle of the box; with one bound infinite, the finite one; with neither, 0.
@@ -713,8 +733,7 @@ def _closed_form_into(
             tensions[i] = upper[i]
         else:
             tensions[i] = 0.0
-    _relative_residual(jacobian, force, tensions, work.residual)
-    matrix = work.normal_matrix
+    _relative_residual(jacobian, force, tensions, residual)
     for r in range(n_dof):
         for c in range(r + 1):
             product = 0.0
@@ -723,9 +742,8 @@ def _closed_form_into(
             matrix[r, c] = product
     if not _cholesky_factor_leading(matrix, n_dof):
         return False, -1, -1
-    step = work.step
     for j in range(n_dof):
-        step[j] = work.residual[j]
+        step[j] = residual[j]
     cholesky_solve_leading_in_place(matrix, step, n_dof)
     for i in range(n_cables):
         correction = 0.0
@@ -765,7 +783,7 @@ def distribute_tensions_into(
     How the verdict and the binding cable are decided: see the module docstring.
     """
     if method == DISTRIBUTION_CLOSED_FORM:
-        return _closed_form_into(jacobian, force, lower, upper, work, tensions)
+        return _closed_form_into(jacobian, force, lower, upper, work.residual, work.normal_matrix, work.step, tensions)
     return _quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
 
 
