@@ -295,7 +295,7 @@ def _all_finite(values: np.ndarray) -> bool:
     return True
 
 
-@compiled
+@compiled_nogil
 def _integrate_one(
     element: int,
     initial_state: np.ndarray,
@@ -681,34 +681,6 @@ def _integrate_one(
     out.steps_done[element] = n_steps  # a run that stopped early leaves nothing more to do
 
 
-@compiled_nogil
-def _integrate_share(
-    first: int,
-    stride: int,
-    initial_state: np.ndarray,
-    n_steps: int,
-    robot: RobotArrays,
-    controller: ControllerArrays,
-    limits: LimitArrays,
-    excitation: Excitation,
-    plant_mass: np.ndarray,
-    plant_inertia: np.ndarray,
-    model_mass: np.ndarray,
-    model_inertia: np.ndarray,
-    record_every: int,
-    out: BatchOutput,
-    distribution: DistributionWorkspace | None,
-    dof_count: int,
-    cable_count: int,
-) -> None:
-    """Integrate elements first, first + stride, … of the batch (one thread's share); `distribution` is None for
-    as many cables as DOFs, else a tension-distribution workspace (whose type selects the kernel that has one)."""
-    for element in range(first, initial_state.shape[0], stride):
-        _integrate_one(element, initial_state[element], n_steps, robot, controller, limits, excitation,
-                       plant_mass[element], plant_inertia[element], model_mass[element], model_inertia[element],
-                       record_every, out, distribution, dof_count, cable_count)
-
-
 def integrate_batch(
     initial_state: np.ndarray,
     n_steps: int,
@@ -745,22 +717,29 @@ def integrate_batch(
     if batch_size == 0:
         return
     threads = min(batch_size, threads or available_cores())
-    arguments = (initial_state, n_steps, robot, controller, limits, excitation, plant_mass, plant_inertia,
-                 model_mass, model_inertia, record_every, out)
+    inputs = (robot, controller, limits, excitation)
     sizes = (robot.coordinates.shape[0], robot.base_points.shape[0])
-    if threads == 1:
-        every_share = [(0, 1, *arguments, _distribution_workspace(robot), *sizes)]
-    else:
-        every_share = [
-            (first, threads, *_private_inputs(arguments), _distribution_workspace(robot), *sizes)
-            for first in range(threads)
-        ]
-    kernel = _specialised_kernel(every_share[0])
+    masses = (plant_mass, plant_inertia, model_mass, model_inertia)
+
+    def run_share(first: int, share_inputs: tuple) -> None:
+        # One kernel call per element, from Python: the kernel is then the only compiled entry point (a compiled
+        # loop over the share would be a second one, re-optimising and re-emitting all of the kernel's code at
+        # its first compile), and a call costs microseconds beside a run's milliseconds.
+        distribution = _distribution_workspace(robot)
+        for element in range(first, batch_size, threads):
+            kernel(element, initial_state[element], n_steps, *share_inputs,
+                   *(values[element] for values in masses), record_every, out, distribution, *sizes)
+
+    kernel = _specialised_kernel(
+        (0, initial_state[0], n_steps, *inputs, *(values[0] for values in masses), record_every, out,
+         _distribution_workspace(robot), *sizes)
+    )
     if threads == 1 and on_progress is None:
-        kernel(*every_share[0])
+        run_share(0, inputs)
         return
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        shares = [pool.submit(kernel, *share) for share in every_share]
+        shares = [pool.submit(run_share, first, inputs if threads == 1 else _private_inputs(inputs))
+                  for first in range(threads)]
         steps_in_all = batch_size * n_steps
         while wait(shares, timeout=PROGRESS_INTERVAL_S).not_done:
             if on_progress is not None:
@@ -771,18 +750,18 @@ def integrate_batch(
         on_progress(steps_in_all, steps_in_all)
 
 
-def _specialised_kernel(share_arguments: tuple) -> Callable[..., None]:
-    """`_integrate_share` compiled (or loaded from the cache) for these arguments' types, with the DOF and cable
+def _specialised_kernel(arguments: tuple) -> Callable[..., None]:
+    """`_integrate_one` compiled (or loaded from the cache) for these arguments' types, with the DOF and cable
     counts (its last two arguments) as compile-time constants (jit.py: sizes as constants).
 
     The signature is named rather than left to the dispatcher, which types plain ints as int64 and would compile
     a kernel with runtime sizes.
     """
-    *leading, dof_count, cable_count = share_arguments
+    *leading, dof_count, cable_count = arguments
     signature = tuple(numba.typeof(value) for value in leading) + (types.literal(dof_count), types.literal(cable_count))
     specialisation = kernel_specialisation(dof_count, cable_count)
     announce_compile(specialisation)
-    kernel = _integrate_share.compile(signature)
+    kernel = _integrate_one.compile(signature)
     mark_kernel_cached(specialisation)
     return kernel
 
@@ -797,17 +776,14 @@ def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
     return None if cable_count == dof_count else new_distribution_workspace(dof_count, cable_count)
 
 
-def _private_inputs(arguments: tuple) -> tuple:
-    """The kernel arguments with private copies of the read-only inputs (robot, controller, excitation).
+def _private_inputs(inputs: tuple) -> tuple:
+    """Private copies of the read-only inputs (robot, controller, limits, excitation) for one thread.
 
     Compiled code counts references to every array it touches with atomic operations; two threads counting on the
     same arrays fight over their cache lines (measured: the batch of 32 took 12% longer on shared inputs).
     """
-    def private(inputs: tuple) -> tuple:
-        return type(inputs)(*(field.copy() if isinstance(field, np.ndarray) else field for field in inputs))
-
-    initial_state, n_steps, robot, controller, limits, excitation, *rest = arguments
-    return (initial_state, n_steps, private(robot), private(controller), limits, private(excitation), *rest)
+    return tuple(type(group)(*(field.copy() if isinstance(field, np.ndarray) else field for field in group))
+                 for group in inputs)
 
 
 def trace_width(dof_count: int, cable_count: int) -> int:

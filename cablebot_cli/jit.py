@@ -31,6 +31,15 @@ vector, and the finiteness check is inlined (ICaSbot run CPU 0.0238 s -> 0.0206 
 0.017 s). Under perf, before this, numba's NRT_incref/NRT_decref took about a third of the kernel's time (half for
 the 8-cable robot).
 
+What inlining costs at the first compile: numba inlines a function by deep-copying its IR, block by block
+with the whole scope each time, and then re-analyses the caller, so a large inlined callee costs far more than
+compiling it on its own. Code the kernel never runs at a robot size, or runs with its sizes unknown anyway, is
+therefore a call instead: the m = n branch of the quadratic distribution and the closed-form distribution (the
+8-cable kernel's first compile 34 s -> 22 s, its quadratic run unchanged, a closed-form run ~7% slower). And the
+kernel is the only compiled entry point: the batch loops over its elements in Python, as a compiled loop calling
+the kernel would link, re-optimise and re-emit all of the kernel's code a second time (1–3 s at the first run).
+`compile_ahead.py` overlaps what is left with the command's checks, on a second core.
+
 Sizes as constants: the kernel is compiled for each robot size, n DOFs and m cables being literal types of its
 signature (`kernel_specialisation`), and every loop of the stage takes its bound from an array the kernel
 allocates at those sizes, so the compiler unrolls the n×n algebra and the per-cable loops (ICaSbot run 0.045 s
@@ -107,7 +116,7 @@ compiled_inline = partial(njit, cache=True, error_model="numpy", inline="always"
 """Decorator for a small compiled helper that is inlined into its callers."""
 
 compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True, fastmath=_FUSED_MULTIPLY_ADD)
-"""Decorator for the batch driver, which releases the GIL so that threads can run slices of a batch at once.
+"""Decorator for the kernel, which releases the GIL so that threads can run slices of a batch at once.
 (numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
 
 
@@ -134,9 +143,22 @@ def notify_before_compiling(notice: Callable[[], None] | None) -> None:
     _compile_notice = notice
 
 
+_compiling_elsewhere: dict[str, Callable[[], None]] = {}
+
+
+def compiling_elsewhere(specialisation: str, wait: Callable[[], None]) -> None:
+    """Register that another process is compiling the kernel of `specialisation` into the cache: the kernel calls
+    `wait()` (once) before it compiles or loads that size, and then finds it cached instead of compiling it too."""
+    _compiling_elsewhere[specialisation] = wait
+
+
 def announce_compile(specialisation: str) -> None:
-    """Called by the kernel before it compiles or loads `specialisation`: the notice, when it is not cached."""
+    """Called by the kernel before it compiles or loads `specialisation`: waits for a compile of it elsewhere
+    (`compiling_elsewhere`), then gives the notice when it is not cached."""
     global _compile_notice
+    wait = _compiling_elsewhere.pop(specialisation, None)
+    if wait is not None:
+        wait()
     if _compile_notice is None or specialisation in _marked_in_this_process:
         return
     if not kernel_cache_is_warm(specialisation):
