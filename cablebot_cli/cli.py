@@ -201,8 +201,8 @@ def simulate(
     from cablebot_cli.jobs import simulate_to_file
 
     scenario = _load_scenario(scenario_file, overrides, quiet)
+    _compile_ahead(scenario, quiet)
     _preflight(scenario, "simulate", scenario_file, quiet)
-    _announce_compile(quiet)
     with _progress_bar(quiet, "simulate (steps)") as progress:
         job = simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file), progress=progress)
     _report_job(job, quiet)
@@ -238,8 +238,8 @@ def dlcc(
     from cablebot_cli.jobs import dlcc_to_file
 
     scenario = _load_scenario(scenario_file, overrides, quiet)
+    _compile_ahead(scenario, quiet)
     _preflight(scenario, "dlcc", scenario_file, quiet)
-    _announce_compile(quiet)
     with _progress_bar(quiet) as progress:
         job = dlcc_to_file(scenario, output, force=force, progress=progress, plot=plot, source=str(scenario_file))
     _report_job(job, quiet)
@@ -508,6 +508,9 @@ def main() -> None:
             if abandoned_work():
                 # An interrupted computation still runs in a worker thread, which the interpreter would wait
                 # for at exit; the output set is already rolled back, so end the process now.
+                from cablebot_cli.compile_ahead import stop_compiling_ahead
+
+                stop_compiling_ahead()
                 sys.stdout.flush()
                 sys.stderr.flush()
                 os._exit(exit.code if isinstance(exit.code, int) else EXIT_INTERNAL_ERROR)
@@ -592,6 +595,17 @@ def _announce_compile(quiet: bool) -> None:
 
     if not quiet:
         notify_before_compiling(lambda: typer.echo(_COMPILE_NOTICE, err=True))
+
+
+def _compile_ahead(scenario: Scenario, quiet: bool) -> None:
+    """`_announce_compile`, and where a second core allows, the kernel compiled in the background while the
+    checks run (compile_ahead.py): then the notice comes now, as the compile starts."""
+    from cablebot_cli.compile_ahead import compile_ahead
+
+    if not compile_ahead(scenario):
+        _announce_compile(quiet)
+    elif not quiet:
+        typer.echo(_COMPILE_NOTICE, err=True)
 
 
 def _announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:

@@ -1,0 +1,126 @@
+"""The first run's kernel compile in a background process (compile_ahead.py): it happens only where it can help,
+the run it serves gives the numbers a warm-cache run gives, and no process of it outlives the command, even one
+ended by a signal. The end-to-end tests use a cache directory of their own, so they pay a real first compile."""
+
+import multiprocessing
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cablebot_cli import compile_ahead as ahead
+from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE
+from cablebot_cli.results import read_result
+from cablebot_cli.scenario import load_scenario
+from cablebot_cli.simulator import simulate
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
+SHORT = ["--set", "trajectory.duration=0.5", "--set", "trajectory.radius=0.000195", "--set", "simulation.time_step=0.002"]
+"""Half a second of the circle (its radius scaled by (0.5/8)², as in test_output_safety): the compile is the work."""
+NOTICE = "compiling the simulation kernel"
+needs_fork = pytest.mark.skipif(not ahead.can_fork_here(), reason="needs fork and two cores")
+
+
+def cablebot(cache: Path, *arguments: str) -> subprocess.Popen:
+    environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(cache)}
+    return subprocess.Popen([sys.executable, "-m", "cablebot_cli", *arguments], env=environment,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def children_of(pid: int) -> set[int]:
+    """Processes whose parent is `pid` (Linux /proc)."""
+    found = set()
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:  # ended while we looked
+                continue
+            if int(fields[1]) == pid:
+                found.add(int(entry.name))
+    return found
+
+
+def alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def test_nothing_starts_when_the_kernel_is_cached():
+    scenario = load_scenario(CIRCLE)
+    simulate(scenario.model_copy(update={"duration": 0.01}), record=False)  # this process has it cached now
+    assert ahead.compile_ahead(scenario) is False
+    assert not multiprocessing.active_children()
+
+
+def test_nothing_starts_beside_another_thread(monkeypatch):
+    """A forked copy of a process with other threads may hold a copy of their locks, never released."""
+    monkeypatch.setattr(ahead, "kernel_cache_is_warm", lambda specialisation: False)
+    release = threading.Event()
+    bystander = threading.Thread(target=release.wait)
+    bystander.start()
+    try:
+        assert ahead.compile_ahead(load_scenario(CIRCLE)) is False
+    finally:
+        release.set()
+        bystander.join()
+    assert not multiprocessing.active_children()
+
+
+@needs_fork
+def test_a_first_run_compiled_ahead_gives_the_numbers_of_a_cached_run(tmp_path):
+    cache = tmp_path / "cache"
+    first = cablebot(cache, "simulate", str(CIRCLE), *SHORT, "-o", str(tmp_path / "first.h5"))
+    _, first_errors = first.communicate(timeout=600)
+    assert first.returncode == 0, first_errors
+    assert first_errors.count(NOTICE) == 1, first_errors
+    assert not children_of(first.pid)
+
+    second = cablebot(cache, "simulate", str(CIRCLE), *SHORT, "-o", str(tmp_path / "second.h5"))
+    _, second_errors = second.communicate(timeout=600)
+    assert second.returncode == 0, second_errors
+    assert NOTICE not in second_errors  # the kernel the background process cached is the one this run loads
+
+    first_file, second_file = read_result(tmp_path / "first.h5"), read_result(tmp_path / "second.h5")
+    # Bitwise: the same machine code, whichever process compiled it.
+    assert [(row.quantity, row.value) for row in first_file.summary()] == \
+        [(row.quantity, row.value) for row in second_file.summary()]
+    first_recording, second_recording = first_file.run().recording, second_file.run().recording
+    np.testing.assert_array_equal(first_recording.pose, second_recording.pose)
+    np.testing.assert_array_equal(first_recording.cable_tension, second_recording.cable_tension)
+
+
+@needs_fork
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="lists processes through /proc")
+@pytest.mark.parametrize(("sent", "after_s"), [(signal.SIGTERM, 1.0), (signal.SIGINT, 1.0), (signal.SIGTERM, 6.0)])
+def test_a_signal_during_the_first_compile_ends_the_background_compile_too(tmp_path, sent, after_s):
+    """About 1 s in, the command is still in its checks; about 6 s in (on this machine) its run waits for the
+    background compile, in a worker thread that the signal abandons."""
+    command = cablebot(tmp_path / "cache", "simulate", str(CIRCLE), *SHORT, "-o", str(tmp_path / "out.h5"))
+    deadline = time.perf_counter() + 60
+    compilers: set[int] = set()
+    while not compilers:
+        assert time.perf_counter() < deadline and command.poll() is None, "no background compile started"
+        compilers = children_of(command.pid)
+        time.sleep(0.01)
+    time.sleep(after_s)
+    command.send_signal(sent)  # to the command alone, not to its process group: it must end its compile itself
+    _, errors = command.communicate(timeout=60)
+    assert command.returncode == {signal.SIGINT: 130, signal.SIGTERM: 143}[sent], errors
+    deadline = time.perf_counter() + 10
+    while any(alive(pid) for pid in compilers):
+        assert time.perf_counter() < deadline, f"background compile {compilers} outlived the command"
+        time.sleep(0.05)
+    assert not (tmp_path / "out.h5").exists()
+    # Ended, not waited for: a compile that had been let finish would have left its marker in the cache.
+    assert not list((tmp_path / "cache").rglob("kernel-*.cached"))
