@@ -8,7 +8,8 @@ For the shipped Table 1 circle (8 s at dt = 1 ms), in this process unless said o
    (tension distribution in the loop), the planar bar on four cables and the planar point mass on three;
 4. the circle DLCC (grid, nominal controller model, E = 0.1 m) and its ratio to one run;
 5. `cablebot simulate scenarios/icasbot_circle.yaml` end to end as a fresh process, with the compiled kernel
-   cached and with an empty cache (the first run after an install);
+   cached and with an empty cache (the first run after an install), and the first run of the 8-cable move (the
+   first robot with more cables than DOFs compiles the tension distribution too);
 6. the peak memory of a fresh `cablebot simulate` of a 600 000-step recorded run, beside the bytes it records
    (its HDF5 datasets) and beside the same command for a 1-step run (the interpreter and libraries).
 
@@ -118,12 +119,12 @@ def cpu_seconds(function: Callable[[], None]) -> float:
     return time.thread_time() - started
 
 
-def end_to_end_seconds(cache_directory: str | None) -> float:
+def end_to_end_seconds(cache_directory: str | None, scenario: Path = SCENARIO) -> float:
     environment = dict(os.environ)
     if cache_directory is not None:
         environment[CACHE_ENVIRONMENT_VARIABLE] = cache_directory
     with tempfile.TemporaryDirectory() as output_directory:
-        command = [sys.executable, "-m", "cablebot_cli", "simulate", str(SCENARIO), "-q",
+        command = [sys.executable, "-m", "cablebot_cli", "simulate", str(scenario), "-q",
                    "-o", str(Path(output_directory) / "circle.h5")]
         started = time.perf_counter()
         subprocess.run(command, check=True, env=environment, cwd=output_directory)
@@ -211,6 +212,9 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as empty_cache:
         cold = end_to_end_seconds(empty_cache)
     print(f"   cablebot simulate, fresh process, no cache:    {cold:.2f} s; target <= 10 s: {verdict(cold, 10.0)}")
+    with tempfile.TemporaryDirectory() as empty_cache:
+        cold = end_to_end_seconds(empty_cache, REPOSITORY / "scenarios" / OTHER_CLASSES[0][1])
+    print(f"   the same for the {OTHER_CLASSES[0][0]}:          {cold:.2f} s; target <= 15 s: {verdict(cold, 15.0)}")
 
     above_interpreter = peak - baseline_peak
     print(f"6. peak memory of a {MEMORY_STEPS}-step recorded simulate: {peak / 2**20:.0f} MiB, "
