@@ -270,16 +270,17 @@ def _zero_matrix(matrix: np.ndarray) -> None:
 @compiled_inline
 def _minimum_norm_start_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    work: DistributionWorkspace, tensions: np.ndarray,
+    target: np.ndarray, multiplier: np.ndarray, matrix: np.ndarray, residual: np.ndarray, tensions: np.ndarray,
 ) -> int:
     """The dual's starting point, the unconstrained weighted minimum-norm multiplier y₀ = (S_jᵀW⁻¹S_j)⁻¹b, and
     T(y₀) in `tensions`. Returns 1 when T(y₀) meets the equality (no bound active: the answer, for one n×n
     Cholesky), 0 when the Newton iteration must go on from y₀, −1 when S_jᵀW⁻¹S_j is singular (S_j rank-deficient).
+
+    target (n,) b = −F, multiplier (n,) y₀, matrix (n×n) the Cholesky factor and residual (n,) are the workspace's
+    arrays, passed alone rather than in the workspace: this runs at every RK4 stage, and an inlined function
+    counts a reference to every array of a tuple it is given (all 14, for the 4 it uses: 8-cable run 43 -> 37 ms).
     """
     n_dof = jacobian.shape[1]
-    target = work.target
-    multiplier = work.multiplier
-    matrix = work.normal_matrix
     for j in range(n_dof):
         target[j] = -force[j]
         multiplier[j] = -force[j]
@@ -289,7 +290,7 @@ def _minimum_norm_start_into(
         return -1
     cholesky_solve_leading_in_place(matrix, multiplier, n_dof)
     _dual_value_into(jacobian, target, lower, upper, weights, multiplier, tensions)
-    return 1 if _relative_residual(jacobian, force, tensions, work.residual) <= NEWTON_TOLERANCE else 0
+    return 1 if _relative_residual(jacobian, force, tensions, residual) <= NEWTON_TOLERANCE else 0
 
 
 @compiled
@@ -704,7 +705,8 @@ def _quadratic_into(
             if _square_into(jacobian, force, lower, upper, work, tensions):
                 return True, -1, -1
         else:
-            start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work, tensions)
+            start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work.target, work.multiplier,
+                                             work.normal_matrix, work.residual, tensions)
             if start == 1 or (start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, work, tensions)):
                 return True, -1, -1
     return _least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, work, tensions)
