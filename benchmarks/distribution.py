@@ -30,7 +30,7 @@ REPEATS = 5
 @compiled
 def _call_repeatedly(method, jacobian, force, lower, upper, weights, tensions, calls):
     n_cables, n_dof = jacobian.shape
-    work = new_distribution_workspace(n_dof, n_cables)
+    work = new_distribution_workspace(n_dof)
     feasible_calls = 0
     for _ in range(calls):
         feasible, _, _ = distribute_tensions_into(method, jacobian, force, lower, upper, weights, work, tensions)

@@ -326,7 +326,7 @@ def _integrate_one(
     if distribution is not None:
         # This run's own buffers at the kernel's constant sizes (the argument only selects the compiled variant),
         # so that the distribution's loops unroll like the rest of the stage.
-        distribution_work = new_distribution_workspace(dof_count, cable_count)
+        distribution_work = new_distribution_workspace(dof_count)
     state = initial_state.copy()
     # The stage's X and Ẋ in arrays of their own: views of one state vector would cost a reference-count pair
     # each per stage (jit.py).
@@ -773,7 +773,7 @@ def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
     are most of its machine code), so a 6 × 6 robot's first run compiles only what it runs.
     """
     dof_count, cable_count = robot.coordinates.shape[0], robot.base_points.shape[0]
-    return None if cable_count == dof_count else new_distribution_workspace(dof_count, cable_count)
+    return None if cable_count == dof_count else new_distribution_workspace(dof_count)
 
 
 def _private_inputs(inputs: tuple) -> tuple:

@@ -123,7 +123,7 @@ def static_equilibrium(
             mass_matrix, bias, at_rest, kinematics.jacobian, zero_cable, zero_cable, robot.drum_radius,
             robot.rotor_inertia, robot.viscous_friction, robot.stall_torque, robot.no_load_speed,
             robot.cap_at_stall, float(min_tension), int(distribution_method),
-            np.ascontiguousarray(tension_weights, dtype=float), new_distribution_workspace(dof_count, cable_count),
+            np.ascontiguousarray(tension_weights, dtype=float), new_distribution_workspace(dof_count),
             np.empty(dof_count), np.empty(cable_count), np.empty(cable_count), np.empty(cable_count), tension, torque,
         )
     ratio = np.array([envelope_usage(t, -k1, k1) for t, k1 in zip(torque, robot.stall_torque)])

@@ -335,7 +335,7 @@ def test_kernel_entry_point_reuses_one_workspace():
     rng = np.random.default_rng(3)
     jacobian, force, lower, upper, weights = random_problem(rng)
     n_cables, n_dof = jacobian.shape
-    work = new_distribution_workspace(n_dof, n_cables)
+    work = new_distribution_workspace(n_dof)
     tensions = np.empty(n_cables)
     for method, name in ((DISTRIBUTION_QUADRATIC, "quadratic"), (DISTRIBUTION_CLOSED_FORM, "closed_form")):
         for _ in range(2):

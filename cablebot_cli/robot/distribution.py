@@ -17,7 +17,8 @@ lo_i > hi_i is allowed (then no tension is feasible). Two methods:
 * `closed_form` (Pott's closed-form method): T = T_m + (S_jᵀ)⁺(−F − S_jᵀT_m), (S_jᵀ)⁺ = S_j(S_jᵀS_j)⁻¹, T_m the
   middle of the box, (lo + hi)/2; the finite bound where the other is infinite, 0 where both are.
 
-`distribute_tensions_into` is the allocation-free entry point of the compiled kernel (one call per RK4 stage);
+`distribute_tensions_into` is the entry point of the compiled kernel (one call per RK4 stage; allocation-free when
+no bound is active, the later stages allocate their scratch when they run);
 `distribute_tensions` wraps it for tests, notebooks and the statics command.
 
 Infeasibility and the binding cable (0-based) are decided as follows:
@@ -85,15 +86,39 @@ _FIXED = 4  # lo = hi
 
 
 class DistributionWorkspace(NamedTuple):
-    """Scratch arrays for one problem size: n DOFs, m cables. Create with `new_distribution_workspace`."""
+    """The arrays of the distribution's every-stage path, for n DOFs: create with `new_distribution_workspace`.
+
+    Only these five: a tuple that enters inlined code costs a reference-count pair per array at every RK4 stage
+    (jit.py), and the later stages, which run only when some bound is active, allocate the rest of their scratch
+    (`_SolverWorkspace`) when they run.
+    """
 
     normal_matrix: np.ndarray  # (n, n) S_jᵀW⁻¹S_j restricted to free cables, then its Cholesky factor
-    pivots: np.ndarray  # (n,) int, LU row swaps (m = n)
     target: np.ndarray  # (n,) b = −F
     multiplier: np.ndarray  # (n,) y, the dual variable of S_jᵀT = −F
-    trial_multiplier: np.ndarray  # (n,) y + α d during the line search
-    step: np.ndarray  # (n,) Newton direction d, or a least-squares solve
     residual: np.ndarray  # (n,) −F − S_jᵀT
+    step: np.ndarray  # (n,) Newton direction d, or a least-squares solve
+
+
+@compiled_inline
+def new_distribution_workspace(n_dof: int) -> DistributionWorkspace:
+    """Allocate the arrays of `distribute_tensions_into` for n_dof DOFs."""
+    return DistributionWorkspace(
+        np.empty((n_dof, n_dof)), np.empty(n_dof), np.empty(n_dof), np.empty(n_dof), np.empty(n_dof)
+    )
+
+
+class _SolverWorkspace(NamedTuple):
+    """Scratch of the dual Newton iteration, the bounded least squares and the active-set method: the
+    every-stage arrays and the rest."""
+
+    normal_matrix: np.ndarray  # (n, n) as in DistributionWorkspace
+    pivots: np.ndarray  # (n,) int, LU row swaps (m = n)
+    target: np.ndarray  # (n,)
+    multiplier: np.ndarray  # (n,)
+    trial_multiplier: np.ndarray  # (n,) y + α d during the line search
+    step: np.ndarray  # (n,)
+    residual: np.ndarray  # (n,)
     trial_tensions: np.ndarray  # (m,) T(y + α d)
     lower: np.ndarray  # (m,) bounds of the bounded least squares (crossed bounds collapsed onto hi)
     upper: np.ndarray  # (m,)
@@ -104,16 +129,18 @@ class DistributionWorkspace(NamedTuple):
 
 
 @compiled_inline
-def new_distribution_workspace(n_dof: int, n_cables: int) -> DistributionWorkspace:
-    """Allocate the scratch arrays for `distribute_tensions_into` with n_dof DOFs and n_cables ≥ n_dof cables."""
-    return DistributionWorkspace(
-        np.empty((n_dof, n_dof)),
+def _solver_workspace(work: DistributionWorkspace, n_cables: int) -> _SolverWorkspace:
+    """`work`'s arrays (shared, not copied: the dual iteration starts from its multiplier) and fresh scratch for
+    the rest."""
+    n_dof = work.target.shape[0]
+    return _SolverWorkspace(
+        work.normal_matrix,
         np.empty(n_dof, dtype=np.int64),
+        work.target,
+        work.multiplier,
         np.empty(n_dof),
-        np.empty(n_dof),
-        np.empty(n_dof),
-        np.empty(n_dof),
-        np.empty(n_dof),
+        work.step,
+        work.residual,
         np.empty(n_cables),
         np.empty(n_cables),
         np.empty(n_cables),
@@ -140,7 +167,7 @@ def _cholesky_factor_leading(matrix: np.ndarray, size: int) -> bool:
 
 
 @compiled_inline
-def _solve_transposed_square(jacobian: np.ndarray, rhs: np.ndarray, work: DistributionWorkspace, solution: np.ndarray) -> bool:
+def _solve_transposed_square(jacobian: np.ndarray, rhs: np.ndarray, work: _SolverWorkspace, solution: np.ndarray) -> bool:
     """solution = S_j⁻ᵀ rhs for square S_j (n×n) by the LU of `linalg`, as the Part I controller solves it (so m = n
     reproduces it). False if singular."""
     size = jacobian.shape[1]
@@ -296,7 +323,7 @@ def _minimum_norm_start_into(
 @compiled
 def _dual_newton_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    work: DistributionWorkspace, tensions: np.ndarray,
+    work: _SolverWorkspace, tensions: np.ndarray,
 ) -> bool:
     """Semismooth Newton ascent on the dual from y = work.multiplier, T(y) = `tensions`; True when it reached
     S_jᵀT = −F (the answer in `tensions`, in the box).
@@ -363,7 +390,7 @@ def _dual_newton_into(
 
 
 @compiled
-def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: DistributionWorkspace, tensions: np.ndarray) -> None:
+def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: _SolverWorkspace, tensions: np.ndarray) -> None:
     """Fill `tensions` with a minimiser of ‖S_jᵀT + F‖₂ over work.lower ≤ T ≤ work.upper (lower ≤ upper).
 
     Active-set method of Lawson–Hanson / Stark–Parker (BVLS). Every cable starts at a bound (at 0 when it has none);
@@ -507,7 +534,7 @@ def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: D
 @compiled
 def _primal_active_set_into(
     jacobian: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    work: DistributionWorkspace, tensions: np.ndarray,
+    work: _SolverWorkspace, tensions: np.ndarray,
 ) -> None:
     """From a feasible T (S_jᵀT = −F in the box: the bounded least squares' answer, its cable states in
     work.cable_state), the minimiser of Σ w_i T_i² on the same set: primal active-set method (Nocedal & Wright,
@@ -628,7 +655,7 @@ def _primal_active_set_into(
 @compiled
 def _least_squares_fallback(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    crossed_cable: int, work: DistributionWorkspace, tensions: np.ndarray,
+    crossed_cable: int, work: _SolverWorkspace, tensions: np.ndarray,
 ) -> tuple:
     """The quadratic method's answer where the dual Newton iteration did not reach one: bounded least squares; if
     that meets the equality, the primal active-set method from there (the exact answer), else the verdict of the
@@ -670,13 +697,13 @@ def _least_squares_fallback(
 
 @compiled
 def _square_into(
-    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, work: DistributionWorkspace,
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, work: _SolverWorkspace,
     tensions: np.ndarray,
 ) -> bool:
     """m = n: T = −S_j⁻ᵀF (m,) into `tensions`; True when S_j is regular and T lies in the box.
 
-    Not inlined: the kernel distributes only for m > n, where this branch is dead, and inlining it there cost
-    8 s of its first compile (jit.py).
+    Not inlined, like the rest of `_quadratic_from_start_into`: the kernel distributes only for m > n, where this
+    branch is dead, and inlining it there cost 8 s of its first compile (jit.py).
     """
     n_cables, n_dof = jacobian.shape
     for j in range(n_dof):
@@ -700,16 +727,32 @@ def _quadratic_into(
         if lower[i] > upper[i]:
             crossed_cable = i
             break
+    start = -1
+    if crossed_cable < 0 and n_cables > n_dof:
+        start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work.target, work.multiplier,
+                                         work.normal_matrix, work.residual, tensions)
+        if start == 1:
+            return True, -1, -1
+    return _quadratic_from_start_into(jacobian, force, lower, upper, weights, crossed_cable, start, work, tensions)
+
+
+@compiled
+def _quadratic_from_start_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    crossed_cable: int, start: int, work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    """The quadratic method after its start (`_quadratic_into`), with the scratch it allocates: m = n by LU; the
+    dual Newton iteration from the minimum-norm multiplier (start 0); the least-squares fallback where those do not
+    end it (crossed bounds, a singular S_jᵀW⁻¹S_j, a Newton iteration without an answer)."""
+    n_cables, n_dof = jacobian.shape
+    solver_work = _solver_workspace(work, n_cables)
     if crossed_cable < 0:
         if n_cables == n_dof:
-            if _square_into(jacobian, force, lower, upper, work, tensions):
+            if _square_into(jacobian, force, lower, upper, solver_work, tensions):
                 return True, -1, -1
-        else:
-            start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work.target, work.multiplier,
-                                             work.normal_matrix, work.residual, tensions)
-            if start == 1 or (start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, work, tensions)):
-                return True, -1, -1
-    return _least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, work, tensions)
+        elif start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, solver_work, tensions):
+            return True, -1, -1
+    return _least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, solver_work, tensions)
 
 
 @compiled
@@ -772,11 +815,12 @@ def distribute_tensions_into(
     method: int, jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray,
     weights: np.ndarray, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
-    """Cable tensions T (m,) [N] for the generalized force F, S_jᵀT = −F, into `tensions`; allocation-free.
+    """Cable tensions T (m,) [N] for the generalized force F, S_jᵀT = −F, into `tensions`; allocation-free unless a
+    bound is active (the dual Newton iteration and the fallbacks allocate their scratch).
 
     method: DISTRIBUTION_QUADRATIC or DISTRIBUTION_CLOSED_FORM (any other code runs the quadratic method).
     jacobian: (m, n) S_j, m ≥ n. force: (n,) F [N, N·m]. lower, upper: (m,) bounds [N], ±inf allowed.
-    weights: (m,) w_i > 0 of Σ w_i T_i² (quadratic only). work: `new_distribution_workspace(n, m)`.
+    weights: (m,) w_i > 0 of Σ w_i T_i² (quadratic only). work: `new_distribution_workspace(n)`.
     Returns (feasible, binding cable or −1, BOUND_LOWER / BOUND_UPPER or −1); the binding cable is −1 when feasible.
 
     quadratic, feasible: the unique minimiser of Σ w_i T_i² with S_jᵀT = −F and lo ≤ T ≤ hi (for m = n,
@@ -853,6 +897,6 @@ def distribute_tensions(
     tensions = np.empty(n_cables)
     feasible, binding_cable, binding_bound = distribute_tensions_into(
         DISTRIBUTION_METHODS[method], jacobian, force, lower, upper, weights,
-        new_distribution_workspace(n_dof, n_cables), tensions,
+        new_distribution_workspace(n_dof), tensions,
     )
     return TensionDistribution(tensions, bool(feasible), int(binding_cable), BOUND_NAMES.get(int(binding_bound)))
