@@ -720,20 +720,19 @@ def integrate_batch(
     inputs = (robot, controller, limits, excitation)
     sizes = (robot.coordinates.shape[0], robot.base_points.shape[0])
     masses = (plant_mass, plant_inertia, model_mass, model_inertia)
+    distribution = _distribution_workspace(robot)  # selects the kernel; each run allocates its own
+    kernel = _specialised_kernel(
+        (0, initial_state[0], n_steps, *inputs, *(values[0] for values in masses), record_every, out,
+         distribution, *sizes)
+    )
 
     def run_share(first: int, share_inputs: tuple) -> None:
         # One kernel call per element, from Python: the kernel is then the only compiled entry point (a compiled
         # loop over the share would be a second one, re-optimising and re-emitting all of the kernel's code at
         # its first compile), and a call costs microseconds beside a run's milliseconds.
-        distribution = _distribution_workspace(robot)
         for element in range(first, batch_size, threads):
             kernel(element, initial_state[element], n_steps, *share_inputs,
                    *(values[element] for values in masses), record_every, out, distribution, *sizes)
-
-    kernel = _specialised_kernel(
-        (0, initial_state[0], n_steps, *inputs, *(values[0] for values in masses), record_every, out,
-         _distribution_workspace(robot), *sizes)
-    )
     if threads == 1 and on_progress is None:
         run_share(0, inputs)
         return

@@ -56,7 +56,8 @@ def alive(pid: int) -> bool:
     return state != "Z"
 
 
-def test_nothing_starts_when_the_kernel_is_cached():
+def test_nothing_starts_when_the_kernel_is_cached(monkeypatch):
+    monkeypatch.setattr(ahead, "can_fork_here", lambda: True)  # the cache alone must stop it
     scenario = load_scenario(CIRCLE)
     simulate(scenario.model_copy(update={"duration": 0.01}), record=False)  # this process has it cached now
     assert ahead.compile_ahead(scenario) is False
@@ -66,6 +67,7 @@ def test_nothing_starts_when_the_kernel_is_cached():
 def test_nothing_starts_beside_another_thread(monkeypatch):
     """A forked copy of a process with other threads may hold a copy of their locks, never released."""
     monkeypatch.setattr(ahead, "kernel_cache_is_warm", lambda specialisation: False)
+    monkeypatch.setattr(ahead, "available_cores", lambda: 2)  # the thread alone must stop it
     release = threading.Event()
     bystander = threading.Thread(target=release.wait)
     bystander.start()

@@ -303,9 +303,9 @@ def _minimum_norm_start_into(
     T(y₀) in `tensions`. Returns 1 when T(y₀) meets the equality (no bound active: the answer, for one n×n
     Cholesky), 0 when the Newton iteration must go on from y₀, −1 when S_jᵀW⁻¹S_j is singular (S_j rank-deficient).
 
-    target (n,) b = −F, multiplier (n,) y₀, matrix (n×n) the Cholesky factor and residual (n,) are the workspace's
-    arrays, passed alone rather than in the workspace: this runs at every RK4 stage, and an inlined function
-    counts a reference to every array of a tuple it is given (all 14, for the 4 it uses: 8-cable run 43 -> 37 ms).
+    target (n,) b = −F, multiplier (n,) y₀, matrix (n×n) the Cholesky factor and residual (n,) are workspace arrays
+    passed alone: this runs at every RK4 stage, and inlined code counts a reference to every array of a tuple it is
+    given (with the five-array workspace instead, the 8-cable run took 36.7–37.0 ms rather than 34.7 ms).
     """
     n_dof = jacobian.shape[1]
     for j in range(n_dof):
@@ -742,8 +742,9 @@ def _quadratic_from_start_into(
     crossed_cable: int, start: int, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
     """The quadratic method after its start (`_quadratic_into`), with the scratch it allocates: m = n by LU; the
-    dual Newton iteration from the minimum-norm multiplier (start 0); the least-squares fallback where those do not
-    end it (crossed bounds, a singular S_jᵀW⁻¹S_j, a Newton iteration without an answer)."""
+    dual Newton iteration from the minimum-norm multiplier (`start` 0: the code `_minimum_norm_start_into`
+    returned, −1 where it did not run); the least-squares fallback where those do not end it (crossed bounds, a
+    singular S_jᵀW⁻¹S_j, a Newton iteration without an answer)."""
     n_cables, n_dof = jacobian.shape
     solver_work = _solver_workspace(work, n_cables)
     if crossed_cable < 0:
@@ -758,14 +759,14 @@ def _quadratic_from_start_into(
 @compiled
 def _closed_form_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray,
-    residual: np.ndarray, matrix: np.ndarray, step: np.ndarray, tensions: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
-    """Pott's closed form (module docstring), with `residual` (n,), `matrix` (n×n) and `step` (n,) as workspace.
+    """Pott's closed form (module docstring).
 
-    Not inlined, and given only the arrays it uses: inlined into the kernel it cost 5 s of the first compile, and
-    each array that enters the call costs a reference-count pair (jit.py); a closed-form run is ~7% slower for it.
+    Not inlined: inlined into the kernel it cost 5 s of the first compile, for a closed-form run ~7% faster.
     """
     n_cables, n_dof = jacobian.shape
+    residual, matrix, step = work.residual, work.normal_matrix, work.step
     for i in range(n_cables):
         # T_m, the middle of the box; with one bound infinite, the finite one; with neither, 0.
         lower_finite = np.isfinite(lower[i])
@@ -829,7 +830,7 @@ def distribute_tensions_into(
     How the verdict and the binding cable are decided: see the module docstring.
     """
     if method == DISTRIBUTION_CLOSED_FORM:
-        return _closed_form_into(jacobian, force, lower, upper, work.residual, work.normal_matrix, work.step, tensions)
+        return _closed_form_into(jacobian, force, lower, upper, work, tensions)
     return _quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
 
 
