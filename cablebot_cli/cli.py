@@ -17,6 +17,7 @@ python-control (`validate` loads the kernel module: it runs the same checks as `
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 from collections.abc import Callable, Iterable, Iterator
@@ -342,6 +343,7 @@ def sweep(
 
     _refuse_workers_with_scheduler(scheduler, workers)
     study = read_sweep(sweep_file)
+    _collect_garbage_from_here()
     _announce_compile(quiet)
     with _keeping_finished("points", sweep_file), _progress_bar(quiet, "sweep") as progress:
         report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
@@ -378,6 +380,7 @@ def tune(
 
     _refuse_workers_with_scheduler(scheduler, workers)
     tuning = read_tune(tune_file)
+    _collect_garbage_from_here()
     _announce_compile(quiet)
     with _keeping_finished("evaluations", tune_file), _progress_bar(quiet, "tune") as progress:
         report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
@@ -419,6 +422,7 @@ def workspace(
     from cablebot_cli.summary import format_table
 
     workspace_map = read_map(map_file)
+    _collect_garbage_from_here()
     with _progress_bar(quiet, "workspace") as progress:
         job = workspace_to_file(workspace_map, output, force=force, scheduler=scheduler, progress=progress)
     if not quiet:
@@ -452,6 +456,7 @@ def plot(
     from cablebot_cli.studies.study_file import is_study_file
     from cablebot_cli.studies.tune_file import is_tune_file
 
+    _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
     if is_map_file(result_file):
         from cablebot_cli.plots.map_figures import plot_map
 
@@ -500,7 +505,32 @@ def compare(
 
 
 def main() -> None:
-    """Entry point of the `cablebot` console script and of `python -m cablebot_cli`."""
+    """Entry point of the `cablebot` console script and of `python -m cablebot_cli`.
+
+    The cyclic garbage collector is paused for the command: its start-up (imports, numba's registries,
+    validation, a first compile) allocates some 140 000 long-lived objects and little cyclic garbage (about
+    1 400 objects for a whole `simulate` or `dlcc`). The collector's passes over them took 0.3 s of a 1.2 s warm
+    `simulate` and 10–20 % of a first compile, and its last pass at exit 0.2 s more. What is alive at the end is
+    frozen, so that the interpreter's last pass skips it. Commands that loop over many points or figures resume
+    collection once their inputs are read (`_collect_garbage_from_here`).
+    """
+    gc.disable()
+    try:
+        _run_app()
+    finally:
+        gc.freeze()
+
+
+def _collect_garbage_from_here() -> None:
+    """For a command whose work allocates without bound (a study's points, a map's poses, figures): resume the
+    collector paused by `main`, over what is allocated from now on only (what exists is frozen). Nothing to do
+    where it runs (a library caller, the tests)."""
+    if not gc.isenabled():
+        gc.freeze()
+        gc.enable()
+
+
+def _run_app() -> None:
     with handling_interrupts():  # from the start: a signal during the imports is an interruption too
         try:
             app(prog_name="cablebot")

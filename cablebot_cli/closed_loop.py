@@ -726,19 +726,20 @@ def integrate_batch(
          distribution, *sizes)
     )
 
-    def run_share(first: int, share_inputs: tuple) -> None:
+    def run_share(first: int) -> None:
         # One kernel call per element, from Python: the kernel is then the only compiled entry point (a compiled
         # loop over the share would be a second one, re-optimising and re-emitting all of the kernel's code at
-        # its first compile), and a call costs microseconds beside a run's milliseconds.
+        # its first compile), and a call costs microseconds beside a run's milliseconds. The threads share the
+        # read-only inputs: private copies cost 3.5 ms a batch and gained nothing measurable (best of 15: batch
+        # of 32, 326 ms copied and 323 ms shared; 8-cable batch of 8, 148 and 139 ms).
         for element in range(first, batch_size, threads):
-            kernel(element, initial_state[element], n_steps, *share_inputs,
+            kernel(element, initial_state[element], n_steps, *inputs,
                    *(values[element] for values in masses), record_every, out, distribution, *sizes)
     if threads == 1 and on_progress is None:
-        run_share(0, inputs)
+        run_share(0)
         return
     with ThreadPoolExecutor(max_workers=threads) as pool:
-        shares = [pool.submit(run_share, first, inputs if threads == 1 else _private_inputs(inputs))
-                  for first in range(threads)]
+        shares = [pool.submit(run_share, first) for first in range(threads)]
         steps_in_all = batch_size * n_steps
         while wait(shares, timeout=PROGRESS_INTERVAL_S).not_done:
             if on_progress is not None:
@@ -773,16 +774,6 @@ def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
     """
     dof_count, cable_count = robot.coordinates.shape[0], robot.base_points.shape[0]
     return None if cable_count == dof_count else new_distribution_workspace(dof_count)
-
-
-def _private_inputs(inputs: tuple) -> tuple:
-    """Private copies of the read-only inputs (robot, controller, limits, excitation) for one thread.
-
-    Compiled code counts references to every array it touches with atomic operations; two threads counting on the
-    same arrays fight over their cache lines (measured: the batch of 32 took 12% longer on shared inputs).
-    """
-    return tuple(type(group)(*(field.copy() if isinstance(field, np.ndarray) else field for field in group))
-                 for group in inputs)
 
 
 def trace_width(dof_count: int, cable_count: int) -> int:

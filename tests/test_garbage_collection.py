@@ -1,0 +1,71 @@
+"""The command line's use of the cyclic garbage collector (cli.main): paused for a command, resumed by the commands
+whose work allocates without bound, and what is alive at the end frozen so that the interpreter's exit skips it."""
+
+import gc
+import sys
+
+import pytest
+
+from cablebot_cli import cli
+from cablebot_cli.errors import InputError
+
+
+@pytest.fixture
+def restore_collector():
+    """main() changes the process-wide collector; give the test process back its own."""
+    yield
+    gc.unfreeze()
+    gc.enable()
+
+
+def _run_main(monkeypatch, arguments: list[str]) -> int:
+    monkeypatch.setattr(sys, "argv", ["cablebot", *arguments])
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main()
+    return exit_info.value.code
+
+
+def _collector_state_during(monkeypatch, module: str, function: str) -> list[bool]:
+    """Replace `module.function` by one that records whether the collector runs, then fails as bad input."""
+    seen: list[bool] = []
+
+    def record_and_refuse(*args, **kwargs):
+        seen.append(gc.isenabled())
+        raise InputError("stop here")
+
+    monkeypatch.setattr(f"{module}.{function}", record_and_refuse)
+    return seen
+
+
+def test_a_command_runs_with_the_collector_paused_and_leaves_its_objects_frozen(monkeypatch, restore_collector):
+    seen = _collector_state_during(monkeypatch, "cablebot_cli.cli", "_load_scenario")
+    code = _run_main(monkeypatch, ["simulate", "scenarios/icasbot_circle.yaml", "-q"])
+    assert code == cli.EXIT_INPUT_ERROR
+    assert seen == [False]
+    assert not gc.isenabled()
+    assert gc.get_freeze_count() > 0
+
+
+def test_a_sweep_collects_garbage_again_once_its_points_are_read(monkeypatch, restore_collector, tmp_path):
+    monkeypatch.setattr("cablebot_cli.studies.description.read_sweep", lambda path: object())
+    seen = _collector_state_during(monkeypatch, "cablebot_cli.studies.sweep", "run_sweep")
+    code = _run_main(monkeypatch, ["sweep", str(tmp_path / "sweep.yaml"), "-q"])
+    assert code == cli.EXIT_INPUT_ERROR
+    assert seen == [True]
+
+
+def test_outside_the_command_line_resuming_changes_nothing(restore_collector):
+    assert gc.isenabled() and gc.get_freeze_count() == 0
+    cli._collect_garbage_from_here()
+    assert gc.isenabled() and gc.get_freeze_count() == 0
+
+
+def test_resuming_freezes_what_exists_and_collects_what_comes_after(restore_collector):
+    gc.disable()
+    cli._collect_garbage_from_here()
+    assert gc.isenabled()
+    assert gc.get_freeze_count() > 0
+    cycle: list = []
+    cycle.append(cycle)
+    del cycle
+    assert gc.collect() >= 1
