@@ -204,6 +204,8 @@ def simulate(
     scenario = _load_scenario(scenario_file, overrides, quiet)
     _compile_ahead(scenario, quiet)
     _preflight(scenario, "simulate", scenario_file, quiet)
+    if plot:
+        _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
     with _progress_bar(quiet, "simulate (steps)") as progress:
         job = simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file), progress=progress)
     _report_job(job, quiet)
@@ -241,6 +243,8 @@ def dlcc(
     scenario = _load_scenario(scenario_file, overrides, quiet)
     _compile_ahead(scenario, quiet)
     _preflight(scenario, "dlcc", scenario_file, quiet)
+    if plot:
+        _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
     with _progress_bar(quiet) as progress:
         job = dlcc_to_file(scenario, output, force=force, progress=progress, plot=plot, source=str(scenario_file))
     _report_job(job, quiet)
@@ -500,6 +504,7 @@ def compare(
     comparison = load_comparison(result_files, force=force)
     typer.echo(format_comparison(comparison))
     if output_dir is not None:
+        _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
         written = write_comparison(comparison, output_dir, fmt=fmt, force=force)
         typer.echo("wrote " + ", ".join(str(path) for path in written))
 

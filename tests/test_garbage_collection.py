@@ -54,6 +54,13 @@ def test_a_sweep_collects_garbage_again_once_its_points_are_read(monkeypatch, re
     assert seen == [True]
 
 
+def test_drawing_figures_collects_garbage_again(monkeypatch, restore_collector, tmp_path):
+    seen = _collector_state_during(monkeypatch, "cablebot_cli.studies.map_file", "is_map_file")
+    code = _run_main(monkeypatch, ["plot", str(tmp_path / "result.h5"), "-q"])
+    assert code == cli.EXIT_INPUT_ERROR
+    assert seen == [True]
+
+
 def test_outside_the_command_line_resuming_changes_nothing(restore_collector):
     assert gc.isenabled() and gc.get_freeze_count() == 0
     cli._collect_garbage_from_here()
