@@ -240,19 +240,15 @@ def _new_workspace(dof_count: int, cable_count: int) -> _Workspace:
 
 
 @compiled_inline
-def _jacobian_condition(
+def _redundant_jacobian_condition(
     jacobian: np.ndarray, transposed_factors: np.ndarray, pivots: np.ndarray, gram: np.ndarray, scratch: np.ndarray
 ) -> float:
-    """The monitor's condition number of S_j (m×n) at the last evaluated stage, given (m = n) the controller's LU
-    of S_jᵀ in `transposed_factors` and `pivots`, which it overwrites when m > n; `gram` (n×n) and `scratch` (n,)
-    are workspace.
-
-    m = n: ‖S_jᵀ‖₁‖S_j⁻ᵀ‖₁ from the LU the controller already has. m > n: √cond₁(S_jᵀS_j), which is the 2-norm
-    condition σ_max/σ_min of S_j up to the 1-norm's factor of at most n; it is infinite when S_j loses rank.
+    """The monitor's condition number of S_j (m×n, m > n) at the last evaluated stage: √cond₁(S_jᵀS_j), which is
+    the 2-norm condition σ_max/σ_min of S_j up to the 1-norm's factor of at most n; infinite when S_j loses rank.
+    `transposed_factors` and `pivots` (which it overwrites with the LU of S_jᵀS_j), `gram` (n×n) and `scratch`
+    (n,) are workspace.
     """
     cable_count, dof_count = jacobian.shape
-    if cable_count == dof_count:
-        return one_norm_condition(jacobian.T, transposed_factors, pivots, scratch)
     for i in range(dof_count):
         for j in range(dof_count):
             accumulated = 0.0
@@ -535,7 +531,12 @@ def _integrate_one(
 
         condition = np.inf
         if solved:
-            condition = _jacobian_condition(jacobian, transposed_factors, pivots, gram, scratch)
+            # The branch of this robot's size alone is compiled (the other one cost 1.3 s of the ICaSbot's first
+            # compile). m = n: ‖S_jᵀ‖₁‖S_j⁻ᵀ‖₁ from the LU of S_jᵀ the controller already has.
+            if distribution is None:
+                condition = one_norm_condition(jacobian.T, transposed_factors, pivots, scratch)
+            else:
+                condition = _redundant_jacobian_condition(jacobian, transposed_factors, pivots, gram, scratch)
         for cable in range(cable_count):
             cable_acceleration = jacobian_rate_term[cable]
             for j in range(dof_count):

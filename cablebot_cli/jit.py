@@ -35,7 +35,9 @@ What inlining costs at the first compile: numba inlines a function by deep-copyi
 with the whole scope each time, and then re-analyses the caller, so a large inlined callee costs far more than
 compiling it on its own. Code the kernel never runs at a robot size, or runs with its sizes unknown anyway, is
 therefore a call instead: the m = n branch of the quadratic distribution and the closed-form distribution (the
-8-cable kernel's first compile 34 s -> 22 s, its quadratic run unchanged, a closed-form run ~7% slower). And the
+8-cable kernel's first compile 34 s -> 22 s, its quadratic run unchanged, a closed-form run ~7% slower), and the
+condition monitor branches on the kernel's own argument (the distribution workspace or None), which numba prunes,
+so that only the branch of the robot's size compiles (the ICaSbot kernel 7.9 s -> 6.6 s). And the
 kernel is the only compiled entry point: the batch loops over its elements in Python, as a compiled loop calling
 the kernel would link, re-optimise and re-emit all of the kernel's code a second time (1–3 s at the first run).
 `compile_ahead.py` overlaps what is left with the command's checks, on a second core.

@@ -6,6 +6,7 @@ All runs go through `simulator.simulate`/`run_payloads`, the functions `cablebot
 import numpy as np
 import pytest
 
+from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads, simulate
 
@@ -156,3 +157,22 @@ def test_a_torque_violation_is_reported_without_stopping_a_simulation():
     assert monitors.status == "torque_limit"
     assert not monitors.stopped and monitors.end_time == pytest.approx(15.0)
     assert monitors.event_time == 0.0 and monitors.event_value > 1.0
+
+
+@pytest.mark.parametrize("scenario_file", [CIRCLE, "scenarios/spatial_8cable_move.yaml", "scenarios/fig9_planar_point.yaml"])
+def test_the_condition_monitor_is_the_condition_of_the_jacobian_at_each_recorded_pose(scenario_file):
+    """The kernel's cond(S_j) (m = n: from the controller's LU of S_jᵀ; m > n: from the LU of S_jᵀS_j) against
+    numpy's 1-norm condition of S_j computed at the recorded poses (`kinematics.jacobian_condition`). Both are the
+    exact 1-norm condition from an LU (no estimate), so they differ by round-off only: rel 1e-9 at cond ≤ 1e3."""
+    scenario = load_scenario(scenario_file)
+    prepared = prepare(scenario)
+    recording = run_payloads(prepared, [scenario.payload.mass], record=True)[0].recording
+    robot = prepared.robot
+    samples = np.linspace(0, recording.time.size - 1, 25).astype(int)
+    expected = [
+        jacobian_condition(cable_kinematics(recording.pose[sample], recording.velocity[sample], robot.base_points,
+                                            robot.platform_points, robot.coordinates).jacobian)
+        for sample in samples
+    ]
+    assert max(expected) < 1e3
+    np.testing.assert_allclose(recording.jacobian_condition[samples], expected, rtol=1e-9)
