@@ -66,7 +66,9 @@ def _compile_kernel(scenario: Scenario) -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     try:
-        prepared = dataclasses.replace(prepare(scenario), n_steps=0)
+        # The command checks the start pose itself; the kernel then finds the kinematics it compiles for that
+        # in the cache rather than compiling them first.
+        prepared = dataclasses.replace(prepare(scenario, check_start=False), n_steps=0)
         run_payloads(prepared, [scenario.payload.mass], record=False, threads=1)
     except Exception:  # an input error: the parent's to report, not this copy's
         os._exit(1)

@@ -70,8 +70,13 @@ class PreparedSimulation:
         return self.scenario.robot.cable_count
 
 
-def prepare(scenario: Scenario) -> PreparedSimulation:
-    """Build the kernel inputs of `scenario`. Raises InputError when the scenario cannot run (see `_check_start`)."""
+def prepare(scenario: Scenario, *, check_start: bool = True) -> PreparedSimulation:
+    """Build the kernel inputs of `scenario`. Raises InputError when the scenario cannot run (see `_check_start`).
+
+    `check_start=False` skips the start-pose check, for a caller that makes it elsewhere: the background compile
+    of the first run (compile_ahead.py), which would otherwise compile the kinematics for it before the kernel,
+    while the command's own check compiles them at the same time.
+    """
     time_step = scenario.simulation.time_step
     n_steps = _step_count(scenario.duration, time_step)
     grid_times = np.arange(2 * n_steps + 1) * (0.5 * time_step)
@@ -83,7 +88,8 @@ def prepare(scenario: Scenario) -> PreparedSimulation:
     initial_state = np.concatenate(
         [initial_pose, np.zeros(initial_pose.size) if initial_velocity is None else np.array(initial_velocity, float)]
     )
-    _check_start(scenario, robot, initial_pose)
+    if check_start:
+        _check_start(scenario, robot, initial_pose)
     gains = design_gains(scenario.controller, scenario.robot_class)
     inertia = scenario.robot.platform.inertia
     return PreparedSimulation(

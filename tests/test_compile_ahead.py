@@ -56,6 +56,19 @@ def alive(pid: int) -> bool:
     return state != "Z"
 
 
+def test_the_background_compile_leaves_the_start_pose_check_to_the_command():
+    """The forked compile prepares the kernel's inputs without the start check (`check_start=False`), so that it
+    does not compile the kinematics first; the command's own `prepare` still refuses a bad start."""
+    from cablebot_cli.errors import InputError
+    from cablebot_cli.simulator import prepare
+
+    scenario = load_scenario(CIRCLE, ["simulation.initial_pose=[0, 0, 0.000001, 0, 0, 0]"])
+    with pytest.raises(InputError, match="ill-conditioned at the start pose"):
+        prepare(scenario)
+    unchecked = prepare(scenario, check_start=False)
+    np.testing.assert_array_equal(unchecked.initial_state[:6], [0, 0, 1e-6, 0, 0, 0])
+
+
 def test_nothing_starts_when_the_kernel_is_cached(monkeypatch):
     monkeypatch.setattr(ahead, "can_fork_here", lambda: True)  # the cache alone must stop it
     scenario = load_scenario(CIRCLE)
