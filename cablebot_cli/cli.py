@@ -516,14 +516,16 @@ def main() -> None:
     validation, a first compile) allocates some 140 000 long-lived objects and little cyclic garbage (about
     1 400 objects for a whole `simulate` or `dlcc`). The collector's passes over them took 0.3 s of a 1.2 s warm
     `simulate` and 10–20 % of a first compile, and its last pass at exit 0.2 s more. What is alive at the end is
-    frozen, so that the interpreter's last pass skips it. Commands that loop over many points or figures resume
-    collection once their inputs are read (`_collect_garbage_from_here`).
+    frozen, so that the interpreter's last pass skips it, and the collector runs again for whatever follows.
+    Commands that loop over many points or figures resume collection once their inputs are read
+    (`_collect_garbage_from_here`).
     """
     gc.disable()
     try:
         _run_app()
     finally:
         gc.freeze()
+        gc.enable()
 
 
 def _collect_garbage_from_here() -> None:

@@ -1,5 +1,6 @@
 """The command line's use of the cyclic garbage collector (cli.main): paused for a command, resumed by the commands
-whose work allocates without bound, and what is alive at the end frozen so that the interpreter's exit skips it."""
+whose work allocates without bound, and what is alive at the end frozen so that the interpreter's exit skips it
+(the collector itself runs again after the command)."""
 
 import gc
 import sys
@@ -37,12 +38,12 @@ def _collector_state_during(monkeypatch, module: str, function: str) -> list[boo
     return seen
 
 
-def test_a_command_runs_with_the_collector_paused_and_leaves_its_objects_frozen(monkeypatch, restore_collector):
+def test_a_command_runs_with_the_collector_paused_and_leaves_its_objects_frozen_after_it(monkeypatch, restore_collector):
     seen = _collector_state_during(monkeypatch, "cablebot_cli.cli", "_load_scenario")
     code = _run_main(monkeypatch, ["simulate", "scenarios/icasbot_circle.yaml", "-q"])
     assert code == cli.EXIT_INPUT_ERROR
     assert seen == [False]
-    assert not gc.isenabled()
+    assert gc.isenabled()
     assert gc.get_freeze_count() > 0
 
 
