@@ -621,7 +621,7 @@ def _report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
 
 _COMPILE_NOTICE = (
     "compiling the simulation kernel for this robot's size (first run after an install or an edit of the physics; "
-    "10 to 30 s, cached for later runs)..."
+    "10 to 40 s, cached for later runs)..."
 )
 
 
