@@ -55,6 +55,38 @@ def test_a_sweep_collects_garbage_again_once_its_points_are_read(monkeypatch, re
     assert seen == [True]
 
 
+@pytest.mark.parametrize(
+    "arguments, reader, worker",
+    [
+        (["tune", "tune.yaml", "-q"], "cablebot_cli.studies.tune_description.read_tune",
+         "cablebot_cli.studies.tune.run_tune"),
+        (["workspace", "map.yaml", "-q"], "cablebot_cli.studies.maps.read_map", "cablebot_cli.jobs.workspace_to_file"),
+        (["compare", "a.h5", "b.h5", "-o", "out"], "cablebot_cli.compare.load_comparison",
+         "cablebot_cli.compare.write_comparison"),
+    ],
+)
+def test_the_other_unbounded_commands_collect_garbage_again(monkeypatch, restore_collector, tmp_path, arguments,
+                                                            reader, worker):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(reader, lambda *args, **kwargs: object())
+    monkeypatch.setattr("cablebot_cli.compare.format_comparison", lambda comparison: "")
+    seen = _collector_state_during(monkeypatch, *worker.rsplit(".", 1))
+    assert _run_main(monkeypatch, arguments) == cli.EXIT_INPUT_ERROR
+    assert seen == [True]
+
+
+@pytest.mark.parametrize("command, job", [("simulate", "simulate_to_file"), ("dlcc", "dlcc_to_file")])
+@pytest.mark.parametrize("plot", [False, True])
+def test_a_run_collects_garbage_again_only_to_draw_its_figures(monkeypatch, restore_collector, command, job, plot):
+    monkeypatch.setattr(cli, "_load_scenario", lambda *args: object())
+    monkeypatch.setattr(cli, "_compile_ahead", lambda *args: None)
+    monkeypatch.setattr(cli, "_preflight", lambda *args: None)
+    seen = _collector_state_during(monkeypatch, "cablebot_cli.jobs", job)
+    arguments = [command, "scenario.yaml", "-q"] + (["--plot"] if plot else [])
+    assert _run_main(monkeypatch, arguments) == cli.EXIT_INPUT_ERROR
+    assert seen == [plot]
+
+
 def test_drawing_figures_collects_garbage_again(monkeypatch, restore_collector, tmp_path):
     seen = _collector_state_during(monkeypatch, "cablebot_cli.studies.map_file", "is_map_file")
     code = _run_main(monkeypatch, ["plot", str(tmp_path / "result.h5"), "-q"])
