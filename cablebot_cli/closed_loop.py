@@ -768,10 +768,12 @@ def _specialised_kernel(arguments: tuple) -> Callable[..., None]:
 
 
 def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
-    """One thread's tension-distribution buffers, or None when the robot has as many cables as DOFs.
+    """A tension-distribution workspace, or None when the robot has as many cables as DOFs: it only selects the
+    kernel (each run allocates its own buffers at the kernel's constant sizes).
 
     None is a type of its own to numba: the kernel is then compiled without the distribution (whose fallbacks
-    are most of its machine code), so a 6 × 6 robot's first run compiles only what it runs.
+    are most of its machine code) and with the condition monitor's m = n branch alone, so a 6 × 6 robot's first
+    run compiles only what it runs.
     """
     dof_count, cable_count = robot.coordinates.shape[0], robot.base_points.shape[0]
     return None if cable_count == dof_count else new_distribution_workspace(dof_count)

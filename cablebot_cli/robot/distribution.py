@@ -742,9 +742,10 @@ def _quadratic_from_start_into(
     crossed_cable: int, start: int, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
     """The quadratic method after its start (`_quadratic_into`), with the scratch it allocates: m = n by LU; the
-    dual Newton iteration from the minimum-norm multiplier (`start` 0: the code `_minimum_norm_start_into`
-    returned, −1 where it did not run); the least-squares fallback where those do not end it (crossed bounds, a
-    singular S_jᵀW⁻¹S_j, a Newton iteration without an answer)."""
+    dual Newton iteration from the minimum-norm multiplier (`start`: the code `_minimum_norm_start_into` returned,
+    0 to go on from its multiplier, −1 for a singular S_jᵀW⁻¹S_j; −1 also where it did not run); the
+    least-squares fallback where those do not end it (crossed bounds, a singular S_jᵀW⁻¹S_j, a Newton iteration
+    without an answer)."""
     n_cables, n_dof = jacobian.shape
     solver_work = _solver_workspace(work, n_cables)
     if crossed_cable < 0:
