@@ -23,7 +23,7 @@ import numpy as np
 from scipy import sparse
 from scipy.optimize import linprog
 
-from cablebot_cli.closed_loop import RobotArrays
+from cablebot_cli.kernel_arrays import RobotArrays
 from cablebot_cli.robot.kinematics import cable_kinematics_into, jacobian_condition
 
 DEFAULT_CHUNK_POSES = 500

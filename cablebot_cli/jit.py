@@ -19,7 +19,7 @@ free. The cable kinematics stays a separate function: Python calls it too (the s
 inlining it would compile it twice, 1.4 s more of one-time compile.
 
 The same cost applies to a tuple of arrays (every field is counted) and to each read of an array field of a
-tuple: the closed loop reads the ~70 arrays of its inputs and workspace into locals once per run and evaluates
+tuple: the closed loop reads the ~70 arrays of its inputs and buffers as locals once per run and evaluates
 the RK4 stages in a loop of its own, with no call per stage or per step (CPU per ICaSbot run 0.074 s -> 0.040 s
 with n DOF x m cables). Un-inlining the stage helpers instead made it slower (0.066 s).
 
@@ -64,6 +64,8 @@ _PACKAGE_ROOT = Path(__file__).resolve().parent
 COMPILED_MODULES = (
     "jit.py",
     "closed_loop.py",
+    "kernel_arrays.py",
+    "step_monitors.py",
     "controllers/smc.py",
     "robot/distribution.py",
     "robot/dynamics.py",
@@ -71,7 +73,8 @@ COMPILED_MODULES = (
     "robot/linalg.py",
     "robot/motors.py",
 )
-"""The package's modules that hold compiled code, relative to the package root."""
+"""The package's modules that hold compiled code, or the tuples it takes (whose field order its signature does
+not capture), relative to the package root."""
 
 
 def _source_fingerprint() -> str:

@@ -13,14 +13,14 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from cablebot_cli.closed_loop import (
+from cablebot_cli.closed_loop import integrate_batch
+from cablebot_cli.kernel_arrays import (
     BatchOutput,
     ControllerArrays,
     Excitation,
     LimitArrays,
     RobotArrays,
     allocate_output,
-    integrate_batch,
     trace_channel,
 )
 from cablebot_cli.controllers.design import design_gains

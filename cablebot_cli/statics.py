@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cablebot_cli.closed_loop import RobotArrays
+from cablebot_cli.kernel_arrays import RobotArrays
 from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import BOUND_NAMES

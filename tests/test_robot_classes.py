@@ -15,7 +15,7 @@ from cablebot_cli.robot.classes import ROBOT_CLASSES
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics
 from cablebot_cli.scenario import load_scenario
-from cablebot_cli.simulator import prepare, simulate
+from cablebot_cli.simulator import prepare, run_payloads, simulate
 from cablebot_cli.trajectories import circle_reference
 
 from conftest import REPOSITORY
@@ -216,6 +216,25 @@ def test_eight_cable_hold_settles_where_the_nominal_model_balances_the_payload()
     np.testing.assert_allclose(run.recording.error[-1], expected, atol=1e-9)
     assert expected[2] == pytest.approx(3.0 * GRAVITY / (5.0 * 400.0), rel=0.05)
     assert run.monitors.status == "completed" and run.monitors.min_tension.min() > 0.0
+
+
+def test_a_run_that_goes_on_past_a_tension_infeasible_violation_reports_its_divergence_whole():
+    """50 kg on the 8-cable robot is more than its motors hold at rest (`cablebot statics` gives a static capacity
+    of 32.5 kg): from t = 0 no tension in the bounds realises the controller's force, and a DLCC trial stops there,
+    naming the motors' upper envelope. A simulation goes on with the best bounded tensions, the platform falls to
+    the floor (z = H = 3 m; z points down) and the run stops. Its event is then the divergence's, every field of
+    it: the bound belongs to the tension_infeasible violation and is not carried over (it once was)."""
+    prepared = prepare(_scenario("spatial_8cable_move.yaml"))
+    (trial,) = run_payloads(prepared, [50.0], record=False, stop_on_violation=True)
+    assert (trial.monitors.status, trial.monitors.event_bound) == ("tension_infeasible", "motor_upper")
+    assert trial.monitors.event_time == 0.0
+    (run,) = run_payloads(prepared, [50.0], record=False)
+    monitors = run.monitors
+    assert monitors.status == "left_workspace" and monitors.stopped
+    assert monitors.event_bound == ""
+    assert monitors.dof_names[monitors.event_index] == "z"
+    assert monitors.event_value >= prepared.scenario.robot.frame_height
+    assert 0.0 < monitors.event_time < prepared.n_steps * prepared.time_step
 
 
 def test_vertical_circle_runs_in_the_x_z_plane():

@@ -44,7 +44,7 @@ from cablebot_cli.studies.description import SPACING_DIGITS, FieldPath, override
 from cablebot_cli.summary import SummaryRow
 
 if TYPE_CHECKING:
-    from cablebot_cli.closed_loop import RobotArrays
+    from cablebot_cli.kernel_arrays import RobotArrays
 
 MAP_SUFFIX = ".map.h5"
 DEFAULT_MAP_DIRECTORY = Path("results")
