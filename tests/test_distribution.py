@@ -1,4 +1,4 @@
-"""Tension distribution (robot/distribution.py, MODEL.md §10): against closed forms and independent solvers.
+"""Tension distribution (the robot.distribution package, MODEL.md §10): against closed forms and independent solvers.
 
 The cable Jacobians are built here from anchors and attachment points with their own small numpy formula
 (MODEL.md §1.3, §9), not with the package's kinematics: S_j row i = ∂q_i/∂X, u_i the unit vector from the
