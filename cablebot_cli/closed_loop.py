@@ -26,7 +26,13 @@ from cablebot_cli.controllers.smc import (
     motor_torque_command_into,
     redundant_torque_command_into,
 )
-from cablebot_cli.jit import announce_compile, available_cores, compiled_nogil, kernel_specialisation, mark_kernel_cached
+from cablebot_cli.jit import (
+    announce_compile,
+    available_cores,
+    compiled_nogil,
+    kernel_specialisation,
+    mark_kernel_cached,
+)
 from cablebot_cli.kernel_arrays import (
     STATUS_COMPLETED,
     BatchOutput,

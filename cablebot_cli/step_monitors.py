@@ -104,10 +104,13 @@ def divergence_event(
     finite: bool, z_slot: int, height: float, frame_height: float, pitch_slot: int, pitch: float,
     max_pitch: float, condition: float, max_condition: float,
 ) -> tuple:
-    """Whether the run has diverged at this step (docs/model.md §6), as (status, DOF index, value):
-    STATUS_COMPLETED when not; else the first of a non-finite state or a failed solve (`finite` False), the height
-    z [m] outside (0, H) (at z's slot), the pitch θ [rad] at the singular |θ| (when the class has one: pitch_slot ≥ 0), cond(S_j)
-    above its bound (index −1). A plain function: it takes no arrays, so it costs nothing to call (jit.py)."""
+    """Whether the run has diverged at this step (docs/model.md §6), as (status, DOF index, value), in this order:
+    a non-finite state or a failed solve (`finite` False; index −1); the height z [m] outside (0, H) (z_slot, z);
+    the pitch at the singular |θ| (pitch_slot, |θ| [rad]; only when the class has a pitch, pitch_slot ≥ 0);
+    cond(S_j) above its bound (−1, the condition number). STATUS_COMPLETED when none.
+
+    A plain function of scalars, which the compiler inlines for free: inlined at the IR level with the state, slope
+    and torque arrays (the finiteness check, now the caller's) it made the ICaSbot run 30 % slower."""
     if not finite:
         return STATUS_NON_FINITE, -1, np.nan
     if not 0.0 < height < frame_height:

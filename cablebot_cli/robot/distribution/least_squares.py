@@ -33,7 +33,9 @@ _FIXED = 4  # lo = hi
 
 
 @compiled
-def _bounded_least_squares_into(jacobian: np.ndarray, force: np.ndarray, work: SolverWorkspace, tensions: np.ndarray) -> None:
+def _bounded_least_squares_into(
+    jacobian: np.ndarray, force: np.ndarray, work: SolverWorkspace, tensions: np.ndarray
+) -> None:
     """Fill `tensions` with a minimiser of ‖S_jᵀT + F‖₂ over work.lower ≤ T ≤ work.upper (lower ≤ upper).
 
     Active-set method of Lawson–Hanson / Stark–Parker (BVLS). Every cable starts at a bound (at 0 when it has none);
