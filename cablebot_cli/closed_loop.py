@@ -44,6 +44,11 @@ from cablebot_cli.kernel_arrays import (
 from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics_into, embed_coordinates_into
+from cablebot_cli.stage import (
+    copy_rigid_body_terms_into,
+    stage_point_into,
+    tracking_errors_into,
+)
 from cablebot_cli.robot.linalg import one_norm_condition
 from cablebot_cli.step_monitors import (
     all_finite,
@@ -53,6 +58,7 @@ from cablebot_cli.step_monitors import (
     norm_of_leading,
     record_sample,
     redundant_jacobian_condition,
+    reset_cable_extremes,
     store_extremes,
     track_cable_extremes,
 )
@@ -142,12 +148,7 @@ def _integrate_one(
     max_ratio, max_ratio_step = np.empty(cable_count), np.empty(cable_count, dtype=np.int64)
     min_margin, min_tension = np.empty(cable_count), np.empty(cable_count)
     max_tension, max_dof_error = np.empty(cable_count), np.zeros(dof_count)
-    for motor in range(cable_count):
-        max_ratio[motor] = -np.inf
-        max_ratio_step[motor] = -1
-        min_margin[motor] = np.inf
-        min_tension[motor] = np.inf
-        max_tension[motor] = -np.inf
+    reset_cable_extremes(max_ratio, max_ratio_step, min_margin, min_tension, max_tension)
     max_position_error, max_position_error_step = 0.0, -1
     max_orientation_error = sum_squared_error = max_condition = position_error = 0.0
     first_slack_step = -1
@@ -167,21 +168,10 @@ def _integrate_one(
                 for i in range(state_size):
                     state[i] += dt / 6.0 * (slopes[0, i] + 2.0 * slopes[1, i] + 2.0 * slopes[2, i] + slopes[3, i])
                 step += 1
-            if stage == 0 or stage == 4:
-                for i in range(dof_count):
-                    pose[i] = state[i]
-                    velocity[i] = state[dof_count + i]
-                grid_index = 2 * step
-                row = 0
-            else:
-                # Stages 1 and 2 at t_k + dt/2 (grid row 2k + 1), stage 3 at t_k + dt.
-                fraction = 0.5 if stage < 3 else 1.0
-                for i in range(dof_count):
-                    pose[i] = state[i] + fraction * dt * slopes[stage - 1, i]
-                    velocity[i] = state[dof_count + i] + fraction * dt * slopes[stage - 1, dof_count + i]
-                grid_index = 2 * step + (1 if stage < 3 else 2)
-                row = stage
-
+            grid_index, row = stage_point_into(stage, step, dt, state, slopes, pose, velocity)
+            # The kinematics and the applied torques stay written out here: through an inlined helper, each array
+            # passed on to the compiled kinematics call cost a reference-count pair per stage (ICaSbot run +40 %),
+            # and the torque block cost 8 % (measured with benchmarks/kernel.py).
             embed_coordinates_into(pose, coordinates, full_pose)
             embed_coordinates_into(velocity, coordinates, full_velocity)
             cable_kinematics_into(
@@ -193,9 +183,7 @@ def _integrate_one(
                 for j in range(dof_count):
                     rate += jacobian[cable, j] * velocity[j]
                 cable_speed[cable] = rate
-            for dof in range(dof_count):
-                error[dof] = pose[dof] - reference_pose[grid_index, dof]
-                error_rate[dof] = velocity[dof] - reference_velocity[grid_index, dof]
+            tracking_errors_into(pose, velocity, reference_pose, reference_velocity, grid_index, error, error_rate)
             commanded_acceleration_into(
                 controller.law, controller.switching_mode, controller.boundary_layer, sliding_slope,
                 switching_gain, stiffness, damping, error, error_rate,
@@ -230,10 +218,10 @@ def _integrate_one(
                 distribution_outcome[0] = 1 if feasible else 0
                 distribution_outcome[1] = binding_cable
                 distribution_outcome[2] = binding_bound
+            # An open loop replays recorded torques instead (the controller still ran, for the surfaces and the LU
+            # the condition monitor reads): there is no distribution to fail.
             stage_slot = 4 * step + row
             if open_loop:
-                # No feedback: the recorded torques of this stage replace the controller's (which still ran, for
-                # the surfaces and the LU the condition monitor reads); there is no distribution to fail.
                 for cable in range(cable_count):
                     torque[cable] = feedforward_torque[stage_slot, cable]
                 distribution_outcome[0] = 1
@@ -242,12 +230,8 @@ def _integrate_one(
                     stage_torque[stage_slot, cable] = torque[cable]
             for cable in range(cable_count):
                 applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
-            if known_payload:
-                # A controller that knows the payload has the plant's own rigid-body terms.
-                for i in range(dof_count):
-                    plant_bias[i] = model_bias[i]
-                    for j in range(dof_count):
-                        plant_mass_matrix[i, j] = model_mass_matrix[i, j]
+            if known_payload:  # a controller that knows the payload has the plant's own rigid-body terms
+                copy_rigid_body_terms_into(model_mass_matrix, model_bias, plant_mass_matrix, plant_bias)
             solved = coupled_acceleration_into(
                 plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
                 drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],

@@ -65,6 +65,7 @@ COMPILED_MODULES = (
     "jit.py",
     "closed_loop.py",
     "kernel_arrays.py",
+    "stage.py",
     "step_monitors.py",
     "controllers/smc.py",
     "robot/distribution/__init__.py",

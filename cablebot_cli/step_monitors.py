@@ -123,6 +123,19 @@ def divergence_event(
 
 
 @compiled_inline
+def reset_cable_extremes(max_ratio: np.ndarray, max_ratio_step: np.ndarray, min_margin: np.ndarray,
+                         min_tension: np.ndarray, max_tension: np.ndarray) -> None:
+    """Start the running per-cable extremes of `track_cable_extremes` (m,): before any step, every comparison
+    replaces them (loops, not np.full: its arrays made the planar bar's run 6 % slower)."""
+    for motor in range(max_ratio.shape[0]):
+        max_ratio[motor] = -np.inf
+        max_ratio_step[motor] = -1
+        min_margin[motor] = np.inf
+        min_tension[motor] = np.inf
+        max_tension[motor] = -np.inf
+
+
+@compiled_inline
 def track_cable_extremes(
     step: int, torque: np.ndarray, lower: np.ndarray, upper: np.ndarray, tension: np.ndarray,
     max_ratio: np.ndarray, max_ratio_step: np.ndarray, min_margin: np.ndarray, min_tension: np.ndarray,
