@@ -59,6 +59,9 @@ from pathlib import Path
 
 import numba
 from numba import njit
+from numba.core.compiler import CompilerBase, DefaultPassBuilder
+from numba.core.compiler_machinery import PassManager
+from numba.core.typed_passes import NopythonRewrites
 
 _PACKAGE_ROOT = Path(__file__).resolve().parent
 COMPILED_MODULES = (
@@ -119,13 +122,34 @@ numba.config.CACHE_DIR = str(KERNEL_CACHE_DIRECTORY)
 
 _FUSED_MULTIPLY_ADD = {"contract"}
 
-compiled = partial(njit, cache=True, error_model="numpy", fastmath=_FUSED_MULTIPLY_ADD)
+
+class _Pipeline(CompilerBase):
+    """numba's nopython pipeline without its after-typing rewrites (string-literal indexing and the fusion of array
+    expressions), which this package's compiled code has no use for: they only scanned its IR, 0.8 s of the ICaSbot
+    kernel's first compile and 1.2 s of the 8-cable one's (the machine code is the same: the kernel fingerprints of
+    `benchmarks/kernel.py` are unchanged)."""
+
+    def define_pipelines(self) -> list:
+        pipeline = PassManager("cablebot")
+        pipeline.passes.extend(DefaultPassBuilder.define_untyped_pipeline(self.state).passes)
+        typed = DefaultPassBuilder.define_typed_pipeline(self.state).passes
+        pipeline.passes.extend(entry for entry in typed if entry[0] is not NopythonRewrites)
+        pipeline.passes.extend(DefaultPassBuilder.define_nopython_lowering_pipeline(self.state).passes)
+        pipeline.finalize()
+        return [pipeline]
+
+
+compiled = partial(njit, cache=True, error_model="numpy", fastmath=_FUSED_MULTIPLY_ADD, pipeline_class=_Pipeline)
 """Decorator for a compiled function."""
 
-compiled_inline = partial(njit, cache=True, error_model="numpy", inline="always", fastmath=_FUSED_MULTIPLY_ADD)
+compiled_inline = partial(
+    njit, cache=True, error_model="numpy", inline="always", fastmath=_FUSED_MULTIPLY_ADD, pipeline_class=_Pipeline
+)
 """Decorator for a small compiled helper that is inlined into its callers."""
 
-compiled_nogil = partial(njit, cache=True, error_model="numpy", nogil=True, fastmath=_FUSED_MULTIPLY_ADD)
+compiled_nogil = partial(
+    njit, cache=True, error_model="numpy", nogil=True, fastmath=_FUSED_MULTIPLY_ADD, pipeline_class=_Pipeline
+)
 """Decorator for the kernel, which releases the GIL so that threads can run slices of a batch at once.
 (numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
 
