@@ -44,12 +44,8 @@ from cablebot_cli.kernel_arrays import (
 from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
 from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics_into, embed_coordinates_into
-from cablebot_cli.stage import (
-    copy_rigid_body_terms_into,
-    stage_point_into,
-    tracking_errors_into,
-)
 from cablebot_cli.robot.linalg import one_norm_condition
+from cablebot_cli.stage import copy_rigid_body_terms_into, stage_point_into, tracking_errors_into
 from cablebot_cli.step_monitors import (
     all_finite,
     cable_quantities_into,
@@ -266,7 +262,7 @@ def _integrate_one(
             )
             if recording:
                 record_sample(out.trace[element, n_recorded], state, surface, torque, tension, speed, lengths,
-                               upper, lower, condition)
+                              upper, lower, condition)
                 n_recorded += 1
             break
 
@@ -301,7 +297,7 @@ def _integrate_one(
         # The sample where the run ends is always kept, so a recording ends where the run did.
         if recording and (step % record_every == 0 or stop_now or step == n_steps):
             record_sample(out.trace[element, n_recorded], state, surface, torque, tension, speed, lengths,
-                           upper, lower, condition)
+                          upper, lower, condition)
             n_recorded += 1
         if stop_now or step == n_steps:
             break

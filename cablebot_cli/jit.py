@@ -139,17 +139,15 @@ class _Pipeline(CompilerBase):
         return [pipeline]
 
 
-compiled = partial(njit, cache=True, error_model="numpy", fastmath=_FUSED_MULTIPLY_ADD, pipeline_class=_Pipeline)
+_OPTIONS = {"cache": True, "error_model": "numpy", "fastmath": _FUSED_MULTIPLY_ADD, "pipeline_class": _Pipeline}
+
+compiled = partial(njit, **_OPTIONS)
 """Decorator for a compiled function."""
 
-compiled_inline = partial(
-    njit, cache=True, error_model="numpy", inline="always", fastmath=_FUSED_MULTIPLY_ADD, pipeline_class=_Pipeline
-)
+compiled_inline = partial(njit, inline="always", **_OPTIONS)
 """Decorator for a small compiled helper that is inlined into its callers."""
 
-compiled_nogil = partial(
-    njit, cache=True, error_model="numpy", nogil=True, fastmath=_FUSED_MULTIPLY_ADD, pipeline_class=_Pipeline
-)
+compiled_nogil = partial(njit, nogil=True, **_OPTIONS)
 """Decorator for the kernel, which releases the GIL so that threads can run slices of a batch at once.
 (numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
 
