@@ -6,7 +6,8 @@ For the shipped Table 1 circle (8 s at dt = 1 ms), in this process unless said o
 2. a batch of 32 payloads (0–5 kg) in one call, on every core;
 3. one run of each of the other robot classes and its ratio to the ICaSbot run: the 8-cable spatial robot
    (tension distribution in the loop), the planar bar on four cables and the planar point mass on three;
-4. the circle DLCC (grid, nominal controller model, E = 0.1 m) and its ratio to one run;
+4. the circle DLCC (grid, nominal controller model, E = 0.1 m) and its ratio to one run, with the least time
+   its own runs could take on these cores (`search_floor`: rounds run one after another, runs are not split);
 5. `cablebot simulate scenarios/icasbot_circle.yaml` end to end as a fresh process, with the compiled kernel
    cached and with an empty cache (the first run after an install), and the first run of the 8-cable move (the
    first robot with more cables than DOFs compiles the tension distribution too);
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import itertools
 import os
 import subprocess
 import sys
@@ -36,6 +38,7 @@ import numba
 import numpy as np
 
 from cablebot_cli.dlcc import find_dlcc
+from cablebot_cli.outcome import DlccResult
 from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
@@ -154,6 +157,27 @@ def peak_memory_bytes(steps: int) -> tuple[int, int]:
     return peak, recorded
 
 
+def search_floor(result: DlccResult, duration: float, cores: int) -> float:
+    """The least wall time a search's own runs can take on `cores` kernel threads, in run lengths: each round's
+    trials (a feasible one runs the whole `duration`, an infeasible one until its violation) shared out among
+    the cores as well as they can be, no round starting before the one it depends on has ended, then the
+    recorded runs either side of the capacity."""
+    rounds: dict[int, list[float]] = {}
+    for trial in result.trials:
+        rounds.setdefault(trial.search_round, []).append(1.0 if trial.feasible else trial.time / duration)
+    recorded = [1.0] * (result.runs - len(result.trials))
+    return sum(_least_makespan(lengths, cores) for lengths in (*rounds.values(), recorded) if lengths)
+
+
+def _least_makespan(lengths: list[float], cores: int) -> float:
+    """The least time in which `cores` workers can run jobs of these lengths, each on one worker (every
+    assignment tried: a round has a few jobs)."""
+    return min(
+        max(sum(length for length, core in zip(lengths, assignment) if core == worker) for worker in range(cores))
+        for assignment in itertools.product(range(cores), repeat=len(lengths))
+    )
+
+
 def verdict(value: float, target: float) -> str:
     return "met" if value <= target else "MISSED"
 
@@ -206,6 +230,11 @@ def main() -> None:
     ratio = figures["dlcc"] / figures["one run"]
     print(f"4. circle DLCC (grid, B = {dlcc_scenario.dlcc.batch_size}, nominal, E = 0.1 m):      {figures['dlcc']:.3f} s"
           f" = {ratio:.1f} x one run; target <= 10 x: {verdict(ratio, 10.0)}")
+    result = find_dlcc(dlcc_scenario)
+    floor = search_floor(result, dlcc_scenario.trajectory.duration, os.cpu_count() or 1)
+    print(f"   its {len(result.trials)} trials in {1 + max(trial.search_round for trial in result.trials)} rounds "
+          f"and {result.runs - len(result.trials)} recorded runs need at least {floor:.1f} run lengths on "
+          f"{os.cpu_count()} cores, each round waiting for the one before: the floor of this search here")
 
     warm = min(end_to_end_seconds(None) for _ in range(3))
     print(f"5. cablebot simulate, fresh process, warm cache:  {warm:.2f} s; target <= 1.0 s: {verdict(warm, 1.0)}")
