@@ -1,7 +1,8 @@
 """The `cablebot` command line: parse the arguments, call the library, print, exit.
 
-A command is a few lines: load the scenario, call one library function, print its answer. The exit codes are
-applied once, for every command, by `_ExitCodeGroup`:
+A command is a few lines: load the scenario, call one library function, print its answer (what the commands
+print and check around that call is in console.py). The exit codes are applied once, for every command, by
+`_ExitCodeGroup`:
 
 * 0 — success (a run that violates a constraint or diverges is a result, not an error);
 * 2 — invalid input: an `InputError` (printed as `error: <message>`) or a usage error;
@@ -20,27 +21,19 @@ from __future__ import annotations
 import gc
 import os
 import sys
-from collections.abc import Callable, Iterable, Iterator
-from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import Annotated, Any
 
 import typer
 from typer.core import TyperGroup
 
-from cablebot_cli import __version__
+from cablebot_cli import __version__, console
 from cablebot_cli.errors import InputError
 from cablebot_cli.interrupts import Interrupted, abandoned_work, handling_interrupts
-
-if TYPE_CHECKING:
-    from cablebot_cli.jobs import DlccJob, SimulationJob
-    from cablebot_cli.preflight import PreflightReport
-    from cablebot_cli.scenario import Scenario
 
 EXIT_INTERNAL_ERROR = 1
 EXIT_INPUT_ERROR = 2
 EXIT_REGRESSION = 3
-EXIT_INTERRUPTED = 130
 
 
 class _ExitCodeGroup(TyperGroup):
@@ -139,12 +132,12 @@ def _global_options(
 @app.command()
 def validate(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
     """Check a scenario file as `simulate` (and `dlcc`, with a dlcc section) would; print warnings and a summary."""
-    scenario = _load_scenario(scenario_file, overrides, quiet=False)
+    scenario = console.read_scenario(scenario_file, overrides, quiet=False)
     commands = ("simulate", "dlcc") if scenario.dlcc is not None else ("simulate",)
-    reports = [_preflight(scenario, command, scenario_file, quiet=True) for command in commands]
+    reports = [console.run_preflight(scenario, command, scenario_file, quiet=True) for command in commands]
     for warning in dict.fromkeys(warning for report in reports for warning in report.warnings):
         typer.echo(f"warning: {scenario_file}: {warning}", err=True)
-    typer.echo(f"ok: {scenario_file} ({_summary(scenario)})")
+    typer.echo(f"ok: {scenario_file} ({console.scenario_summary(scenario)})")
     for command, report in zip(commands, reports):
         typer.echo(f"  {command}: {report.work.describe()}")
 
@@ -166,7 +159,7 @@ def schema(
     if output is None:
         typer.echo(text, nl=False)
         return
-    _write_text(output, text, force)
+    console.write_text(output, text, force)
     typer.echo(f"wrote {output}")
 
 
@@ -201,28 +194,29 @@ def simulate(
     """Run the closed loop of a scenario and write the HDF5 result and its summary tables."""
     from cablebot_cli.jobs import simulate_to_file
 
-    scenario = _load_scenario(scenario_file, overrides, quiet)
-    _compile_ahead(scenario, quiet)
-    _preflight(scenario, "simulate", scenario_file, quiet)
+    scenario = console.read_scenario(scenario_file, overrides, quiet)
+    console.compile_kernel_ahead(scenario, quiet)
+    console.run_preflight(scenario, "simulate", scenario_file, quiet)
     if plot:
         _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
-    with _progress_bar(quiet, "simulate (steps)") as progress:
+    with console.progress_bar(quiet, "simulate (steps)") as progress:
         job = simulate_to_file(scenario, output, force=force, plot=plot, source=str(scenario_file), progress=progress)
-    _report_job(job, quiet)
+    console.report_job(job, quiet)
 
 
 @app.command()
 def gains(scenario_file: ScenarioArgument, overrides: OverridesOption = None) -> None:
     """Print the controller gains of every DOF: k_p, k_d, the SMC λ and k (Eq. 20) and the closed-loop poles."""
     from cablebot_cli.controllers.design import design_gains
+    from cablebot_cli.gain_table import format_gain_table
 
-    scenario = _load_scenario(scenario_file, overrides, quiet=False)
+    scenario = console.read_scenario(scenario_file, overrides, quiet=False)
     try:
         gain_set = design_gains(scenario.controller, scenario.robot_class)
     except InputError as error:
         field = "" if str(error).startswith("controller.") else "controller.gains: "
         raise InputError(f"{scenario_file}: {field}{error}") from None
-    typer.echo(_gain_table(gain_set, scenario))
+    typer.echo(format_gain_table(gain_set, scenario))
 
 
 @app.command()
@@ -240,14 +234,14 @@ def dlcc(
     """Search the Dynamic Load Carrying Capacity of a scenario (its `dlcc` section) and write the result."""
     from cablebot_cli.jobs import dlcc_to_file
 
-    scenario = _load_scenario(scenario_file, overrides, quiet)
-    _compile_ahead(scenario, quiet)
-    _preflight(scenario, "dlcc", scenario_file, quiet)
+    scenario = console.read_scenario(scenario_file, overrides, quiet)
+    console.compile_kernel_ahead(scenario, quiet)
+    console.run_preflight(scenario, "dlcc", scenario_file, quiet)
     if plot:
         _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
-    with _progress_bar(quiet) as progress:
+    with console.progress_bar(quiet) as progress:
         job = dlcc_to_file(scenario, output, force=force, progress=progress, plot=plot, source=str(scenario_file))
-    _report_job(job, quiet)
+    console.report_job(job, quiet)
 
 
 @app.command()
@@ -270,18 +264,10 @@ def statics(
     from cablebot_cli.statics import statics_of
     from cablebot_cli.summary import format_table, statics_summary
 
-    scenario = _load_scenario(scenario_file, overrides, quiet=False)
-    equilibrium = statics_of(scenario, None if pose is None else _parse_pose(pose), payload)
+    scenario = console.read_scenario(scenario_file, overrides, quiet=False)
+    equilibrium = statics_of(scenario, None if pose is None else console.parse_pose(pose), payload)
     capacity = static_capacity_of(scenario, equilibrium.pose)
     typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
-
-
-def _parse_pose(text: str) -> tuple[float, ...]:
-    """The numbers of `--pose '0, 0, 0.45'` (commas or spaces, optional brackets)."""
-    try:
-        return tuple(float(item) for item in text.strip().strip("[]").replace(",", " ").split())
-    except ValueError:
-        raise InputError(f"--pose: expected numbers separated by commas or spaces, found {text!r}") from None
 
 
 @app.command()
@@ -314,7 +300,7 @@ def check(
         "every_scenario": not scenario_files,
         "on_progress": None if quiet else lambda *progress: typer.echo(regression.format_progress(*progress), err=True),
     }
-    _announce_compile_in_workers(quiet, paths)
+    console.announce_compile_in_workers(quiet, paths)
     if update:
         typer.echo(regression.format_update_report(regression.update_baselines(paths, baseline, **options)))
         return
@@ -345,11 +331,11 @@ def sweep(
     from cablebot_cli.studies.description import read_sweep
     from cablebot_cli.studies.sweep import run_sweep
 
-    _refuse_workers_with_scheduler(scheduler, workers)
+    console.refuse_workers_with_scheduler(scheduler, workers)
     study = read_sweep(sweep_file)
     _collect_garbage_from_here()
-    _announce_compile(quiet)
-    with _keeping_finished("points", sweep_file), _progress_bar(quiet, "sweep") as progress:
+    console.announce_compile(quiet)
+    with console.keeping_finished("points", sweep_file), console.progress_bar(quiet, "sweep") as progress:
         report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                            progress=progress)
     if not quiet:
@@ -382,11 +368,11 @@ def tune(
     from cablebot_cli.studies.tune import run_tune
     from cablebot_cli.studies.tune_description import read_tune
 
-    _refuse_workers_with_scheduler(scheduler, workers)
+    console.refuse_workers_with_scheduler(scheduler, workers)
     tuning = read_tune(tune_file)
     _collect_garbage_from_here()
-    _announce_compile(quiet)
-    with _keeping_finished("evaluations", tune_file), _progress_bar(quiet, "tune") as progress:
+    console.announce_compile(quiet)
+    with console.keeping_finished("evaluations", tune_file), console.progress_bar(quiet, "tune") as progress:
         report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                           progress=progress)
     if not quiet:
@@ -427,7 +413,7 @@ def workspace(
 
     workspace_map = read_map(map_file)
     _collect_garbage_from_here()
-    with _progress_bar(quiet, "workspace") as progress:
+    with console.progress_bar(quiet, "workspace") as progress:
         job = workspace_to_file(workspace_map, output, force=force, scheduler=scheduler, progress=progress)
     if not quiet:
         typer.echo(format_table(job.summary))
@@ -465,7 +451,7 @@ def plot(
         from cablebot_cli.plots.map_figures import plot_map
 
         paths = plot_map(result_file, output_dir, fmt=fmt, force=force,
-                         pose=None if pose is None else _parse_pose(pose))
+                         pose=None if pose is None else console.parse_pose(pose))
         if not quiet:
             typer.echo("wrote " + ", ".join(str(path) for path in paths))
         return
@@ -555,187 +541,3 @@ def _run_app() -> None:
         except Interrupted as interruption:
             typer.echo(f"interrupted by {interruption.signal.name}; no output written", err=True)
             sys.exit(interruption.exit_code)
-
-
-def _load_scenario(scenario_file: Path, overrides: list[str] | None, quiet: bool) -> Scenario:
-    """The validated scenario of a file; unless `quiet`, one `note:` line on stderr when it was converted from
-    `frame: z_up`."""
-    from cablebot_cli.scenario import load_scenario
-
-    # Positional arguments only, as the tests' stand-ins for load_scenario take them.
-    return load_scenario(scenario_file, overrides or (), None if quiet else _print_note)
-
-
-def _print_note(line: str) -> None:
-    typer.echo(f"note: {line}", err=True)
-
-
-def _preflight(scenario: Scenario, command: str, scenario_file: Path, quiet: bool) -> PreflightReport:
-    """Run the checks of `command` before any work; print its warnings, and its size when it is long."""
-    from cablebot_cli.budget import LONG_RUN_S
-    from cablebot_cli.preflight import preflight
-
-    report = preflight(scenario, command, str(scenario_file))
-    if not quiet:
-        for warning in report.warnings:
-            typer.echo(f"warning: {scenario_file}: {warning}", err=True)
-        if report.work.seconds > LONG_RUN_S:
-            typer.echo(f"{command}: {report.work.describe()} (estimated)", err=True)
-    return report
-
-
-def _summary(scenario: Scenario) -> str:
-    """`scenario 'icasbot_circle', circle, smc/sat, 8.0 s`: what `validate` found."""
-    controller = scenario.controller
-    law = f"{controller.law}/{controller.switching}" if controller.law == "smc" else controller.law
-    summary = f"scenario {scenario.name!r}, {scenario.trajectory.kind}, {law}, {scenario.duration} s"
-    if scenario.dlcc is not None:
-        summary += f", DLCC search: {scenario.dlcc.method}"
-    return summary
-
-
-def _write_text(path: Path, text: str, force: bool) -> None:
-    """Write `text` to `path` (UTF-8) as a one-file output set, refusing to replace an existing file unless
-    `force` (and a directory in any case)."""
-    from cablebot_cli.output_set import OutputSet
-
-    if path.is_dir():
-        raise InputError(f"{path}: is a directory; expected an output file name")
-    if path.exists() and not force:
-        raise InputError(f"{path}: already exists; pass --force to overwrite it")
-    with OutputSet(path.parent, expected=[path], force=force) as output:
-        output.staged(path).write_text(text, encoding="utf-8")
-
-
-def _report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
-    """Print a job's summary table and the files it wrote."""
-    from cablebot_cli.summary import format_table
-
-    if quiet:
-        return
-    typer.echo(format_table(job.summary))
-    typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
-    if job.figures:
-        typer.echo(f"wrote {len(job.figures)} figures in {job.figures[0].parent}")
-
-
-_COMPILE_NOTICE = (
-    "compiling the simulation kernel for this robot's size (first run after an install or an edit of the physics; "
-    "10 to 40 s, cached for later runs)..."
-)
-
-
-def _announce_compile(quiet: bool) -> None:
-    """Say why the first run of a robot size takes a while, just before the kernel compiles it (numba compiles
-    the kernel once per size of robot, then caches it)."""
-    from cablebot_cli.jit import notify_before_compiling
-
-    if not quiet:
-        notify_before_compiling(lambda: typer.echo(_COMPILE_NOTICE, err=True))
-
-
-def _compile_ahead(scenario: Scenario, quiet: bool) -> None:
-    """`_announce_compile`, and where a second core allows, the kernel compiled in the background while the
-    checks run (compile_ahead.py): then the notice comes now, as the compile starts."""
-    from cablebot_cli.compile_ahead import compile_ahead
-
-    if not compile_ahead(scenario):
-        _announce_compile(quiet)
-    elif not quiet:
-        typer.echo(_COMPILE_NOTICE, err=True)
-
-
-def _announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
-    """`_announce_compile` for scenarios that run in worker processes (`check`), which cannot print it: up front,
-    when the kernel of any of them is not cached. A file that does not load is left to the command to report."""
-    from cablebot_cli.jit import kernel_cache_is_warm, kernel_specialisation
-    from cablebot_cli.scenario import load_scenario
-
-    if quiet:
-        return
-    for path in paths:
-        try:
-            scenario = load_scenario(path)
-        except InputError:
-            continue
-        if not kernel_cache_is_warm(kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)):
-            typer.echo(_COMPILE_NOTICE, err=True)
-            return
-
-
-def _format_pole(pole: complex) -> str:
-    if pole != pole:  # NaN: no linear band, no in-band poles
-        return "-"
-    if abs(pole.imag) < 1e-12:
-        return f"{pole.real:.6g}"
-    return f"{pole.real:.6g}{pole.imag:+.6g}j"
-
-
-_LAW_NAMES = {
-    "smc": "smc (sliding mode, Eq. 12)",
-    "lqr": "lqr (feedback linearisation: a = Xdd_d - k_d de - k_p e)",
-    "open_loop": "open_loop (replays a closed loop's nominal torques)",
-}
-
-
-def _gain_table(gain_set: object, scenario: Scenario) -> str:
-    """Aligned table of GainSet.table_rows(), with the law and units in the header."""
-    controller = scenario.controller
-    header = ("DOF", "k_p [1/s^2]", "k_d [1/s]", "lambda [1/s]", "k [m/s^2]", "pole 1 [1/s]", "pole 2 [1/s]")
-    rows = [
-        (row.dof, f"{row.stiffness:.6g}", f"{row.damping:.6g}", f"{row.sliding_slope:.6g}",
-         f"{row.switching_gain:.6g}", _format_pole(row.slow_pole), _format_pole(row.fast_pole))
-        for row in gain_set.table_rows(scenario.robot_class.dof_names)
-    ]
-    widths = [max(len(line[column]) for line in [header, *rows]) for column in range(len(header))]
-    lines = [
-        f"gains of {scenario.name!r}: law {_LAW_NAMES[controller.law]}, switching {controller.switching}, "
-        f"boundary layer {controller.boundary_layer:g} m/s, design {controller.gains.design}",
-        "  ".join(cell.ljust(width) for cell, width in zip(header, widths)),
-    ]
-    lines += ["  ".join(cell.ljust(width) for cell, width in zip(line, widths)) for line in rows]
-    if any(row.sliding_slope != row.sliding_slope for row in gain_set.table_rows(scenario.robot_class.dof_names)):
-        lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
-    lines.append("Rotational DOFs: k in rad/s^2.")
-    return "\n".join(lines)
-
-
-def _refuse_workers_with_scheduler(scheduler: str | None, workers: int | None) -> None:
-    if scheduler is not None and workers is not None:
-        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
-
-
-@contextmanager
-def _keeping_finished(finished: str, study_file: Path) -> Iterator[None]:
-    """End an interrupted study with one line naming the signal and saying that its finished `finished` (points,
-    evaluations) are kept for `--resume`, and the signal's exit code."""
-    try:
-        yield
-    except (KeyboardInterrupt, Interrupted) as interruption:
-        signal_name = interruption.signal.name if isinstance(interruption, Interrupted) else "SIGINT"
-        typer.echo(f"interrupted by {signal_name}: the finished {finished} are kept; run again with --resume to "
-                   f"finish {study_file}", err=True)
-        code = interruption.exit_code if isinstance(interruption, Interrupted) else EXIT_INTERRUPTED
-        raise typer.Exit(code) from None
-
-
-@contextmanager
-def _progress_bar(quiet: bool, title: str = "DLCC search") -> Iterator[Callable[[int, int, str], None] | None]:
-    """A rich progress bar on stderr while a run or a search goes on, when stderr is a terminal and not `--quiet`."""
-    if quiet or not sys.stderr.isatty():
-        yield None
-        return
-    from rich.console import Console
-    from rich.progress import (
-        BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn,
-    )
-
-    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-               TimeRemainingColumn())
-    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
-        task = bar.add_task(title, total=None)
-
-        def advance(completed: int, expected: int, description: str) -> None:
-            bar.update(task, completed=completed, total=expected, description=description)
-
-        yield advance

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from cablebot_cli import cli
+from cablebot_cli import cli, console
 from cablebot_cli.errors import InputError
 
 
@@ -39,7 +39,7 @@ def _collector_state_during(monkeypatch, module: str, function: str) -> list[boo
 
 
 def test_a_command_runs_with_the_collector_paused_and_leaves_its_objects_frozen_after_it(monkeypatch, restore_collector):
-    seen = _collector_state_during(monkeypatch, "cablebot_cli.cli", "_load_scenario")
+    seen = _collector_state_during(monkeypatch, "cablebot_cli.console", "read_scenario")
     code = _run_main(monkeypatch, ["simulate", "scenarios/icasbot_circle.yaml", "-q"])
     assert code == cli.EXIT_INPUT_ERROR
     assert seen == [False]
@@ -78,9 +78,9 @@ def test_the_other_unbounded_commands_collect_garbage_again(monkeypatch, restore
 @pytest.mark.parametrize("command, job", [("simulate", "simulate_to_file"), ("dlcc", "dlcc_to_file")])
 @pytest.mark.parametrize("plot", [False, True])
 def test_a_run_collects_garbage_again_only_to_draw_its_figures(monkeypatch, restore_collector, command, job, plot):
-    monkeypatch.setattr(cli, "_load_scenario", lambda *args: object())
-    monkeypatch.setattr(cli, "_compile_ahead", lambda *args: None)
-    monkeypatch.setattr(cli, "_preflight", lambda *args: None)
+    monkeypatch.setattr(console, "read_scenario", lambda *args: object())
+    monkeypatch.setattr(console, "compile_kernel_ahead", lambda *args: None)
+    monkeypatch.setattr(console, "run_preflight", lambda *args: None)
     seen = _collector_state_during(monkeypatch, "cablebot_cli.jobs", job)
     arguments = [command, "scenario.yaml", "-q"] + (["--plot"] if plot else [])
     assert _run_main(monkeypatch, arguments) == cli.EXIT_INPUT_ERROR

@@ -1,0 +1,182 @@
+"""What the commands say and read around their library call: the scenario's notes, the preflight's warnings, the
+compile notice, the progress bar, the job's report, the line that ends an interrupted study, and the arguments
+typer cannot check on its own (`--pose`, `--workers` with `--scheduler`).
+
+Library modules are imported inside the functions, as in `cli.py`, so that importing this module for
+`cablebot --help` loads none of numba, scipy, h5py or python-control.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import typer
+
+from cablebot_cli.errors import InputError
+from cablebot_cli.interrupts import EXIT_CODES, Interrupted
+
+if TYPE_CHECKING:
+    from cablebot_cli.jobs import DlccJob, SimulationJob
+    from cablebot_cli.preflight import PreflightReport
+    from cablebot_cli.scenario import Scenario
+
+
+def read_scenario(scenario_file: Path, overrides: list[str] | None, quiet: bool) -> Scenario:
+    """The validated scenario of a file; unless `quiet`, one `note:` line on stderr when it was converted from
+    `frame: z_up`."""
+    from cablebot_cli.scenario import load_scenario
+
+    # Positional arguments only, as the tests' stand-ins for load_scenario take them.
+    return load_scenario(scenario_file, overrides or (), None if quiet else _print_note)
+
+
+def _print_note(line: str) -> None:
+    typer.echo(f"note: {line}", err=True)
+
+
+def run_preflight(scenario: Scenario, command: str, scenario_file: Path, quiet: bool) -> PreflightReport:
+    """Run the checks of `command` before any work; print its warnings, and its size when it is long."""
+    from cablebot_cli.budget import LONG_RUN_S
+    from cablebot_cli.preflight import preflight
+
+    report = preflight(scenario, command, str(scenario_file))
+    if not quiet:
+        for warning in report.warnings:
+            typer.echo(f"warning: {scenario_file}: {warning}", err=True)
+        if report.work.seconds > LONG_RUN_S:
+            typer.echo(f"{command}: {report.work.describe()} (estimated)", err=True)
+    return report
+
+
+def scenario_summary(scenario: Scenario) -> str:
+    """`scenario 'icasbot_circle', circle, smc/sat, 8.0 s`: what `validate` found."""
+    controller = scenario.controller
+    law = f"{controller.law}/{controller.switching}" if controller.law == "smc" else controller.law
+    summary = f"scenario {scenario.name!r}, {scenario.trajectory.kind}, {law}, {scenario.duration} s"
+    if scenario.dlcc is not None:
+        summary += f", DLCC search: {scenario.dlcc.method}"
+    return summary
+
+
+def write_text(path: Path, text: str, force: bool) -> None:
+    """Write `text` to `path` (UTF-8) as a one-file output set, refusing to replace an existing file unless
+    `force` (and a directory in any case)."""
+    from cablebot_cli.output_set import OutputSet
+
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory; expected an output file name")
+    if path.exists() and not force:
+        raise InputError(f"{path}: already exists; pass --force to overwrite it")
+    with OutputSet(path.parent, expected=[path], force=force) as output:
+        output.staged(path).write_text(text, encoding="utf-8")
+
+
+def report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
+    """Print a job's summary table and the files it wrote."""
+    from cablebot_cli.summary import format_table
+
+    if quiet:
+        return
+    typer.echo(format_table(job.summary))
+    typer.echo(f"wrote {job.result_path}, {job.table_paths[0]}, {job.table_paths[1]}")
+    if job.figures:
+        typer.echo(f"wrote {len(job.figures)} figures in {job.figures[0].parent}")
+
+
+_COMPILE_NOTICE = (
+    "compiling the simulation kernel for this robot's size (first run after an install or an edit of the physics; "
+    "10 to 40 s, cached for later runs)..."
+)
+
+
+def announce_compile(quiet: bool) -> None:
+    """Say why the first run of a robot size takes a while, just before the kernel compiles it (numba compiles
+    the kernel once per size of robot, then caches it)."""
+    from cablebot_cli.jit import notify_before_compiling
+
+    if not quiet:
+        notify_before_compiling(lambda: typer.echo(_COMPILE_NOTICE, err=True))
+
+
+def compile_kernel_ahead(scenario: Scenario, quiet: bool) -> None:
+    """`announce_compile`, and where a second core allows, the kernel compiled in the background while the
+    checks run (compile_ahead.py): then the notice comes now, as the compile starts."""
+    from cablebot_cli.compile_ahead import compile_ahead
+
+    if not compile_ahead(scenario):
+        announce_compile(quiet)
+    elif not quiet:
+        typer.echo(_COMPILE_NOTICE, err=True)
+
+
+def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
+    """`announce_compile` for scenarios that run in worker processes (`check`), which cannot print it: up front,
+    when the kernel of any of them is not cached. A file that does not load is left to the command to report."""
+    from cablebot_cli.jit import kernel_cache_is_warm, kernel_specialisation
+    from cablebot_cli.scenario import load_scenario
+
+    if quiet:
+        return
+    for path in paths:
+        try:
+            scenario = load_scenario(path)
+        except InputError:
+            continue
+        if not kernel_cache_is_warm(kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)):
+            typer.echo(_COMPILE_NOTICE, err=True)
+            return
+
+
+@contextmanager
+def progress_bar(quiet: bool, title: str = "DLCC search") -> Iterator[Callable[[int, int, str], None] | None]:
+    """A rich progress bar on stderr while a run or a search goes on, when stderr is a terminal and not `--quiet`."""
+    if quiet or not sys.stderr.isatty():
+        yield None
+        return
+    from rich.console import Console
+    from rich.progress import (
+        BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn,
+    )
+
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+               TimeRemainingColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task(title, total=None)
+
+        def advance(completed: int, expected: int, description: str) -> None:
+            bar.update(task, completed=completed, total=expected, description=description)
+
+        yield advance
+
+
+@contextmanager
+def keeping_finished(finished: str, study_file: Path) -> Iterator[None]:
+    """End an interrupted study with one line naming the signal and saying that its finished `finished` (points,
+    evaluations) are kept for `--resume`, and the signal's exit code."""
+    try:
+        yield
+    except (KeyboardInterrupt, Interrupted) as interruption:
+        signal_name = interruption.signal.name if isinstance(interruption, Interrupted) else "SIGINT"
+        typer.echo(f"interrupted by {signal_name}: the finished {finished} are kept; run again with --resume to "
+                   f"finish {study_file}", err=True)
+        code = interruption.exit_code if isinstance(interruption, Interrupted) else EXIT_CODES[signal.SIGINT]
+        raise typer.Exit(code) from None
+
+
+def refuse_workers_with_scheduler(scheduler: str | None, workers: int | None) -> None:
+    """Raise InputError when both `--scheduler` and `--workers` are given: the latter sizes the local cluster."""
+    if scheduler is not None and workers is not None:
+        raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
+
+
+def parse_pose(text: str) -> tuple[float, ...]:
+    """The numbers of `--pose '0, 0, 0.45'` (commas or spaces, optional brackets)."""
+    try:
+        return tuple(float(item) for item in text.strip().strip("[]").replace(",", " ").split())
+    except ValueError:
+        raise InputError(f"--pose: expected numbers separated by commas or spaces, found {text!r}") from None
