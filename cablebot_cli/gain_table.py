@@ -19,10 +19,11 @@ def format_gain_table(gain_set: GainSet, scenario: Scenario) -> str:
     """Aligned table of GainSet.table_rows(), with the law and units in the header."""
     controller = scenario.controller
     header = ("DOF", "k_p [1/s^2]", "k_d [1/s]", "lambda [1/s]", "k [m/s^2]", "pole 1 [1/s]", "pole 2 [1/s]")
+    gain_rows = gain_set.table_rows(scenario.robot_class.dof_names)
     rows = [
         (row.dof, f"{row.stiffness:.6g}", f"{row.damping:.6g}", f"{row.sliding_slope:.6g}",
          f"{row.switching_gain:.6g}", _format_pole(row.slow_pole), _format_pole(row.fast_pole))
-        for row in gain_set.table_rows(scenario.robot_class.dof_names)
+        for row in gain_rows
     ]
     widths = [max(len(line[column]) for line in [header, *rows]) for column in range(len(header))]
     lines = [
@@ -31,7 +32,7 @@ def format_gain_table(gain_set: GainSet, scenario: Scenario) -> str:
         "  ".join(cell.ljust(width) for cell, width in zip(header, widths)),
     ]
     lines += ["  ".join(cell.ljust(width) for cell, width in zip(line, widths)) for line in rows]
-    if any(row.sliding_slope != row.sliding_slope for row in gain_set.table_rows(scenario.robot_class.dof_names)):
+    if any(row.sliding_slope != row.sliding_slope for row in gain_rows):
         lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
     lines.append("Rotational DOFs: k in rad/s^2.")
     return "\n".join(lines)
