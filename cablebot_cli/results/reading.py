@@ -1,0 +1,176 @@
+"""Reading result files: `read_result` checks that a file is a cablebot result of this layout version and reads
+it fully into a `ResultFile`, which rebuilds the runs and summary rows it holds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from cablebot_cli import __version__
+from cablebot_cli.errors import InputError
+from cablebot_cli.files import StrPath
+from cablebot_cli.outcome import Monitors, Recording, Run
+from cablebot_cli.results.layout import (
+    DOF_SCALE,
+    LAYOUT_VERSION,
+    MONITOR_SPECS,
+    PAYLOAD_MASS_PATH,
+    RECORDING_SPECS,
+    RESULT_KINDS,
+    UNIT_SUFFIX,
+)
+from cablebot_cli.summary import SummaryRow
+
+
+def _python_scalar(value: Any) -> Any:
+    """numpy scalars (from attributes) as the matching Python scalar; other values unchanged."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+_DIMENSION_SCALE_ATTRIBUTES = frozenset({"DIMENSION_LIST", "REFERENCE_LIST", "CLASS", "NAME"})
+"""The attributes with which HDF5 records dimension scales (object references): bookkeeping, not content."""
+
+
+def _read_attributes(attributes: h5py.AttributeManager) -> dict[str, Any]:
+    """All attributes of an HDF5 object but the dimension-scale bookkeeping, in stored order, with numpy scalars
+    as Python scalars."""
+    return {
+        name: _python_scalar(value) for name, value in attributes.items() if name not in _DIMENSION_SCALE_ATTRIBUTES
+    }
+
+
+def _read_dataset(dataset: h5py.Dataset) -> np.ndarray:
+    """A dataset's full content as an array; strings decoded to a numpy str array (0-d for scalars)."""
+    if h5py.check_string_dtype(dataset.dtype) is not None:
+        return np.asarray(dataset.asstr()[()])
+    return np.asarray(dataset[()])
+
+
+def _join(group: str, name: str) -> str:
+    """Path of `name` inside `group` in the reader's dictionaries ("" is the root; no leading slash)."""
+    group = group.strip("/")
+    return f"{group}/{name}" if group else name
+
+
+@dataclass(frozen=True)
+class ResultFile:
+    """A cablebot result file read fully into memory.
+
+    `attrs`: root attributes (Python scalars and str). `datasets`: every dataset by its path without a
+    leading slash (e.g. "motor/torque", "monitors/status"), with its exact stored dtype and values;
+    string datasets are numpy str arrays. `dataset_attrs`: each dataset's attributes (units, description,
+    columns). `group_attrs`: each group's attributes by path ("" is the root, "summary" the summary).
+    """
+
+    path: Path
+    attrs: dict[str, Any]
+    datasets: dict[str, np.ndarray]
+    dataset_attrs: dict[str, dict[str, Any]]
+    group_attrs: dict[str, dict[str, Any]]
+
+    @property
+    def kind(self) -> str:
+        """"simulation" or "dlcc"."""
+        return self.attrs["kind"]
+
+    def _require(self, path: str) -> np.ndarray:
+        """The dataset at `path`, or InputError when the file has none there."""
+        try:
+            return self.datasets[path]
+        except KeyError:
+            raise InputError(f"{self.path}: missing dataset '{path}'; is this group a run?") from None
+
+    def _field_value(self, path: str) -> Any:
+        """A stored container field: a Python scalar for a 0-d dataset, else the array."""
+        values = self._require(path)
+        return _python_scalar(values[()]) if values.ndim == 0 else values
+
+    def _monitors(self, group: str) -> Monitors:
+        """The Monitors stored under `group/monitors/`, with the DOF names of the group's `dof` scale."""
+        fields = {spec.field: self._field_value(_join(group, spec.path)) for spec in MONITOR_SPECS}
+        return Monitors(**fields, dof_names=tuple(str(name) for name in self._require(_join(group, DOF_SCALE))))
+
+    def _recording(self, group: str) -> Recording | None:
+        """The Recording stored in `group`, or None when the run was written without one."""
+        if _join(group, "time") not in self.datasets:
+            return None
+        return Recording(**{spec.field: self._require(_join(group, spec.path)) for spec in RECORDING_SPECS})
+
+    def run(self, group: str = "") -> Run:
+        """Rebuild the `Run` stored in `group` ("" for a simulation file, e.g. "dlcc/last_feasible")."""
+        payload_mass = float(self._require(_join(group, PAYLOAD_MASS_PATH)))
+        return Run(payload_mass=payload_mass, monitors=self._monitors(group), recording=self._recording(group))
+
+    def summary(self, group: str = "") -> list[SummaryRow]:
+        """The summary rows stored in `group/summary/`, in table order."""
+        try:
+            attributes = self.group_attrs[_join(group, "summary")]
+        except KeyError:
+            raise InputError(f"{self.path}: no summary group in '{group or '/'}'") from None
+        return [
+            SummaryRow(name, value, attributes[name + UNIT_SUFFIX])
+            for name, value in attributes.items()
+            if not name.endswith(UNIT_SUFFIX)
+        ]
+
+
+def _check_layout(path: Path, attributes: Mapping[str, Any]) -> None:
+    """Raise InputError unless the root attributes mark a cablebot result of a layout this module reads."""
+    if "kind" not in attributes or "layout_version" not in attributes:
+        raise InputError(
+            f"{path} is an HDF5 file but not a cablebot result (no 'kind'/'layout_version' attribute)"
+        )
+    if attributes["layout_version"] != LAYOUT_VERSION:
+        raise InputError(
+            f"{path} has result layout_version {attributes['layout_version']!r}; "
+            f"this cablebot {__version__} reads layout_version {LAYOUT_VERSION}"
+        )
+    if attributes["kind"] not in RESULT_KINDS:
+        raise InputError(f"{path} has unknown result kind {attributes['kind']!r}; expected one of {RESULT_KINDS}")
+
+
+def read_result(path: StrPath) -> ResultFile:
+    """Read a cablebot result file (any kind) fully into memory.
+
+    Raises InputError for a missing file, a file that is not HDF5, an HDF5 file that is not a cablebot
+    result, or a layout_version other than `LAYOUT_VERSION`.
+    """
+    source = Path(path)
+    if not source.is_file():
+        raise InputError(f"{source}: no such result file")
+    if not h5py.is_hdf5(source):
+        raise InputError(f"{source} is not an HDF5 file")
+    try:
+        return _read_result_file(source)
+    except InputError:
+        raise
+    except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+        # h5py reports a truncated or damaged file as one of these, from wherever the damage is first read.
+        raise InputError(f"{source}: cannot read the result file (truncated or damaged HDF5?): {error}") from None
+
+
+def _read_result_file(source: Path) -> ResultFile:
+    """The body of `read_result`, letting h5py's errors through."""
+    datasets: dict[str, np.ndarray] = {}
+    dataset_attrs: dict[str, dict[str, Any]] = {}
+    with h5py.File(source, "r") as file:
+        root_attributes = _read_attributes(file.attrs)
+        _check_layout(source, root_attributes)
+        group_attrs: dict[str, dict[str, Any]] = {"": root_attributes}
+
+        def collect(name: str, item: h5py.Dataset | h5py.Group) -> None:
+            """Store one object's content and attributes under its path (visititems callback)."""
+            if isinstance(item, h5py.Dataset):
+                datasets[name] = _read_dataset(item)
+                dataset_attrs[name] = _read_attributes(item.attrs)
+            else:
+                group_attrs[name] = _read_attributes(item.attrs)
+
+        file.visititems(collect)
+    return ResultFile(source, root_attributes, datasets, dataset_attrs, group_attrs)
