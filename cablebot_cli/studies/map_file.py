@@ -34,14 +34,13 @@ from cablebot_cli.files import StrPath
 from cablebot_cli.output_set import OutputSet
 from cablebot_cli.provenance import software_versions
 from cablebot_cli.results import FRAME_DESCRIPTION, write_summary_group
+from cablebot_cli.results.layout import CABLE_SCALE, UNIT_SUFFIX
 from cablebot_cli.studies.maps import MAP_SUFFIX, MapResult, WorkspaceMap
 from cablebot_cli.summary import SummaryRow, summary_table_paths, write_summary_tables
 
 MAP_KIND = "map"
 MAP_LAYOUT_VERSION = 1
 _PAYLOAD_SCALE = "payload"
-_CABLE_SCALE = "cable_number"
-_UNIT_SUFFIX = ".unit"
 
 
 def map_outputs(map_path: Path) -> list[Path]:
@@ -81,7 +80,7 @@ def write_map(target: Path, workspace_map: WorkspaceMap, result: MapResult, summ
         payload_scale = _scale(file, _PAYLOAD_SCALE, result.payloads, "kg",
                                "the payloads of the feasibility and tension arrays")
         cable_count = result.tension.shape[-1]
-        cable_scale = _scale(file, _CABLE_SCALE, np.arange(1, cable_count + 1), "1", "cable (= motor) number")
+        cable_scale = _scale(file, CABLE_SCALE, np.arange(1, cable_count + 1), "1", "cable (= motor) number")
         if result.capacity is not None:
             _array(file, "capacity", result.capacity, grid_scales, "kg",
                    "static capacity: the largest payload held at rest with every tension in [T_lower, T_upper]; "
@@ -166,8 +165,8 @@ def read_map_file(path: StrPath) -> MapFile:
             payloads = file[_PAYLOAD_SCALE][()]
             summary_attributes = file["summary"].attrs
             summary = [
-                SummaryRow(key, _plain(summary_attributes[key]), str(summary_attributes[key + _UNIT_SUFFIX]))
-                for key in summary_attributes if not key.endswith(_UNIT_SUFFIX)
+                SummaryRow(key, _plain(summary_attributes[key]), str(summary_attributes[key + UNIT_SUFFIX]))
+                for key in summary_attributes if not key.endswith(UNIT_SUFFIX)
             ]
         except KeyError as error:
             raise InputError(f"{source}: incomplete map file: {error}") from None
