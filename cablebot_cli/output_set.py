@@ -211,7 +211,14 @@ class OutputSet:
             raise InputError(f"{self.directory}: cannot create the output directory: {error.strerror}") from None
         with directory_lock(self.directory):
             clean_debris(self.directory)
-        self.staging = Path(tempfile.mkdtemp(prefix=f"{STAGING_PREFIX}{os.getpid()}-", dir=self.directory))
+        try:
+            self.staging = Path(tempfile.mkdtemp(prefix=f"{STAGING_PREFIX}{os.getpid()}-", dir=self.directory))
+        except OSError as error:
+            # Where the permission bits allow it but the file system does not (a pseudo or read-only one, as root).
+            self.discard()
+            raise InputError(
+                f"{self.directory}: cannot write the output files there ({error.strerror}); choose another output path"
+            ) from None
         return self
 
     def staged(self, target: Path) -> Path:

@@ -236,3 +236,18 @@ def test_a_discarded_set_removes_the_directories_it_created(tmp_path):
             output.staged(target).write_text("partial", encoding="utf-8")
             raise RuntimeError("the computation failed")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_directory_the_file_system_refuses_to_write_is_an_input_error_that_leaves_nothing(tmp_path, monkeypatch):
+    """The permission bits may allow a write that the file system refuses (a pseudo or read-only file system, as
+    root): the staging directory cannot be made. That is the user's output path, not an internal error."""
+    target = tmp_path / "new" / "run.h5"
+
+    def refuse(**arguments):
+        raise PermissionError(1, "Operation not permitted")
+
+    monkeypatch.setattr("cablebot_cli.output_set.tempfile.mkdtemp", refuse)
+    with pytest.raises(InputError, match=r"new: cannot write the output files there \(Operation not permitted\)"):
+        with OutputSet(target.parent, expected=[target]):
+            raise AssertionError("the set must not open")
+    assert list(tmp_path.iterdir()) == []
