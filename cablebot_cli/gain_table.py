@@ -26,15 +26,18 @@ def format_gain_table(gain_set: GainSet, scenario: Scenario) -> str:
         for row in gain_rows
     ]
     widths = [max(len(line[column]) for line in [header, *rows]) for column in range(len(header))]
+    # The switching function and its boundary layer belong to the sliding-mode law alone.
+    switching = (f", switching {controller.switching}, boundary layer {controller.boundary_layer:g} m/s"
+                 if controller.law == "smc" else "")
     lines = [
-        f"gains of {scenario.name!r}: law {_LAW_NAMES[controller.law]}, switching {controller.switching}, "
-        f"boundary layer {controller.boundary_layer:g} m/s, design {controller.gains.design}",
+        f"gains of {scenario.name!r}: law {_LAW_NAMES[controller.law]}{switching}, design {controller.gains.design}",
         "  ".join(cell.ljust(width) for cell, width in zip(header, widths)),
     ]
     lines += ["  ".join(cell.ljust(width) for cell, width in zip(line, widths)) for line in rows]
     if any(row.sliding_slope != row.sliding_slope for row in gain_rows):
         lines.append("nan: no real Eq. 20 mapping between (k_p, k_d) and (lambda, k) for this DOF.")
-    lines.append("Rotational DOFs: k in rad/s^2.")
+    if scenario.robot_class.dof_count > scenario.robot_class.translational_count:
+        lines.append("Rotational DOFs: k in rad/s^2.")
     return "\n".join(lines)
 
 

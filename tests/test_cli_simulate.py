@@ -50,6 +50,23 @@ def test_gains_prints_the_eq24_design_and_refuses_a_complex_mapping():
     assert complex_roots.exit_code == 2 and "x" in complex_roots.output
 
 
+def test_the_gains_header_and_notes_name_only_what_the_law_and_the_class_have():
+    """The switching function and its boundary layer belong to the sliding-mode law; the rad/s^2 note to a class
+    with rotational DOFs."""
+    header_and_notes = {}
+    for name in ("icasbot_circle", "fig9_fl", "fig9_planar_point"):
+        printed = CliRunner().invoke(app, ["gains", f"scenarios/{name}.yaml"])
+        assert printed.exit_code == 0
+        lines = printed.output.splitlines()
+        header_and_notes[name] = (lines[0], lines[-1])
+    smc_header, spatial_note = header_and_notes["icasbot_circle"]
+    assert "switching sat, boundary layer 10 m/s" in smc_header and spatial_note == "Rotational DOFs: k in rad/s^2."
+    lqr_header, _ = header_and_notes["fig9_fl"]
+    assert "law lqr" in lqr_header and "switching" not in lqr_header and "boundary layer" not in lqr_header
+    point_header, point_last = header_and_notes["fig9_planar_point"]
+    assert "switching sat" in point_header and point_last.startswith("z ")
+
+
 def test_the_package_exposes_its_api_lazily():
     """load_scenario, simulate, find_dlcc, design_gains from the package, without importing numba
     until one of them is used."""
