@@ -291,7 +291,13 @@ def test_models_are_frozen(minimal_path):
 @pytest.mark.parametrize(
     ("override", "field", "expected"),
     [
-        ("trajectory.center=[0, 0, 0]", "trajectory.center", "z = 0.0 m is outside the workspace (0 < z < 1.2 m)"),
+        ("trajectory.center=[0, 0, 0]", "trajectory.center", "z = 0 m is outside the workspace (0 < z < 1.2 m)"),
+        (  # the circle's lowest point, named as such (not its centre)
+            "trajectory={kind: circle, center: [0, 0, 1.18], radius: 0.05, duration: 8, plane: xz}",
+            "trajectory.center",
+            "on the circle about this centre (radius 0.05 m, plane xz), z = 1.23 m is outside the workspace "
+            "(0 < z < 1.2 m)",
+        ),
         (
             "simulation.initial_pose=[0, 0, 0.5, 0, 1.4, 0]",
             "simulation.initial_pose",

@@ -132,6 +132,10 @@ class Scenario(Section):
             poses.append((("simulation", "initial_pose"), _full_pose(self.simulation.initial_pose, coordinates)))
         for path, pose in poses:
             problem = _workspace_problem(pose, self.robot.frame_height, self.limits.max_pitch)
+            if problem and self.trajectory.kind == "circle" and pose[2] != self.trajectory.center[2]:
+                # The pose is the circle's top or bottom, not the centre the user wrote.
+                trajectory = self.trajectory
+                problem = f"on the circle about this centre (radius {trajectory.radius:g} m, plane {trajectory.plane}), {problem}"
             if problem:
                 raise FieldError(path, problem)
         return self
@@ -185,10 +189,10 @@ def _workspace_problem(pose: Sequence[float], frame_height_m: float, max_pitch_r
     """Why `pose` (frame F, z down) lies outside the workspace, or None when it lies inside."""
     z_m, pitch_rad = pose[2], pose[4]
     if not 0.0 < z_m < frame_height_m:
-        return f"z = {z_m} m is outside the workspace (0 < z < {frame_height_m:g} m)"
+        return f"z = {z_m:.6g} m is outside the workspace (0 < z < {frame_height_m:g} m)"
     if abs(pitch_rad) >= max_pitch_rad:
         return (
-            f"pitch θ = {pitch_rad} rad is outside the workspace (|θ| < limits.max_pitch = {max_pitch_rad:.4g} rad)"
+            f"pitch θ = {pitch_rad:.6g} rad is outside the workspace (|θ| < limits.max_pitch = {max_pitch_rad:.4g} rad)"
         )
     return None
 
