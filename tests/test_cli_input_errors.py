@@ -128,6 +128,18 @@ def test_invalid_yaml_gives_the_line_of_the_problem(write_scenario):
     assert_input_error(runner.invoke(app, ["validate", str(path)]), f"error: {path}:3: invalid YAML:")
 
 
+def test_invalid_yaml_names_where_an_unclosed_bracket_or_quote_starts(write_scenario):
+    """PyYAML fails on the line after an unclosed bracket; the message also names the line the bracket opens."""
+    bracket = write_scenario("name: test\nrobot: icasbot\ntrajectory:\n  center: [0, 0, 0.45\n  radius: 0.05\n")
+    assert_input_error(
+        runner.invoke(app, ["validate", str(bracket)]),
+        f"error: {bracket}:5: invalid YAML: expected ',' or ']', but got ':' (while parsing a flow sequence that "
+        "starts on line 4)",
+    )
+    quote = write_scenario('name: "test\nrobot: icasbot\n')
+    assert_input_error(runner.invoke(app, ["validate", str(quote)]), "(while scanning a quoted scalar that starts on line 1)")
+
+
 def test_the_top_level_must_be_a_mapping(write_scenario):
     path = write_scenario("- name\n- robot\n")
 

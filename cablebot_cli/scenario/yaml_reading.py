@@ -148,7 +148,12 @@ def parse_yaml(text: str, source: str) -> tuple[Any, dict[DataPath, int]]:
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         where = f"{source}:{mark.line + 1}" if mark else source
-        raise ScenarioError(f"{where}: invalid YAML: {error.problem or error.context}") from None
+        detail = error.problem or error.context
+        context_mark = error.context_mark
+        if error.problem and error.context and context_mark is not None and context_mark.line != mark.line:
+            # PyYAML notices an unclosed bracket or quote where it fails, often lines after the mistake.
+            detail += f" ({error.context} that starts on line {context_mark.line + 1})"
+        raise ScenarioError(f"{where}: invalid YAML: {detail}") from None
     except yaml.YAMLError as error:
         raise ScenarioError(f"{source}: invalid YAML: {error}") from None
     except RecursionError:
