@@ -5,7 +5,7 @@ A baseline is one YAML file per scenario, `<baseline dir>/<scenario file stem>.y
 
     simulate:
       status: {value: completed, unit: ''}
-      max position error: {value: 1.2038863132617716e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
+      max position error: {value: 1.2038863132574348e-07, unit: m, rel: 1.0e-06, abs: 1.0e-09}
     dlcc:
       DLCC: {value: 2.918, unit: kg, rel: 1.0e-06, abs: 1.0e-08}
 
