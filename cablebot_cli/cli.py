@@ -423,7 +423,9 @@ def workspace(
 @app.command()
 def plot(
     result_file: Annotated[
-        Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
+        Path,
+        typer.Argument(metavar="RESULT", help="File (.h5) of simulate, dlcc, sweep, tune or workspace.",
+                       show_default=False),
     ],
     output_dir: Annotated[
         Path | None,
