@@ -336,14 +336,20 @@ def statics_summary(
 
 
 def statics_verdict(equilibrium: StaticEquilibrium) -> str:
-    """"holds: …" or "cannot hold: …" with the cable or motor at fault."""
+    """"holds: …" or "cannot hold: …" with the cable or motor at fault: the cable furthest below its lower bound
+    (and how many more are below theirs), else the motor furthest beyond its stall torque."""
     if equilibrium.feasible:
         return "holds: every tension within its bounds"
     if not equilibrium.realisable and equilibrium.binding_cable >= 0:
         return (f"cannot hold: no tensions within the bounds hold the weight (cable {equilibrium.binding_cable + 1}, "
                 f"{equilibrium.binding_bound} bound)")
-    low = np.flatnonzero(equilibrium.tension < equilibrium.tension_lower)
+    shortfall = equilibrium.tension_lower - equilibrium.tension
+    low = np.flatnonzero(shortfall > 0)
     if low.size:
-        return f"cannot hold: cable {low[0] + 1} would need {equilibrium.tension[low[0]]:.6g} N (a cable cannot push)"
+        worst = int(low[np.argmax(shortfall[low])])
+        tension = equilibrium.tension[worst]
+        reason = "a cable cannot push" if tension < 0 else f"below its {equilibrium.tension_lower[worst]:g} N bound"
+        others = f"; {low.size - 1} more below their bounds" if low.size > 1 else ""
+        return f"cannot hold: cable {worst + 1} would need {tension:.6g} N ({reason}){others}"
     high = int(np.argmax(equilibrium.torque_ratio))
     return f"cannot hold: motor {high + 1} would need {equilibrium.torque_ratio[high]:.6g} x its stall torque"

@@ -16,6 +16,7 @@ from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_c
 from cablebot_cli.robot.kinematics import cable_kinematics
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads, simulate
+from cablebot_cli.summary import statics_verdict
 from cablebot_cli.trajectories import circle_reference
 
 from conftest import REPOSITORY
@@ -180,6 +181,20 @@ def test_icasbot_statics_through_the_class_code_are_part_one_check_7():
     np.testing.assert_allclose(equilibrium.torque, 0.046799, rtol=1e-4)
     assert not equilibrium.distributed and equilibrium.feasible
 
+
+
+def test_the_statics_verdict_names_the_cable_furthest_below_its_bound():
+    """Far outside the ICaSbot's anchors three cables would push: the verdict names the one that would push
+    hardest (not the first by number) and counts the others."""
+    equilibrium = statics_of(_scenario("icasbot_circle.yaml"), pose=(2, 0, 0.45, 0, 0, 0))
+    shortfall = equilibrium.tension_lower - equilibrium.tension
+    below = np.flatnonzero(shortfall > 0)
+    worst = int(np.argmax(shortfall))
+    assert below.size > 1 and worst != below[0]
+    assert statics_verdict(equilibrium) == (
+        f"cannot hold: cable {worst + 1} would need {equilibrium.tension[worst]:.6g} N (a cable cannot push); "
+        f"{below.size - 1} more below their bounds"
+    )
 
 # --- Closed loop of each class ---------------------------------------------------------------------------------------
 
