@@ -1,6 +1,7 @@
 """`cablebot simulate` and `cablebot gains` end to end, as a user runs them."""
 
 import numpy as np
+import pytest
 from typer.testing import CliRunner
 
 from cablebot_cli.cli import app
@@ -65,6 +66,14 @@ def test_the_gains_header_and_notes_name_only_what_the_law_and_the_class_have():
     assert "law lqr" in lqr_header and "switching" not in lqr_header and "boundary layer" not in lqr_header
     point_header, point_last = header_and_notes["fig9_planar_point"]
     assert "switching sat" in point_header and point_last.startswith("z ")
+
+
+@pytest.mark.parametrize("cached", [True, False])
+def test_validate_says_when_the_first_run_will_compile_the_kernel(monkeypatch, cached):
+    monkeypatch.setattr("cablebot_cli.jit.kernel_cache_is_warm", lambda specialisation: cached)
+    printed = CliRunner().invoke(app, ["validate", "scenarios/spatial_8cable_move.yaml"])
+    assert printed.exit_code == 0, printed.output
+    assert ("its kernel compiles first" in printed.output) is not cached
 
 
 def test_the_package_exposes_its_api_lazily():
