@@ -76,15 +76,20 @@ def plot_study(
     return targets
 
 
+ROUND_OFF = 1e-9
+"""Relative spread below which a figure's values count as equal: points that differ in their last bits only
+(a path that does not depend on the swept field, integrated again) would draw a flat line as if it varied."""
+
+
 def _varying_figures(columns: list[Column]) -> list[Column]:
-    """The numeric summary figures whose values are finite somewhere and not all equal."""
+    """The numeric summary figures whose values are finite somewhere and differ by more than round-off."""
     varying = []
     for column in columns:
         if column.role != "figure" or column.values.dtype.kind not in "fb":
             continue
         values = column.values.astype(float)
         finite = values[np.isfinite(values)]
-        if finite.size and finite.min() != finite.max():
+        if finite.size and finite.max() - finite.min() > ROUND_OFF * np.max(np.abs(finite)):
             varying.append(column)
     return varying
 
