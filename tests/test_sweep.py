@@ -15,6 +15,7 @@ import subprocess
 import sys
 import textwrap
 import time
+import warnings
 from pathlib import Path
 
 import h5py
@@ -26,7 +27,7 @@ from cablebot_cli.cli import app
 from cablebot_cli.jobs import dlcc_figures, simulation_figures
 from cablebot_cli.regression import UNCOMPARED_FIGURES
 from cablebot_cli.scenario import load_scenario
-from cablebot_cli.studies.description import point_values, read_sweep
+from cablebot_cli.studies.description import SweepDescription, ZippedAxes, point_values, read_sweep
 from cablebot_cli.studies.executor import plan_tasks
 from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_parts, read_study
 from cablebot_cli.studies.sweep import run_sweep
@@ -46,6 +47,16 @@ grid:
   - {{field: payload.mass, linspace: [0, 3, 4]}}
 keep_recordings: [1]
 batch_size: 3
+"""
+
+ZIPPED_SWEEP = f"""\
+name: zipped
+base: {CIRCLE}
+set: {{simulation.duration: 0.5}}
+grid:
+  - zip:
+      - {{field: controller.gains.sliding_slope, values: [10, 20]}}
+      - {{field: controller.gains.switching_gain, values: [100, 200]}}
 """
 
 
@@ -205,6 +216,19 @@ def test_readers_give_the_file_values(write_sweep, tmp_path, cluster_address):
     with open(csv_path(study), newline="", encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle))
     assert [float(row["max position error [m]"]) for row in rows] == list(errors)
+
+
+def test_a_zipped_axis_is_stored_exactly_and_without_warnings(write_sweep, tmp_path, cluster_address):
+    sweep = read_sweep(write_sweep(ZIPPED_SWEEP))
+    assert isinstance(sweep.description.grid[0], ZippedAxes)
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        study = run_sweep(sweep, tmp_path / "zipped.h5", scheduler=cluster_address).study_path
+        stored = read_study(study).attrs["sweep"]
+
+    assert not [str(warning.message) for warning in caught]  # pydantic warned when the grid's type was wrong
+    assert SweepDescription.model_validate(stored) == sweep.description
 
 
 def test_monte_carlo_samples_are_seeded_from_the_file(write_sweep, tmp_path):

@@ -151,9 +151,16 @@ class Choice(_Model):
 
 Distribution = Annotated[Union[Uniform, Normal, LogNormal, Choice], Field(discriminator="distribution")]
 
+
+def _grid_entry_tag(entry: Any) -> str:
+    """Which branch of `GridEntry` an entry is: pydantic asks with the file's mapping when it validates and with
+    the model when it serialises, so both must give the branch that holds the entry."""
+    return "zip" if isinstance(entry, ZippedAxes) or (isinstance(entry, dict) and "zip" in entry) else "axis"
+
+
 GridEntry = Annotated[
     Union[Annotated[Axis, Tag("axis")], Annotated[ZippedAxes, Tag("zip")]],
-    Discriminator(lambda entry: "zip" if isinstance(entry, dict) and "zip" in entry else "axis"),
+    Discriminator(_grid_entry_tag),
 ]
 """A grid entry: one axis, or (with a `zip` key) several zipped ones."""
 
