@@ -339,7 +339,7 @@ def sweep(
     study = read_sweep(sweep_file)
     _collect_garbage_from_here()
     console.announce_compile(quiet)
-    with console.keeping_finished("points", sweep_file), console.progress_bar(quiet, "sweep") as progress:
+    with console.keeping_finished("points", "sweep", sweep_file, output), console.progress_bar(quiet, "sweep") as progress:
         report = run_sweep(study, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                            progress=progress)
     if not quiet:
@@ -376,7 +376,7 @@ def tune(
     tuning = read_tune(tune_file)
     _collect_garbage_from_here()
     console.announce_compile(quiet)
-    with console.keeping_finished("evaluations", tune_file), console.progress_bar(quiet, "tune") as progress:
+    with console.keeping_finished("evaluations", "tune", tune_file, output), console.progress_bar(quiet, "tune") as progress:
         report = run_tune(tuning, output, scheduler=scheduler, workers=workers, resume=resume, force=force,
                           progress=progress)
     if not quiet:

@@ -8,6 +8,7 @@ Library modules are imported inside the functions, as in `cli.py`, so that impor
 
 from __future__ import annotations
 
+import shlex
 import signal
 import sys
 from collections.abc import Callable, Iterable, Iterator
@@ -155,15 +156,17 @@ def progress_bar(quiet: bool, title: str = "DLCC search") -> Iterator[Callable[[
 
 
 @contextmanager
-def keeping_finished(finished: str, study_file: Path) -> Iterator[None]:
-    """End an interrupted study with one line naming the signal and saying that its finished `finished` (points,
-    evaluations) are kept for `--resume`, and the signal's exit code."""
+def keeping_finished(finished: str, command: str, input_file: Path, output: Path | None) -> Iterator[None]:
+    """End an interrupted study with one line naming the signal, saying that its finished `finished` (points,
+    evaluations) are kept and giving the command that finishes them (`cablebot COMMAND FILE [-o OUTPUT] --resume`:
+    the output too, as the kept ones lie beside it), and the signal's exit code."""
     try:
         yield
     except (KeyboardInterrupt, Interrupted) as interruption:
         signal_name = interruption.signal.name if isinstance(interruption, Interrupted) else "SIGINT"
-        typer.echo(f"interrupted by {signal_name}: the finished {finished} are kept; run again with --resume to "
-                   f"finish {study_file}", err=True)
+        again = ["cablebot", command, str(input_file), *(["-o", str(output)] if output is not None else []), "--resume"]
+        typer.echo(f"interrupted by {signal_name}: the finished {finished} are kept; run again with: "
+                   f"{shlex.join(again)}", err=True)
         code = interruption.exit_code if isinstance(interruption, Interrupted) else EXIT_CODES[signal.SIGINT]
         raise typer.Exit(code) from None
 

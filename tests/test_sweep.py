@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import math
 import os
+import shlex
 import signal
 import subprocess
 import sys
@@ -361,16 +362,31 @@ def test_resume_after_a_kill_recomputes_only_the_missing_points(write_sweep, tmp
 
 
 def test_ctrl_c_keeps_the_finished_points_and_exits_130(write_sweep, tmp_path):
+    sweep_path = write_sweep(LONG_SWEEP)
     output = tmp_path / "interrupted.h5"
-    process = cli("sweep", str(write_sweep(LONG_SWEEP)), "-o", str(output), "-q", "--workers", "1")
+    process = cli("sweep", str(sweep_path), "-o", str(output), "-q", "--workers", "1")
     try:
         wait_for(lambda: any(parts_directory(output).glob("part-*.h5")) or process.poll() is not None, 120, "a first part")
         os.killpg(process.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole foreground group
         _, errors = process.communicate(timeout=60)
     finally:
         stop_group(process)
-    assert process.returncode == 130 and "--resume" in errors and "Traceback" not in errors, errors
+    again = shlex.join(["cablebot", "sweep", str(sweep_path), "-o", str(output), "--resume"])
+    assert process.returncode == 130 and f"run again with: {again}\n" in errors and "Traceback" not in errors, errors
     assert any(parts_directory(output).glob("part-*.h5")) and not output.exists()
+
+
+def test_an_interrupted_sweep_without_output_says_to_run_the_file_again(write_sweep, monkeypatch):
+    sweep_path = write_sweep(GRID_SWEEP)
+
+    def interrupted(*arguments, **options):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("cablebot_cli.studies.sweep.run_sweep", interrupted)
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-q"])
+
+    assert result.exit_code == 130
+    assert result.output.endswith(f"the finished points are kept; run again with: cablebot sweep {sweep_path} --resume\n")
 
 
 def test_the_local_cli_run_refuses_to_overwrite_and_reports(write_sweep, tmp_path):

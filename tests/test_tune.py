@@ -125,6 +125,20 @@ def test_resume_serves_recorded_evaluations_and_follows_the_same_path(finished, 
     assert resumed.best.dlcc == report.result.best.dlcc
 
 
+def test_an_interrupted_search_says_how_to_finish_it_in_its_output(small_tune_file, tmp_path, monkeypatch):
+    target = tmp_path / "small.tune.h5"
+
+    def interrupted(*arguments, **options):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("cablebot_cli.studies.tune.run_tune", interrupted)
+    result = runner.invoke(app, ["tune", str(small_tune_file), "-o", str(target), "-q"])
+
+    assert result.exit_code == 130
+    again = f"cablebot tune {small_tune_file} -o {target} --resume"
+    assert result.output.endswith(f"the finished evaluations are kept; run again with: {again}\n"), result.output
+
+
 def test_gains_the_model_cannot_run_are_an_evaluation_of_dlcc_zero():
     # smc law from (k_p, k_d) = (1, 0.1): complex Eq. 20 roots, refused when the scenario is prepared.
     scenario = load_scenario(CIRCLE)
