@@ -281,9 +281,11 @@ def check(
         typer.Argument(metavar="SCENARIO", help="Scenario YAML files (default: every scenarios/*.yaml).",
                        show_default=False),
     ] = None,
-    baseline: Annotated[Path, typer.Option("--baseline", help="Directory of the baseline files.")] = Path(
-        "results/reference"
-    ),
+    baseline: Annotated[
+        Path | None,
+        typer.Option("--baseline", help="Directory of the baseline files (default: results/reference).",
+                     show_default=False),
+    ] = None,
     update: Annotated[
         bool, typer.Option("--update", help="Rewrite the baselines with the figures now, keeping their tolerances.")
     ] = False,
@@ -299,6 +301,7 @@ def check(
     from cablebot_cli.jit import available_cores
 
     paths = scenario_files or regression.shipped_scenarios()
+    baseline = regression.DEFAULT_BASELINE_DIRECTORY if baseline is None else baseline
     options = {
         "jobs": jobs or available_cores(),
         "every_scenario": not scenario_files,

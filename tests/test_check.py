@@ -170,7 +170,22 @@ def test_a_scenario_without_a_baseline_is_an_input_error(tmp_path, scenario):
     assert result.exit_code == 2, result.output
     expected = tmp_path / "reference" / "icasbot_circle.yaml"
     assert result.stderr.startswith(f"error: no baseline for {scenario} (expected {expected}); ")
-    assert f"cablebot check --update {scenario}" in result.stderr
+    assert f"create it with `cablebot check --update --baseline {tmp_path / 'reference'} {scenario}`" in result.stderr
+
+
+def test_the_hint_for_missing_baselines_writes_where_the_check_reads(tmp_path, scenario, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the default baseline directory, results/reference, is empty here
+    other = write_short_circle(tmp_path / "scenarios", "other_circle")
+
+    one = check("--jobs", 1, scenario)
+    both = check("--baseline", "elsewhere", "--jobs", 1, scenario, other)
+
+    assert one.exit_code == 2, one.output
+    assert one.stderr.startswith(f"error: no baseline for {scenario} (expected results/reference/icasbot_circle.yaml); ")
+    assert f"create it with `cablebot check --update {scenario}`" in one.stderr
+    assert both.exit_code == 2, both.output
+    assert "error: no baseline in elsewhere for 2 scenarios" in both.stderr
+    assert "create them with `cablebot check --update --baseline elsewhere SCENARIO ...`" in both.stderr
 
 
 def test_a_baseline_without_a_scenario_is_an_input_error(tmp_path, baselines, monkeypatch):

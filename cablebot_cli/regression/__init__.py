@@ -35,10 +35,17 @@ from cablebot_cli.regression.baseline_file import (
     default_tolerance,
     read_baseline,
 )
-from cablebot_cli.regression.checking import UNCOMPARED_FIGURES, check_scenarios, shipped_scenarios, update_baselines
+from cablebot_cli.regression.checking import (
+    DEFAULT_BASELINE_DIRECTORY,
+    UNCOMPARED_FIGURES,
+    check_scenarios,
+    shipped_scenarios,
+    update_baselines,
+)
 from cablebot_cli.regression.report_text import format_check_report, format_progress, format_update_report
 
 __all__ = [
+    "DEFAULT_BASELINE_DIRECTORY",
     "UNCOMPARED_FIGURES",
     "BaselineFigure",
     "Tolerance",

@@ -4,6 +4,7 @@ baselines (`check_scenarios`) or written as their new baselines (`update_baselin
 
 from __future__ import annotations
 
+import shlex
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
@@ -29,6 +30,8 @@ from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.summary import SummaryRow
 
 DEFAULT_SCENARIO_DIRECTORY = Path("scenarios")
+DEFAULT_BASELINE_DIRECTORY = Path("results/reference")
+"""Where `cablebot check` reads and writes the baselines without `--baseline`."""
 
 UNCOMPARED_FIGURES = frozenset({"wall time"})
 """Figures that are not reproducible by nature: never written to a baseline, never compared."""
@@ -151,14 +154,22 @@ def _read_baselines(scenario_paths: Sequence[Path], baseline_dir: Path) -> dict[
         (path,) = missing
         raise InputError(
             f"no baseline for {path} (expected {baseline_path(path, baseline_dir)}); "
-            f"create it with `cablebot check --update {path}`"
+            f"create it with `{_update_command(baseline_dir, [str(path)])}`"
         )
     if missing:
         raise InputError(
             f"no baseline in {baseline_dir} for {len(missing)} scenarios: {', '.join(str(path) for path in missing)} "
-            f"(expected <scenario file stem>.yaml); create them with `cablebot check --update SCENARIO ...`"
+            f"(expected <scenario file stem>.yaml); create them with "
+            f"`{_update_command(baseline_dir, ['SCENARIO', '...'])}`"
         )
     return {path: read_baseline(baseline_path(path, baseline_dir)) for path in scenario_paths}
+
+
+def _update_command(baseline_dir: Path, arguments: Sequence[str]) -> str:
+    """The `cablebot check --update` that writes the baselines of `arguments` into `baseline_dir`: with
+    `--baseline` unless it is the default, where the command would write them otherwise."""
+    directory = [] if baseline_dir == DEFAULT_BASELINE_DIRECTORY else ["--baseline", str(baseline_dir)]
+    return shlex.join(["cablebot", "check", "--update", *directory, *arguments])
 
 
 # ---------------------------------------------------------------------------------------------------
