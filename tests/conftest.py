@@ -1,5 +1,7 @@
-"""Shared fixtures: the shipped example scenario, and a writer of scenario files into `tmp_path`."""
+"""Shared fixtures: the shipped example scenario, a writer of scenario files into `tmp_path`, and a way to make an
+optional dependency look uninstalled."""
 
+import builtins
 import textwrap
 from pathlib import Path
 
@@ -42,3 +44,21 @@ def write_scenario(tmp_path):
         return path
 
     return write
+
+
+@pytest.fixture
+def uninstalled(monkeypatch):
+    """Make the package `name` (and its submodules) fail to import, as if its extra were not installed, for the
+    rest of the test: `uninstalled("xarray")`."""
+
+    def hide(name: str) -> None:
+        real_import = builtins.__import__
+
+        def import_without(module, *args, **kwargs):
+            if module == name or module.startswith(f"{name}."):
+                raise ModuleNotFoundError(f"No module named {module!r}")
+            return real_import(module, *args, **kwargs)
+
+        monkeypatch.setattr(builtins, "__import__", import_without)
+
+    return hide

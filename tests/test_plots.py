@@ -8,7 +8,6 @@ assembled from two recorded runs of a nominal-model circle (written with `result
 
 from __future__ import annotations
 
-import builtins
 import math
 import shutil
 import subprocess
@@ -482,20 +481,14 @@ def test_another_layout_version_exits_2(circle_path, tmp_path):
     assert outcome.exit_code == 2 and "layout_version 99" in outcome.output
 
 
-def test_without_matplotlib_the_message_says_how_to_install_it(circle_path, tmp_path, monkeypatch):
-    real_import = builtins.__import__
-
-    def import_without_matplotlib(name, *args, **kwargs):
-        if name == "matplotlib" or name.startswith("matplotlib."):
-            raise ModuleNotFoundError(f"No module named {name!r}")
-        return real_import(name, *args, **kwargs)
-
-    monkeypatch.setattr(builtins, "__import__", import_without_matplotlib)
+def test_without_matplotlib_the_message_says_how_to_install_it(circle_path, tmp_path, uninstalled):
+    uninstalled("matplotlib")
 
     outcome = runner.invoke(app, ["plot", str(circle_path), "-o", str(tmp_path / "figures")])
 
     assert outcome.exit_code == 2
-    assert "matplotlib" in outcome.output and "pip install -e '.[plot]'" in outcome.output
+    assert "plotting needs matplotlib, which is not installed; install the plot extra: pip install -e '.[plot]' in a " \
+           "checkout (or pip install 'cablebot[plot]')" in " ".join(outcome.output.split())
     assert not (tmp_path / "figures").exists()
 
 

@@ -25,6 +25,7 @@ import pytest
 from typer.testing import CliRunner
 
 from cablebot_cli.cli import app
+from cablebot_cli.errors import InputError
 from cablebot_cli.jobs import dlcc_figures, simulation_figures
 from cablebot_cli.regression import UNCOMPARED_FIGURES
 from cablebot_cli.scenario import load_scenario
@@ -230,6 +231,19 @@ def test_a_zipped_axis_is_stored_exactly_and_without_warnings(write_sweep, tmp_p
 
     assert not [str(warning.message) for warning in caught]  # pydantic warned when the grid's type was wrong
     assert SweepDescription.model_validate(stored) == sweep.description
+
+
+def test_without_xarray_reading_a_dataset_says_how_to_install_it(write_sweep, tmp_path, cluster_address, uninstalled):
+    study = run_sweep(read_sweep(write_sweep(ZIPPED_SWEEP)), tmp_path / "zipped.h5", scheduler=cluster_address).study_path
+    uninstalled("xarray")
+
+    with pytest.raises(InputError) as refused:
+        read_study(study, as_dataset=True)
+
+    assert str(refused.value) == (
+        "reading a study as an xarray Dataset needs xarray, which is not installed; install the studies extra: "
+        "pip install -e '.[studies]' in a checkout (or pip install 'cablebot[studies]')"
+    )
 
 
 def test_monte_carlo_samples_are_seeded_from_the_file(write_sweep, tmp_path):

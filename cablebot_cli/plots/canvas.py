@@ -12,7 +12,7 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from cablebot_cli.errors import InputError
+from cablebot_cli.errors import missing_extra
 from cablebot_cli.results import ResultFile
 
 if TYPE_CHECKING:
@@ -45,9 +45,7 @@ def _figure_class() -> type[Figure]:
     try:
         from matplotlib.figure import Figure
     except ImportError:
-        raise InputError(
-            "plotting needs matplotlib, which is not installed; install it with pip install -e '.[plot]'"
-        ) from None
+        raise missing_extra("plotting needs matplotlib", "plot") from None
     return Figure
 
 

@@ -41,7 +41,7 @@ import h5py
 import numpy as np
 
 from cablebot_cli import __version__
-from cablebot_cli.errors import InputError
+from cablebot_cli.errors import InputError, missing_extra
 from cablebot_cli.files import StrPath, atomic_write_text
 from cablebot_cli.provenance import software_versions
 from cablebot_cli.results import atomic_h5_file, write_run_group
@@ -327,7 +327,7 @@ def _dataset(path: StrPath, columns: Iterable[Column], description: SweepDescrip
     try:
         import xarray
     except ImportError:
-        raise InputError("reading a study as an xarray Dataset needs xarray: pip install 'cablebot[studies]'") from None
+        raise missing_extra("reading a study as an xarray Dataset needs xarray", "studies") from None
     shape = description.grid_shape()
     groups = description.axis_groups()
     dimension_of = {axis.field: group[0].field for group in groups for axis in group}
