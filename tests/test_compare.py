@@ -32,6 +32,15 @@ def fig9_pair(tmp_path_factory):
     ]
 
 
+@pytest.fixture(scope="module")
+def icasbot_path(tmp_path_factory):
+    """Half a second of the ICaSbot circle: a spatial robot (six DOFs, six motors) beside the planar Fig. 9 one."""
+    return simulate_to_file(
+        load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml", SHORT),
+        tmp_path_factory.mktemp("icasbot") / "icasbot.h5",
+    ).result_path
+
+
 def test_the_table_holds_each_files_own_summary_and_the_differences(fig9_pair):
     comparison = load_comparison(fig9_pair)
     summaries = [{row.quantity: row.value for row in read_result(path).summary()} for path in fig9_pair]
@@ -44,15 +53,12 @@ def test_the_table_holds_each_files_own_summary_and_the_differences(fig9_pair):
             assert row.differences[1] == second - first
 
 
-def test_files_of_different_robots_are_refused_unless_forced(fig9_pair, tmp_path):
-    other = simulate_to_file(
-        load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml", SHORT), tmp_path / "icasbot.h5"
-    ).result_path
-    outcome = runner.invoke(app, ["compare", str(fig9_pair[0]), str(other), "-o", str(tmp_path / "out")])
+def test_files_of_different_robots_are_refused_unless_forced(fig9_pair, icasbot_path, tmp_path):
+    outcome = runner.invoke(app, ["compare", str(fig9_pair[0]), str(icasbot_path), "-o", str(tmp_path / "out")])
     assert outcome.exit_code == 2
     assert "has another robot" in outcome.output and "--force" in outcome.output
     assert not (tmp_path / "out").exists()
-    forced = runner.invoke(app, ["compare", str(fig9_pair[0]), str(other), "--force"])
+    forced = runner.invoke(app, ["compare", str(fig9_pair[0]), str(icasbot_path), "--force"])
     assert forced.exit_code == 0, forced.output
 
 
@@ -92,3 +98,42 @@ def test_the_output_directory_gets_the_tables_and_figures_and_is_not_overwritten
     ]
     again = runner.invoke(app, ["compare", *map(str, fig9_pair), "-o", str(directory)])
     assert again.exit_code == 2 and "--force" in again.output
+
+
+def test_forced_figures_across_robot_classes_use_each_runs_own_dofs(fig9_pair, icasbot_path, tmp_path):
+    """The spatial robot first, so that its DOF and motor indices are out of range for the planar one."""
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.plots.compare_figures import figure_compare_error_norm, figure_compare_path, figure_compare_torques
+
+    paths = [icasbot_path, fig9_pair[0]]
+    comparison = load_comparison(paths, force=True)
+    runs = [read_result(path).run() for path in paths]
+    assert [len(run.monitors.dof_names) for run in runs] == [6, 2]
+    path_lines = {line.get_label(): line for line in figure_compare_path(comparison).axes[0].get_lines()}
+    for label, run in zip(comparison.labels, runs):  # in x–z, the plane both classes have
+        names = run.monitors.dof_names
+        np.testing.assert_array_equal(path_lines[label].get_xdata(), run.recording.pose[:, names.index("x")])
+        np.testing.assert_array_equal(path_lines[label].get_ydata(), run.recording.pose[:, names.index("z")])
+    norm_axes = figure_compare_error_norm(comparison).axes[0]
+    norm_lines = {line.get_label(): line for line in norm_axes.get_lines()}
+    spatial, planar = runs
+    np.testing.assert_allclose(norm_lines[comparison.labels[0]].get_ydata(),
+                               np.linalg.norm(spatial.recording.error[:, :3], axis=1))
+    np.testing.assert_allclose(norm_lines[comparison.labels[1]].get_ydata(),
+                               np.linalg.norm(planar.recording.error, axis=1))
+    assert norm_axes.get_ylabel() == "‖e_xyz‖, ‖e_xz‖ [m]"
+    torque_axes = [axes for axes in figure_compare_torques(comparison).axes if axes.get_visible()]
+    assert len(torque_axes) == 6  # the spatial robot's six motors; the planar one has the first three
+    for motor, axes in enumerate(torque_axes):
+        lines = {line.get_label(): line for line in axes.get_lines()}
+        drawn = [(label, run) for label, run in zip(comparison.labels, runs)
+                 if motor < run.recording.motor_torque.shape[1]]
+        assert sorted(lines) == sorted(label for label, _ in drawn)
+        for label, run in drawn:
+            np.testing.assert_array_equal(lines[label].get_ydata(), run.recording.motor_torque[:, motor])
+    directory = tmp_path / "out"
+    outcome = runner.invoke(app, ["compare", *map(str, paths), "--force", "-o", str(directory)])
+    assert outcome.exit_code == 0, outcome.output
+    assert sorted(path.name for path in directory.iterdir()) == [
+        "compare.csv", "compare.md", "compare_error_norm.png", "compare_path.png", "compare_torques.png"
+    ]

@@ -1,9 +1,11 @@
 """Overlay figures of `cablebot compare`: several runs of one robot on one trajectory, in one picture each.
 
-`path`: the translational DOFs against each other (x–y, or x–z for a planar robot) with the first file's
-reference; `error_norm`: the translational error norm over time; `torques`: each motor's commanded torque of every
-run inside the first run's torque–speed envelope. Every line is labelled with its file's label, so the legend
-names the scenarios (and tests can find the lines).
+Each run is drawn with its own robot class's DOFs, found by name, so that `--force` can set robots of different
+classes side by side. `path`: the two translational DOFs every run has against each other (x–y, or x–z when a
+planar robot is among them) with the first file's reference; `error_norm`: each run's error norm over its own
+translational DOFs against time; `torques`: each motor's commanded torque of every run that has the motor, inside
+the torque–speed envelope of the first run that has it. Every line is labelled with its file's label, so the
+legend names the scenarios (and tests can find the lines).
 """
 
 from __future__ import annotations
@@ -14,9 +16,10 @@ import numpy as np
 
 from cablebot_cli.compare import Comparison
 from cablebot_cli.errors import InputError
+from cablebot_cli.outcome import Recording, Run
 from cablebot_cli.plots.canvas import DOTS_PER_INCH, FOOTER_HEIGHT_IN, add_figure_legend, require_matplotlib
 from cablebot_cli.plots.panels import REFERENCE_STYLE, TIME_LABEL, TORQUE_LABEL
-from cablebot_cli.outcome import Recording
+from cablebot_cli.plots.sources import dof_groups, position_error_norm
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -27,15 +30,15 @@ _RUN_COLORS: tuple[str, ...] = ("tab:blue", "tab:orange", "tab:green", "tab:purp
 _ENVELOPE_ALPHA = 0.15
 
 
-def _recordings(comparison: Comparison) -> list[Recording]:
-    """The recording of every compared file (InputError for a file without one, such as a DLCC file)."""
-    recordings = []
+def _recorded_runs(comparison: Comparison) -> list[tuple[Run, Recording]]:
+    """The run of every compared file and its recording (InputError for a file without one, such as a DLCC file)."""
+    runs = []
     for result in comparison.results:
         run = result.run()
         if run.recording is None:
             raise InputError(f"{result.path}: holds no recorded run to overlay (a simulation file is needed)")
-        recordings.append(run.recording)
-    return recordings
+        runs.append((run, run.recording))
+    return runs
 
 
 def _new_figure(comparison: Comparison, title: str, size_in: tuple[float, float]) -> Figure:
@@ -51,27 +54,34 @@ def _new_figure(comparison: Comparison, title: str, size_in: tuple[float, float]
     return figure
 
 
-def _translational(comparison: Comparison) -> list[int]:
-    names = comparison.results[0].run().monitors.dof_names
-    return [index for index, name in enumerate(names) if name in ("x", "y", "z")]
+def _shared_plane(runs: list[tuple[Run, Recording]]) -> tuple[str, str]:
+    """The first two translational DOFs that every run has: x–y, or x–z (every class has both) when one lacks y."""
+    translational = [dof_groups(run).translational for run, _ in runs]
+    shared = [name for name in translational[0] if all(name in names for names in translational[1:])]
+    return shared[0], shared[1]
+
+
+def _column(run: Run, name: str) -> int:
+    """The column of the DOF `name` in the run's per-DOF arrays."""
+    return run.monitors.dof_names.index(name)
 
 
 def figure_compare_path(comparison: Comparison) -> Figure:
-    """The path of every run in the plane of its first two translational DOFs (x–y, or x–z with z down), with the
-    first file's reference dashed."""
-    recordings = _recordings(comparison)
-    names = comparison.results[0].run().monitors.dof_names
-    horizontal, vertical = _translational(comparison)[:2]
+    """The path of every run in the plane of the first two translational DOFs all runs have (x–y, or x–z with z
+    down), with the first file's reference dashed."""
+    runs = _recorded_runs(comparison)
+    horizontal, vertical = _shared_plane(runs)
     figure = _new_figure(comparison, "Paths of the compared runs", (7.0, 6.0))
     axes = figure.add_subplot()
-    reference = recordings[0].reference_pose
-    axes.plot(reference[:, horizontal], reference[:, vertical], **REFERENCE_STYLE, label="reference")
-    for index, (label, recording) in enumerate(zip(comparison.labels, recordings)):
-        axes.plot(recording.pose[:, horizontal], recording.pose[:, vertical], color=_RUN_COLORS[index % 9],
-                  linewidth=1.3, label=label)
-    axes.set_xlabel(f"{names[horizontal]} [m]")
-    axes.set_ylabel(f"{names[vertical]} [m]" + (", down" if names[vertical] == "z" else ""))
-    if names[vertical] == "z":
+    first_run, first = runs[0]
+    axes.plot(first.reference_pose[:, _column(first_run, horizontal)],
+              first.reference_pose[:, _column(first_run, vertical)], **REFERENCE_STYLE, label="reference")
+    for index, (label, (run, recording)) in enumerate(zip(comparison.labels, runs)):
+        axes.plot(recording.pose[:, _column(run, horizontal)], recording.pose[:, _column(run, vertical)],
+                  color=_RUN_COLORS[index % 9], linewidth=1.3, label=label)
+    axes.set_xlabel(f"{horizontal} [m]")
+    axes.set_ylabel(f"{vertical} [m]" + (", down" if vertical == "z" else ""))
+    if vertical == "z":
         axes.invert_yaxis()  # frame F has z down: down on the page is down in the room
     axes.set_aspect("equal", adjustable="datalim")
     add_figure_legend(figure, axes.get_legend_handles_labels()[0])
@@ -79,38 +89,44 @@ def figure_compare_path(comparison: Comparison) -> Figure:
 
 
 def figure_compare_error_norm(comparison: Comparison) -> Figure:
-    """‖e‖ over the translational DOFs against time for every run (log scale)."""
-    recordings = _recordings(comparison)
-    translational = _translational(comparison)
-    names = comparison.results[0].run().monitors.dof_names
-    norm_label = "‖e_" + "".join(names[index] for index in translational) + "‖ [m]"
+    """‖e‖ over each run's own translational DOFs against time for every run (log scale)."""
+    runs = _recorded_runs(comparison)
     figure = _new_figure(comparison, "Position error of the compared runs", (9.0, 4.5))
     axes = figure.add_subplot()
-    for index, (label, recording) in enumerate(zip(comparison.labels, recordings)):
-        norm = np.linalg.norm(recording.error[:, translational], axis=1)
-        axes.plot(recording.time, norm, color=_RUN_COLORS[index % 9], linewidth=1.2, label=label)
+    for index, (label, (run, recording)) in enumerate(zip(comparison.labels, runs)):
+        axes.plot(recording.time, position_error_norm(recording, dof_groups(run)), color=_RUN_COLORS[index % 9],
+                  linewidth=1.2, label=label)
     axes.set_yscale("log")
     axes.set_xlabel(TIME_LABEL)
-    axes.set_ylabel(norm_label)
+    symbols = dict.fromkeys(dof_groups(run).error_norm_symbol for run, _ in runs)  # runs of one class share theirs
+    axes.set_ylabel(", ".join(symbols) + " [m]")
     add_figure_legend(figure, axes.get_legend_handles_labels()[0])
     return figure
 
 
+def _motor_count(recording: Recording) -> int:
+    """m, the number of motors of the recorded robot."""
+    return recording.motor_torque.shape[1]
+
+
 def figure_compare_torques(comparison: Comparison) -> Figure:
-    """Each motor's commanded torque in every run, inside the first run's torque–speed envelope (a band)."""
-    recordings = _recordings(comparison)
-    motor_count = recordings[0].motor_torque.shape[1]
+    """Each motor's commanded torque in every run that has the motor, inside the torque–speed envelope (a band) of
+    the first run that has it."""
+    recordings = [recording for _, recording in _recorded_runs(comparison)]
+    motor_count = max(map(_motor_count, recordings))
     columns = 2 if motor_count <= 4 else 3 if motor_count <= 9 else 4
     rows = -(-motor_count // columns)
     figure = _new_figure(comparison, "Motor torques of the compared runs", (4.2 * columns, 2.6 * rows + 1.0))
     grid = figure.subplots(rows, columns, sharex=True, squeeze=False)
     for motor in range(motor_count):
         axes = grid[motor // columns][motor % columns]
-        first = recordings[0]
-        axes.fill_between(first.time, first.torque_lower[:, motor], first.torque_upper[:, motor], color="0.5",
-                          alpha=_ENVELOPE_ALPHA, linewidth=0, label=f"envelope ({comparison.labels[0]})",
-                          rasterized=True)
-        for index, (label, recording) in enumerate(zip(comparison.labels, recordings)):
+        having = [(index, label, recording)
+                  for index, (label, recording) in enumerate(zip(comparison.labels, recordings))
+                  if motor < _motor_count(recording)]
+        _, envelope_label, envelope = having[0]
+        axes.fill_between(envelope.time, envelope.torque_lower[:, motor], envelope.torque_upper[:, motor], color="0.5",
+                          alpha=_ENVELOPE_ALPHA, linewidth=0, label=f"envelope ({envelope_label})", rasterized=True)
+        for index, label, recording in having:
             axes.plot(recording.time, recording.motor_torque[:, motor], color=_RUN_COLORS[index % 9],
                       linewidth=1.0, label=label)
         axes.set_title(f"motor {motor + 1}", fontsize="medium")
@@ -119,7 +135,12 @@ def figure_compare_torques(comparison: Comparison) -> Figure:
         grid[extra // columns][extra % columns].set_visible(False)
     for axes in grid[-1]:
         axes.set_xlabel(TIME_LABEL)
-    add_figure_legend(figure, grid[0][0].get_legend_handles_labels()[0])
+    # Every run has motor 1, but a later motor's envelope may be another run's: the legend gathers all panels.
+    legend = {}
+    for axes in figure.axes:
+        for handle, label in zip(*axes.get_legend_handles_labels()):
+            legend.setdefault(label, handle)
+    add_figure_legend(figure, list(legend.values()))
     return figure
 
 
