@@ -15,7 +15,14 @@ import pytest
 from cablebot_cli import __version__, results
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Monitors, Recording, Run
-from cablebot_cli.results import atomic_h5_file, read_result, write_run_group, write_simulation
+from cablebot_cli.results import (
+    DLCC_FIRST_INFEASIBLE,
+    DLCC_LAST_FEASIBLE,
+    atomic_h5_file,
+    read_result,
+    write_run_group,
+    write_simulation,
+)
 from cablebot_cli.summary import (
     SummaryRow,
     format_table,
@@ -301,25 +308,46 @@ def test_run_without_recording_writes_monitors_only(tmp_path, run, gains):
     assert_monitors_equal(rebuilt.monitors, run.monitors)
 
 
-def test_same_layout_in_subgroups_for_dlcc(tmp_path, run):
-    """The run writer and atomic file are enough to store several runs, as a DLCC file will."""
-    heavier = dataclasses.replace(run, payload_mass=3.0, recording=None)
-    path = tmp_path / "search.h5"
+def write_dlcc_runs(path: Path, runs: dict[str, Run], *, status: str = "found") -> Path:
+    """A DLCC-kind file holding `runs` by group, written with the run writer and atomic file alone."""
     with atomic_h5_file(path, force=False) as file:
         results.write_root_attributes(
             file, kind="dlcc", scenario_name="circle", scenario_yaml=SCENARIO_YAML,
-            scenario_sha256=SCENARIO_SHA256, status="completed",
+            scenario_sha256=SCENARIO_SHA256, status=status,
         )
-        write_run_group(file.create_group("dlcc/last_feasible"), run)
-        write_run_group(file.create_group("dlcc/first_infeasible"), heavier)
+        for group, group_run in runs.items():
+            write_run_group(file.create_group(group), group_run)
+    return path
+
+
+def test_same_layout_in_subgroups_for_dlcc(tmp_path, run):
+    """The run writer and atomic file are enough to store several runs, as a DLCC file will."""
+    heavier = dataclasses.replace(run, payload_mass=3.0, recording=None)
+    path = write_dlcc_runs(tmp_path / "search.h5", {DLCC_LAST_FEASIBLE: run, DLCC_FIRST_INFEASIBLE: heavier})
 
     result = read_result(path)
     assert result.kind == "dlcc"
     np.testing.assert_array_equal(result.run("dlcc/last_feasible").recording.pose, run.recording.pose)
     assert result.run("dlcc/first_infeasible").payload_mass == 3.0
     assert result.run("dlcc/first_infeasible").recording is None
-    with pytest.raises(InputError, match="missing dataset"):
-        result.run("dlcc")
+
+
+@pytest.mark.parametrize("group", ["", "dlcc"])
+def test_a_dlcc_file_asked_for_a_run_elsewhere_names_its_run_groups(tmp_path, run, group):
+    result = read_result(write_dlcc_runs(tmp_path / "search.h5", {DLCC_LAST_FEASIBLE: run}))
+    with pytest.raises(InputError) as raised:
+        result.run(group)
+    message = str(raised.value)
+    assert message.startswith(f"{result.path} is a DLCC file: '{group or '/'}' holds no run")
+    assert f"'{DLCC_LAST_FEASIBLE}'" in message and f"'{DLCC_FIRST_INFEASIBLE}'" in message
+    assert f'run("{DLCC_LAST_FEASIBLE}")' in message
+    assert "payload_mass" not in message
+
+
+def test_a_dlcc_run_group_the_search_did_not_store_names_the_outcome(tmp_path, run):
+    path = write_dlcc_runs(tmp_path / "search.h5", {DLCC_LAST_FEASIBLE: run}, status="feasible_over_range")
+    with pytest.raises(InputError, match=f"holds no run in '{DLCC_FIRST_INFEASIBLE}'.*'feasible_over_range'"):
+        read_result(path).run(DLCC_FIRST_INFEASIBLE)
 
 
 def test_creates_missing_parent_directory(tmp_path, run, gains):

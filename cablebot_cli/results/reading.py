@@ -17,6 +17,8 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.outcome import Monitors, Recording, Run
 from cablebot_cli.results.layout import (
+    DLCC_FIRST_INFEASIBLE,
+    DLCC_LAST_FEASIBLE,
     DOF_SCALE,
     LAYOUT_VERSION,
     MONITOR_SPECS,
@@ -103,9 +105,25 @@ class ResultFile:
         return Recording(**{spec.field: self._require(_join(group, spec.path)) for spec in RECORDING_SPECS})
 
     def run(self, group: str = "") -> Run:
-        """Rebuild the `Run` stored in `group` ("" for a simulation file, e.g. "dlcc/last_feasible")."""
+        """Rebuild the `Run` stored in `group`: "" for a simulation file, `DLCC_LAST_FEASIBLE` or
+        `DLCC_FIRST_INFEASIBLE` for a DLCC file."""
+        if self.kind == "dlcc" and _join(group, PAYLOAD_MASS_PATH) not in self.datasets:
+            raise InputError(self._no_dlcc_run(group))
         payload_mass = float(self._require(_join(group, PAYLOAD_MASS_PATH)))
         return Run(payload_mass=payload_mass, monitors=self._monitors(group), recording=self._recording(group))
+
+    def _no_dlcc_run(self, group: str) -> str:
+        """Why this DLCC file holds no run in `group`, and where its runs are."""
+        if group in (DLCC_LAST_FEASIBLE, DLCC_FIRST_INFEASIBLE):
+            return (
+                f"{self.path}: the DLCC file holds no run in '{group}': its search (outcome "
+                f"{self.attrs.get('status')!r}) tried no payload on that side of the capacity"
+            )
+        return (
+            f"{self.path} is a DLCC file: '{group or '/'}' holds no run; its runs are under '{DLCC_LAST_FEASIBLE}' "
+            f"(the run at the capacity) and '{DLCC_FIRST_INFEASIBLE}' (the infeasible payload that bounds it); read "
+            f"one with run(\"{DLCC_LAST_FEASIBLE}\")"
+        )
 
     def summary(self, group: str = "") -> list[SummaryRow]:
         """The summary rows stored in `group/summary/`, in table order."""
