@@ -11,8 +11,8 @@ from typer.testing import CliRunner
 
 from cablebot_cli.cli import app
 from cablebot_cli.compare import load_comparison
-from cablebot_cli.jobs import simulate_to_file
-from cablebot_cli.results import read_result
+from cablebot_cli.jobs import dlcc_to_file, simulate_to_file
+from cablebot_cli.results import DLCC_LAST_FEASIBLE, read_result
 from cablebot_cli.scenario import load_scenario
 
 from conftest import REPOSITORY
@@ -39,6 +39,13 @@ def icasbot_path(tmp_path_factory):
         load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml", SHORT),
         tmp_path_factory.mktemp("icasbot") / "icasbot.h5",
     ).result_path
+
+
+def circle_dlcc(directory, overrides=()):
+    """The circle's torque DLCC (exact method) over the same half second: the ICaSbot circle's robot and
+    trajectory."""
+    scenario = load_scenario(REPOSITORY / "scenarios" / "icasbot_circle_torque_dlcc.yaml", [*SHORT, *overrides])
+    return dlcc_to_file(scenario, directory / "circle.dlcc.h5").result_path
 
 
 def test_the_table_holds_each_files_own_summary_and_the_differences(fig9_pair):
@@ -137,3 +144,34 @@ def test_forced_figures_across_robot_classes_use_each_runs_own_dofs(fig9_pair, i
     assert sorted(path.name for path in directory.iterdir()) == [
         "compare.csv", "compare.md", "compare_error_norm.png", "compare_path.png", "compare_torques.png"
     ]
+
+
+def test_a_dlcc_file_is_overlaid_with_its_run_at_the_capacity_that_its_table_describes(icasbot_path, tmp_path):
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.plots.compare_figures import figure_compare_torques
+
+    paths = [icasbot_path, circle_dlcc(tmp_path)]
+    comparison = load_comparison(paths)
+    at_capacity = read_result(paths[1]).run(DLCC_LAST_FEASIBLE)
+    table = {row.quantity: row.values[1] for row in comparison.rows}
+    assert table["at capacity: max position error"] == at_capacity.monitors.max_position_error
+    figure = figure_compare_torques(comparison)
+    lines = {line.get_label(): line for line in figure.axes[0].get_lines()}
+    np.testing.assert_array_equal(lines[comparison.labels[1]].get_ydata(), at_capacity.recording.motor_torque[:, 0])
+    assert any(f"circle.dlcc.h5 ({DLCC_LAST_FEASIBLE})" in text.get_text() for text in figure.texts)
+    directory = tmp_path / "out"
+    outcome = runner.invoke(app, ["compare", *map(str, paths), "-o", str(directory)])
+    assert outcome.exit_code == 0, outcome.output
+    assert len(list(directory.iterdir())) == 5
+
+
+def test_a_dlcc_file_without_a_feasible_payload_has_no_run_to_overlay(icasbot_path, tmp_path):
+    pytest.importorskip("matplotlib")
+    dlcc_path = circle_dlcc(tmp_path, ["dlcc.payload_min=25.0"])  # the torque binds below 15 kg
+    directory = tmp_path / "out"
+    outcome = runner.invoke(app, ["compare", str(icasbot_path), str(dlcc_path), "-o", str(directory)])
+    assert outcome.exit_code == 2
+    message = " ".join(outcome.stderr.split())  # the console wraps long lines
+    assert f"{dlcc_path}:" in message and "'infeasible_at_minimum'" in message and DLCC_LAST_FEASIBLE in message
+    assert "leave out -o" in message
+    assert not directory.exists()

@@ -5,7 +5,8 @@ classes side by side. `path`: the two translational DOFs every run has against e
 planar robot is among them) with the first file's reference; `error_norm`: each run's error norm over its own
 translational DOFs against time; `torques`: each motor's commanded torque of every run that has the motor, inside
 the torque–speed envelope of the first run that has it. Every line is labelled with its file's label, so the
-legend names the scenarios (and tests can find the lines).
+legend names the scenarios (and tests can find the lines). A DLCC file takes part with its run at the capacity
+(`dlcc/last_feasible`), the run whose figures its table's "at capacity" rows hold.
 """
 
 from __future__ import annotations
@@ -19,7 +20,8 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Recording, Run
 from cablebot_cli.plots.canvas import DOTS_PER_INCH, FOOTER_HEIGHT_IN, add_figure_legend, require_matplotlib
 from cablebot_cli.plots.panels import REFERENCE_STYLE, TIME_LABEL, TORQUE_LABEL
-from cablebot_cli.plots.sources import dof_groups, position_error_norm
+from cablebot_cli.plots.sources import dof_groups, has_recording, position_error_norm, recorded_run
+from cablebot_cli.results import DLCC_LAST_FEASIBLE, ResultFile
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -30,14 +32,28 @@ _RUN_COLORS: tuple[str, ...] = ("tab:blue", "tab:orange", "tab:green", "tab:purp
 _ENVELOPE_ALPHA = 0.15
 
 
+def _compared_group(result: ResultFile) -> str:
+    """The group of the run a file's column of the table describes: the root of a simulation file, the run at the
+    capacity of a DLCC file."""
+    return DLCC_LAST_FEASIBLE if result.kind == "dlcc" else ""
+
+
 def _recorded_runs(comparison: Comparison) -> list[tuple[Run, Recording]]:
-    """The run of every compared file and its recording (InputError for a file without one, such as a DLCC file)."""
+    """The compared run of every file and its recording (InputError for a file without one)."""
     runs = []
     for result in comparison.results:
-        run = result.run()
-        if run.recording is None:
-            raise InputError(f"{result.path}: holds no recorded run to overlay (a simulation file is needed)")
-        runs.append((run, run.recording))
+        group = _compared_group(result)
+        if not has_recording(result, group):
+            missing = (
+                f"the DLCC search (outcome {result.attrs.get('status')!r}) stored no recorded run at the capacity "
+                f"('{group}')" if group else "its run has no recorded time series"
+            )
+            raise InputError(
+                f"{result.path}: {missing}, so there is nothing of it to overlay; leave out -o to compare the tables "
+                "alone, or pass files with a recorded run (a simulation file, or a DLCC file whose search found a "
+                "feasible payload)"
+            )
+        runs.append(recorded_run(result, group))
     return runs
 
 
@@ -48,7 +64,10 @@ def _new_figure(comparison: Comparison, title: str, size_in: tuple[float, float]
 
     figure = Figure(figsize=size_in, dpi=DOTS_PER_INCH, layout="constrained")
     figure.suptitle(title)
-    files = " · ".join(result.path.name for result in comparison.results)
+    files = " · ".join(
+        f"{result.path.name} ({group})" if (group := _compared_group(result)) else result.path.name
+        for result in comparison.results
+    )
     figure.text(0.01, 0.5 * FOOTER_HEIGHT_IN / size_in[1], f"compare: {files}", fontsize="small", color="0.35",
                 va="center")
     return figure
