@@ -94,6 +94,17 @@ def test_a_foreign_hdf5_file(tmp_path):
     assert_input_error(runner.invoke(app, ["export", str(foreign), "--csv", str(tmp_path / "csv")]), "not a cablebot result")
 
 
+def test_a_study_file_given_to_export_or_compare_says_what_reads_it(tmp_path):
+    study = tmp_path / "grid.study.h5"
+    with h5py.File(study, "w") as file:  # the root attributes of a study file, which its own layout_version 1 has
+        file.attrs["kind"] = "study"
+        file.attrs["layout_version"] = np.int64(1)
+    expected = (f"{study} is a cablebot study file (kind 'study')", "cablebot_cli.read_study(path)", "grid.study.csv")
+    assert_input_error(runner.invoke(app, ["export", str(study), "--csv", str(tmp_path / "csv")]), *expected)
+    assert_input_error(runner.invoke(app, ["compare", str(study), str(study), "-o", str(tmp_path / "out")]), *expected)
+    assert not (tmp_path / "csv").exists() and not (tmp_path / "out").exists()
+
+
 def test_a_result_with_a_missing_dataset_draws_nothing(tmp_path, result_file):
     pytest.importorskip("matplotlib")
     damaged = tmp_path / "damaged.h5"

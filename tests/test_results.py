@@ -23,6 +23,9 @@ from cablebot_cli.results import (
     write_run_group,
     write_simulation,
 )
+from cablebot_cli.studies.map_file import MAP_KIND
+from cablebot_cli.studies.study_file import STUDY_KIND
+from cablebot_cli.studies.tune_file import TUNE_KIND
 from cablebot_cli.summary import (
     SummaryRow,
     format_table,
@@ -623,6 +626,29 @@ def test_reader_rejects_another_layout_version(tmp_path, run, gains):
 
     with pytest.raises(InputError, match="layout_version 99"):
         read_result(path)
+
+
+@pytest.mark.parametrize(
+    ("kind", "reader", "table"),
+    [
+        (STUDY_KIND, "cablebot_cli.read_study(path)", "grid.csv"),
+        (TUNE_KIND, "cablebot_cli.studies.tune_file.read_tune_file(path)", "grid.csv"),
+        (MAP_KIND, "cablebot_cli.studies.map_file.read_map_file(path)", "grid.summary.csv"),
+    ],
+)
+def test_reader_names_what_reads_a_study_tune_or_map_file(tmp_path, kind, reader, table):
+    """Their own layout_version 1 is not an old result layout: the kind, read first, says what the file is."""
+    path = tmp_path / "grid.h5"
+    with h5py.File(path, "w") as file:  # the reader looks at the root attributes alone before refusing
+        file.attrs["kind"] = kind
+        file.attrs["layout_version"] = np.int64(1)
+
+    with pytest.raises(InputError) as raised:
+        read_result(path)
+    message = str(raised.value)
+    assert message.startswith(f"{path} is a cablebot {kind} file (kind '{kind}'), not a simulation or DLCC result")
+    assert reader in message and table in message and "`cablebot plot`" in message
+    assert "layout_version" not in message
 
 
 def test_dof_and_cable_axes_are_dimension_scales_that_xarray_labels(tmp_path, run, gains):

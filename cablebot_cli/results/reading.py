@@ -27,7 +27,7 @@ from cablebot_cli.results.layout import (
     RESULT_KINDS,
     UNIT_SUFFIX,
 )
-from cablebot_cli.summary import SummaryRow
+from cablebot_cli.summary import SummaryRow, summary_table_paths
 
 
 def _python_scalar(value: Any) -> Any:
@@ -138,26 +138,52 @@ class ResultFile:
         ]
 
 
+def _other_file_readers(path: Path) -> dict[str, str]:
+    """What reads each of the other HDF5 files cablebot writes (study, tune, map), by their `kind` attribute."""
+    # Imported here: the modules that write those files import this package.
+    from cablebot_cli.studies import map_file, study_file, tune_file
+
+    return {
+        study_file.STUDY_KIND: f"cablebot_cli.read_study(path) reads its table, as does "
+                               f"{study_file.csv_path(path).name} beside it",
+        tune_file.TUNE_KIND: f"cablebot_cli.studies.tune_file.read_tune_file(path) reads it, and "
+                             f"{tune_file.csv_path(path).name} beside it holds its evaluations",
+        map_file.MAP_KIND: f"cablebot_cli.studies.map_file.read_map_file(path) reads it, and "
+                           f"{summary_table_paths(path)[0].name} beside it holds its summary",
+    }
+
+
 def _check_layout(path: Path, attributes: Mapping[str, Any]) -> None:
-    """Raise InputError unless the root attributes mark a cablebot result of a layout this module reads."""
+    """Raise InputError unless the root attributes mark a cablebot result of a layout this module reads.
+
+    The kind comes first: study, tune and map files have layout versions of their own.
+    """
     if "kind" not in attributes or "layout_version" not in attributes:
         raise InputError(
             f"{path} is an HDF5 file but not a cablebot result (no 'kind'/'layout_version' attribute)"
         )
+    kind = attributes["kind"]
+    if kind not in RESULT_KINDS:
+        readers = _other_file_readers(path)
+        if kind in readers:
+            raise InputError(
+                f"{path} is a cablebot {kind} file (kind {kind!r}), not a simulation or DLCC result: "
+                f"{readers[kind]}; `cablebot plot` draws its figures"
+            )
+        raise InputError(f"{path} has unknown result kind {kind!r}; expected one of {RESULT_KINDS}")
     if attributes["layout_version"] != LAYOUT_VERSION:
         raise InputError(
             f"{path} has result layout_version {attributes['layout_version']!r}; "
             f"this cablebot {__version__} reads layout_version {LAYOUT_VERSION}"
         )
-    if attributes["kind"] not in RESULT_KINDS:
-        raise InputError(f"{path} has unknown result kind {attributes['kind']!r}; expected one of {RESULT_KINDS}")
 
 
 def read_result(path: StrPath) -> ResultFile:
     """Read a cablebot result file (any kind) fully into memory.
 
     Raises InputError for a missing file, a file that is not HDF5, an HDF5 file that is not a cablebot
-    result, or a layout_version other than `LAYOUT_VERSION`.
+    result (for a study, tune or map file, saying what reads it), or a layout_version other than
+    `LAYOUT_VERSION`.
     """
     source = Path(path)
     if not source.is_file():
