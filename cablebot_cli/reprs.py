@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -22,9 +23,12 @@ def _short(value: object) -> str:
     return repr(value)
 
 
+def fields_repr(type_name: str, fields: Mapping[str, object]) -> str:
+    """`Name(a=4, b=array(shape=(50, 6), dtype=float64))`: the given fields, each shown briefly."""
+    return f"{type_name}({', '.join(f'{name}={_short(value)}' for name, value in fields.items())})"
+
+
 def compact_repr(container: object) -> str:
     """`Run(payload_mass=4, monitors=Monitors(status='completed', ...), recording=Recording(time=array(...)...))`."""
-    fields = ", ".join(
-        f"{field.name}={_short(getattr(container, field.name))}" for field in dataclasses.fields(container)
-    )
-    return f"{type(container).__name__}({fields})"
+    fields = {field.name: getattr(container, field.name) for field in dataclasses.fields(container)}
+    return fields_repr(type(container).__name__, fields)

@@ -266,6 +266,17 @@ def test_result_objects_print_briefly(result_file):
     assert len(text) < 3000 and "array(shape=(251, 6), dtype=float64)" in text and "status='completed'" in text
 
 
+def test_a_result_file_prints_briefly_naming_its_kind_and_scenario(result_file):
+    from cablebot_cli.results import read_result
+
+    stored = read_result(result_file)
+    text = repr(stored)
+    assert len(stored.attrs["scenario_yaml"]) > 1000  # the attribute that made the repr tens of thousands long
+    assert len(text) < 1000, text
+    assert text.startswith("ResultFile(") and f"path='{result_file}'" in text
+    assert "kind='simulation'" in text and "scenario_name='icasbot_circle'" in text and "status='completed'" in text
+
+
 def test_export_writes_one_wide_table_with_units_and_refuses_to_overwrite(tmp_path, result_file):
     directory = tmp_path / "csv"
     assert runner.invoke(app, ["export", str(result_file), "--csv", str(directory), "-q"]).exit_code == 0

@@ -16,6 +16,7 @@ from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.outcome import Monitors, Recording, Run
+from cablebot_cli.reprs import fields_repr
 from cablebot_cli.results.layout import (
     DLCC_FIRST_INFEASIBLE,
     DLCC_LAST_FEASIBLE,
@@ -60,7 +61,7 @@ def _join(group: str, name: str) -> str:
     return f"{group}/{name}" if group else name
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class ResultFile:
     """A cablebot result file read fully into memory.
 
@@ -80,6 +81,18 @@ class ResultFile:
     def kind(self) -> str:
         """"simulation" or "dlcc"."""
         return self.attrs["kind"]
+
+    def __repr__(self) -> str:
+        """The file, its kind, scenario and status and how much it holds, without the attributes' text (the
+        scenario YAML alone runs to thousands of characters) or the datasets."""
+        return fields_repr(type(self).__name__, {
+            "path": str(self.path),
+            "kind": self.attrs.get("kind"),
+            "scenario_name": self.attrs.get("scenario_name"),
+            "status": self.attrs.get("status"),
+            "dataset_count": len(self.datasets),
+            "group_count": len(self.group_attrs),
+        })
 
     def _require(self, path: str) -> np.ndarray:
         """The dataset at `path`, or InputError when the file has none there."""
