@@ -1,11 +1,15 @@
-"""Shared fixtures: the shipped example scenario, a writer of scenario files into `tmp_path`, and a way to make an
-optional dependency look uninstalled."""
+"""Shared fixtures: the shipped example scenario, a writer of scenario files into `tmp_path`, a way to make an
+optional dependency look uninstalled, and an alias bomb (`billion_laughs`) with the check that a command refuses it."""
 
 import builtins
 import textwrap
+import time
 from pathlib import Path
 
 import pytest
+from typer.testing import CliRunner
+
+from cablebot_cli.cli import app
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 
@@ -62,3 +66,24 @@ def uninstalled(monkeypatch):
         monkeypatch.setattr(builtins, "__import__", import_without)
 
     return hide
+
+
+def billion_laughs(width: int, depth: int) -> str:
+    """YAML whose aliases expand to width**depth strings ("billion laughs"), the last level under `name`."""
+    lines = [f"l0: &l0 [{', '.join(['lol'] * width)}]"]
+    for level in range(1, depth):
+        lines.append(f"l{level}: &l{level} [{', '.join([f'*l{level - 1}'] * width)}]")
+    return "\n".join(lines) + f"\nname: *l{depth - 1}\n"
+
+
+def assert_alias_bomb_refused(tmp_path: Path, command: str) -> None:
+    """`cablebot COMMAND FILE -o ...` on a billion-laughs FILE in the empty `tmp_path` exits 2 within seconds,
+    naming the file and its line, and writes nothing."""
+    path = tmp_path / "bomb.yaml"
+    path.write_text(billion_laughs(10, 9), encoding="utf-8")
+    started = time.perf_counter()
+    result = CliRunner().invoke(app, [command, str(path), "-o", str(tmp_path / "out" / "bomb.h5"), "-q"])
+    assert result.exit_code == 2 and time.perf_counter() - started < 5, result.output
+    message = " ".join(result.output.split())
+    assert message.startswith(f"error: {path}:") and "invalid YAML: the document expands to more than" in message
+    assert list(tmp_path.iterdir()) == [path]

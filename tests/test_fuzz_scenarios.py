@@ -26,6 +26,8 @@ from typer.testing import CliRunner
 from cablebot_cli.cli import app
 from cablebot_cli.scenario import MAX_SCENARIO_BYTES, load_scenario
 
+from conftest import billion_laughs
+
 REPOSITORY = Path(__file__).resolve().parents[1]
 SHIPPED = sorted((REPOSITORY / "scenarios").glob("*.yaml"))
 runner = CliRunner()
@@ -215,13 +217,6 @@ BROKEN_YAML = [
     lambda text, n: text + "payload: !!python/object:os.system {}\n",
     lambda text, n: text + "payload: &x\n  mass: *y\n",
 ]
-
-
-def billion_laughs(width: int, depth: int) -> str:
-    lines = [f"l0: &l0 [{', '.join(['lol'] * width)}]"]
-    for level in range(1, depth):
-        lines.append(f"l{level}: &l{level} [{', '.join([f'*l{level - 1}'] * width)}]")
-    return "\n".join(lines) + f"\nname: *l{depth - 1}\n"
 
 
 @st.composite

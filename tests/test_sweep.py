@@ -34,6 +34,8 @@ from cablebot_cli.studies.executor import plan_tasks
 from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_parts, read_study
 from cablebot_cli.studies.sweep import run_sweep
 
+from conftest import assert_alias_bomb_refused
+
 REPOSITORY = Path(__file__).resolve().parents[1]
 CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
 CIRCLE_DLCC = REPOSITORY / "scenarios" / "icasbot_circle_dlcc.yaml"
@@ -301,19 +303,63 @@ def test_a_bad_point_exits_2_naming_the_file_point_and_field(write_sweep, tmp_pa
 @pytest.mark.parametrize(
     "change, expected",
     [
-        (("values: [10, 20.5]}", "values: [10, 20.5], linspace: [0, 1, 2]}"), "grid.0: axis 'controller.gains.sliding_slope': give exactly one of"),
-        (("batch_size: 3", "batch_sise: 3"), "batch_sise: Extra inputs are not permitted"),
+        (("values: [10, 20.5]}", "values: [10, 20.5], linspace: [0, 1, 2]}"), "grid[0]: axis 'controller.gains.sliding_slope': give exactly one of"),
+        (("batch_size: 3", "batch_sise: 3"), "sweep.yaml:8: batch_sise: unknown key 'batch_sise'; did you mean 'batch_size'?"),
         (("keep_recordings: [1]", "keep_recordings: [8]"), "keep_recordings: point indices must be below 8"),
+        (("grid:", "gird:"), "sweep.yaml:4: gird: unknown key 'gird'; did you mean 'grid'? valid keys here: name, description,"),
+        (("batch_size: 3", "batch_size: 3\ncommand: simulat"),
+         "sweep.yaml:9: command: expected 'simulate' or 'dlcc', found 'simulat' (a string)"),
+        (("linspace: [0, 3, 4]", "linspace: [0, 3]"),
+         "sweep.yaml:6: grid[1].linspace: expected exactly 3 values [start, stop, count], got 2"),
     ],
-    ids=["two spacings", "unknown key", "kept point out of range"],
+    ids=["two spacings", "unknown key", "kept point out of range", "misspelt top-level key", "wrong value", "short spacing"],
 )
 def test_a_bad_sweep_file_exits_2_naming_the_field(write_sweep, tmp_path, change, expected):
     old, new = change
     sweep_path = write_sweep(GRID_SWEEP.replace(old, new))
+    output = tmp_path / "bad.h5"
 
-    result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(tmp_path / "bad.h5"), "-q"])
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "-q"])
 
     assert result.exit_code == 2 and expected in " ".join(result.output.split()), result.output
+    assert not output.exists() and not parts_directory(output).exists()
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (ZIPPED_SWEEP.replace("values: [100, 200]", "linspace: [100, 200, two]"),
+         "7: grid[0].zip[1].linspace[2]: expected a valid integer, found 'two' (a string)"),
+        (ZIPPED_SWEEP.replace("values: [100, 200]", "value: [100, 200]"),
+         "7: grid[0].zip[1].value: unknown key 'value'; did you mean 'values'?"),
+        (ZIPPED_SWEEP.replace("values: [10, 20]}", "values: [10, 20, 30]}"), "5: grid[0]: zipped axes must have equal lengths"),
+        (GRID_SWEEP.replace("grid:", "random: {samples: 2, seed: 1, fields: {payload.mass: {distribution: uniform, low: 0}}}\n"
+                            "grid:"),
+         "4: random.fields.payload.mass.high: required field is missing"),
+    ],
+    ids=["zipped axis value", "zipped axis key", "zip group", "distribution"],
+)
+def test_an_error_in_a_grid_or_random_entry_names_the_field_without_union_tags(write_sweep, text, expected):
+    sweep_path = write_sweep(text)
+
+    with pytest.raises(InputError) as raised:
+        read_sweep(sweep_path)
+
+    assert str(raised.value).startswith(f"{sweep_path}:{expected}"), raised.value
+
+
+def test_a_sweep_file_that_is_not_utf8_exits_2_naming_the_byte(tmp_path):
+    sweep_path = tmp_path / "sweep.yaml"
+    sweep_path.write_bytes(b"name: gr\xffid\n")
+
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-q"])
+
+    assert result.exit_code == 2, result.output
+    assert " ".join(result.output.split()) == f"error: {sweep_path}: expected UTF-8 text, found an undecodable byte at offset 8"
+
+
+def test_an_alias_bomb_in_a_sweep_file_is_refused_before_it_expands(tmp_path):
+    assert_alias_bomb_refused(tmp_path, "sweep")
 
 
 def cli(*arguments: str, **options) -> subprocess.Popen:

@@ -28,6 +28,8 @@ from cablebot_cli.studies.tune_file import (
     record_path,
 )
 
+from conftest import assert_alias_bomb_refused
+
 REPOSITORY = Path(__file__).resolve().parents[1]
 P2P = REPOSITORY / "scenarios" / "icasbot_p2p_eq24_dlcc.yaml"
 CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle_dlcc.yaml"
@@ -159,18 +161,21 @@ def test_the_secondary_figure_adds_to_the_cost():
     ("change", "expected"),
     [
         (("bounds: [1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "bounds: [1000.0, 1.0], scale: log}}\n  - {{name: q2_z"),
-         "parameters.0: bounds: expected finite values with low < high"),
+         "parameters[0].bounds: expected finite values with low < high"),
         (("position_weight.2], bounds: [1.0, 1000.0], scale: log", "position_weight.2], bounds: [-1.0, 1000.0], scale: log"),
-         "parameters.0: bounds: a log scale needs bounds > 0"),
+         "parameters[0].bounds: a log scale needs bounds > 0"),
         (("controller.gains.position_weight.2]", "controller.gains.position_wieght.2]"),
          "parameters.0 (q1_z): field controller.gains.position_wieght.2: expected a number"),
         (("controller.gains.position_weight.2]", "controller.gains.position_weight.2, controller.gains.position_weight.0]"),
          "parameters.0 (q1_z): tied fields start from different values"),
         (("bounds: [1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "bounds: [1.0, 100.0], scale: log}}\n  - {{name: q2_z"),
          "parameters.0 (q1_z): bounds: the start value 700 (field controller.gains.position_weight.2) is outside"),
-        (("budget: {{evaluations: 10}}", "budget: {{}}"), "budget: Value error, give evaluations, wall_time or both"),
-        (("seed: 1", "seed: -1"), "seed: Input should be greater than or equal to 0"),
-        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, speed: 3}}"), "optimizer.speed: Extra inputs"),
+        (("budget: {{evaluations: 10}}", "budget: {{}}"), "budget: give evaluations, wall_time or both"),
+        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, speed: 3}}"), "optimizer.speed: unknown key 'speed'"),
+        (("budget:", "budgte:"), "bad.yaml:7: budgte: unknown key 'budgte'; did you mean 'budget'? valid keys here: name,"),
+        (("seed: 1", "seed: -1"), "bad.yaml:9: seed: expected a number greater than or equal to 0, found -1"),
+        (("[1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "[1.0], scale: log}}\n  - {{name: q2_z"),
+         "bad.yaml:5: parameters[0].bounds: expected exactly 2 values [low, high], got 1"),
     ],
 )
 def test_a_bad_tune_file_exits_2_naming_the_field(tmp_path, change, expected):
@@ -182,8 +187,12 @@ def test_a_bad_tune_file_exits_2_naming_the_field(tmp_path, change, expected):
     result = runner.invoke(app, ["tune", str(path), "-o", str(output), "-q"])
     assert result.exit_code == 2, result.output
     message = " ".join(result.output.split())
-    assert str(path) in message and expected.replace("Value error, ", "") in message, message
+    assert str(path) in message and expected in message, message
     assert not output.parent.exists()
+
+
+def test_an_alias_bomb_in_a_tune_file_is_refused_before_it_expands(tmp_path):
+    assert_alias_bomb_refused(tmp_path, "tune")
 
 
 def test_a_bound_the_schema_refuses_exits_2_naming_the_parameter(tmp_path):

@@ -22,7 +22,7 @@ from cablebot_cli.simulator import robot_arrays
 from cablebot_cli.studies.map_file import read_map_file
 from cablebot_cli.studies.maps import compute_map, read_map
 
-from conftest import REPOSITORY
+from conftest import REPOSITORY, assert_alias_bomb_refused
 
 SCENARIOS = REPOSITORY / "scenarios"
 GRAVITY = 9.81
@@ -234,6 +234,30 @@ def test_bad_map_sections_exit_2_naming_the_field_and_write_nothing(tmp_path, wo
     assert outcome.exit_code == 2, outcome.output
     assert str(path) in outcome.output and field in outcome.output
     assert not output.parent.exists()
+
+
+@pytest.mark.parametrize(
+    "extra, workspace, expected",
+    [
+        ("descripton: a map\n", "axes: {x: {values: [0.1]}}",
+         "3: descripton: unknown key 'descripton'; did you mean 'description'? valid keys here: name, description,"),
+        ("", "axes: {x: {values: [0.1]}}\npayloads: [0.0, -1.0]",
+         "5: workspace.payloads[1]: expected a number greater than or equal to 0, found -1.0"),
+        ("", "axes: {x: {range: [0.0, 1.0]}}", "4: workspace.axes.x.range: expected exactly 3 values [start, stop, step], got 2"),
+    ],
+    ids=["misspelt key", "wrong value", "short range"],
+)
+def test_a_bad_map_file_names_the_line_and_the_field_as_a_scenario_does(tmp_path, extra, workspace, expected):
+    path = _write_map(tmp_path, "icasbot_p2p.yaml", workspace, extra=extra)
+    output = tmp_path / "out" / "bad.map.h5"
+    outcome = runner.invoke(app, ["workspace", str(path), "-o", str(output)])
+    assert outcome.exit_code == 2, outcome.output
+    assert " ".join(outcome.output.split()).startswith(f"error: {path}:{expected}"), outcome.output
+    assert not output.parent.exists()
+
+
+def test_an_alias_bomb_in_a_map_file_is_refused_before_it_expands(tmp_path):
+    assert_alias_bomb_refused(tmp_path, "workspace")
 
 
 # --- Pictures --------------------------------------------------------------------------------------------------------

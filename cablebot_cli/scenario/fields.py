@@ -36,7 +36,7 @@ NonNegativeFloat = Annotated[FiniteFloat, Field(ge=0)]
 PositiveInt = Annotated[int, Strict(), Field(ge=1)]
 
 
-def _exact_count(count: int, noun: str) -> BeforeValidator:
+def exact_count(count: int, noun: str) -> BeforeValidator:
     """Reject a list whose length is not `count`, saying so in the user's terms ("exactly 6 cables, got 5").
 
     It runs before pydantic's own length check, whose message ("Tuple should have at least 6 items after
@@ -53,7 +53,7 @@ def _exact_count(count: int, noun: str) -> BeforeValidator:
 
 def fixed_list(element: Any, count: int, noun: str) -> Any:
     """A list of exactly `count` elements, held as a tuple so that a frozen model is truly immutable."""
-    return Annotated[tuple[element, ...], Field(min_length=count, max_length=count), _exact_count(count, noun)]
+    return Annotated[tuple[element, ...], Field(min_length=count, max_length=count), exact_count(count, noun)]
 
 
 def sized_list(element: Any, most: int, noun: str) -> Any:
@@ -84,17 +84,21 @@ def _one_or_each_tag(value: Any) -> str:
     return _ONE_EACH if isinstance(value, (list, tuple)) else _ONE_FOR_ALL
 
 
-def one_or_each(element: Any, most: int, noun: str) -> Any:
-    """One `element` shared by every DOF (or motor), or a list with one each (its count checked by `Scenario`).
+def one_or_list(single: Any, listed: Any) -> Any:
+    """A `single` value, or `listed` when the raw value is a list.
 
     The union is tagged by shape, so a bad value gets one error from the branch it was meant for instead
     of one error per branch.
     """
-    one_each = sized_list(element, most, noun)
     return Annotated[
-        Union[Annotated[element, Tag(_ONE_FOR_ALL)], Annotated[one_each, Tag(_ONE_EACH)]],
+        Union[Annotated[single, Tag(_ONE_FOR_ALL)], Annotated[listed, Tag(_ONE_EACH)]],
         Discriminator(_one_or_each_tag),
     ]
+
+
+def one_or_each(element: Any, most: int, noun: str) -> Any:
+    """One `element` shared by every DOF (or motor), or a list with one each (its count checked by `Scenario`)."""
+    return one_or_list(element, sized_list(element, most, noun))
 
 
 _PER_DOF_NOUN = "values (one per DOF of the robot class)"
@@ -133,7 +137,8 @@ class FieldError(ValueError):
 
 
 class Section(BaseModel):
-    """Base of every scenario model: frozen, and strict about unknown keys."""
+    """Base of every scenario model, and of the study description files' models: frozen, and strict about
+    unknown keys."""
 
     # `extra="forbid"` puts `additionalProperties: false` in the JSON Schema; the validator below gives
     # the friendlier message (closest valid key) for the same mistake.

@@ -38,31 +38,31 @@ from typing import Annotated, Any, Literal, Union
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, StrictStr, Tag, ValidationError, model_validator
+from pydantic import Discriminator, Field, StrictStr, Tag, ValidationError, model_validator
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.scenario import Scenario, load_scenario
+from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
+from cablebot_cli.studies.description_files import read_description_file, validate_description
 
 FieldPath = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_]+(\.[A-Za-z0-9_]+)*$")]
 """A dotted field path of the scenario, as `--set` takes it."""
+Spacing = Annotated[tuple[float, float, int], exact_count(3, "values [start, stop, count]")]
+"""[start, stop, count] of an evenly or geometrically spaced axis."""
 
 SPACING_DIGITS = 12
 """linspace and logspace values are rounded to this many significant digits, so that `linspace: [0.01, 0.15, 15]`
 gives exactly 0.05 (and not 0.05000000000000001), the value a user would type."""
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Axis(_Model):
+class Axis(Section):
     """One grid axis: a field and its values, given as a list or as a linear or geometric spacing."""
 
     field: FieldPath = Field(description="Scenario field path, as --set takes it.")
     values: list[Any] | None = Field(None, description="The values, any YAML values.")
-    linspace: tuple[float, float, int] | None = Field(None, description="[start, stop, count], evenly spaced.")
-    logspace: tuple[float, float, int] | None = Field(
+    linspace: Spacing | None = Field(None, description="[start, stop, count], evenly spaced.")
+    logspace: Spacing | None = Field(
         None, description="[start, stop, count], geometrically spaced from start to stop (both > 0)."
     )
 
@@ -89,7 +89,7 @@ class Axis(_Model):
         return [float(f"{value:.{SPACING_DIGITS}g}") for value in spaced]
 
 
-class ZippedAxes(_Model):
+class ZippedAxes(Section):
     """Several fields that vary together: one axis of the grid, their value lists of equal length."""
 
     zip: list[Axis] = Field(min_length=1, description="Axes whose values are taken together, point by point.")
@@ -102,7 +102,7 @@ class ZippedAxes(_Model):
         return self
 
 
-class Uniform(_Model):
+class Uniform(Section):
     distribution: Literal["uniform"]
     low: float
     high: float
@@ -111,7 +111,7 @@ class Uniform(_Model):
         return generator.uniform(self.low, self.high, count)
 
 
-class Normal(_Model):
+class Normal(Section):
     distribution: Literal["normal"]
     mean: float
     std: float = Field(ge=0)
@@ -120,7 +120,7 @@ class Normal(_Model):
         return generator.normal(self.mean, self.std, count)
 
 
-class LogNormal(_Model):
+class LogNormal(Section):
     """exp(N(ln median, sigma²)): a positive quantity spread by a factor e^sigma around its median."""
 
     distribution: Literal["lognormal"]
@@ -131,7 +131,7 @@ class LogNormal(_Model):
         return generator.lognormal(math.log(self.median), self.sigma, count)
 
 
-class Choice(_Model):
+class Choice(Section):
     """One of `values`, with probabilities `weights` (normalised; default equal)."""
 
     distribution: Literal["choice"]
@@ -141,7 +141,7 @@ class Choice(_Model):
     @model_validator(mode="after")
     def _weights_match(self) -> Choice:
         if self.weights is not None and (len(self.weights) != len(self.values) or min(self.weights) < 0 or sum(self.weights) <= 0):
-            raise ValueError("choice: weights must be one non-negative number per value, not all zero")
+            raise FieldError(("weights",), "expected one non-negative number per value, not all zero")
         return self
 
     def sample(self, generator: np.random.Generator, count: int) -> list[Any]:
@@ -149,23 +149,32 @@ class Choice(_Model):
         return [self.values[number] for number in generator.choice(len(self.values), count, p=probabilities)]
 
 
-Distribution = Annotated[Union[Uniform, Normal, LogNormal, Choice], Field(discriminator="distribution")]
+_DISTRIBUTION_KEY = "distribution"
+Distribution = Annotated[Union[Uniform, Normal, LogNormal, Choice], Field(discriminator=_DISTRIBUTION_KEY)]
+
+
+_AXIS_TAG, _ZIPPED_TAG = "one_axis", "zipped_axes"
+GRID_ENTRY_TAGS = frozenset({_AXIS_TAG, _ZIPPED_TAG})
+"""The tags of `GridEntry`'s branches, which pydantic puts in an error's location: names that no key of a sweep
+file has, so that the message can leave them out of the field path (a key such as `zip` could not be told apart)."""
 
 
 def _grid_entry_tag(entry: Any) -> str:
     """Which branch of `GridEntry` an entry is: pydantic asks with the file's mapping when it validates and with
     the model when it serialises, so both must give the branch that holds the entry."""
-    return "zip" if isinstance(entry, ZippedAxes) or (isinstance(entry, dict) and "zip" in entry) else "axis"
+    return _ZIPPED_TAG if isinstance(entry, ZippedAxes) or (isinstance(entry, dict) and "zip" in entry) else _AXIS_TAG
 
 
 GridEntry = Annotated[
-    Union[Annotated[Axis, Tag("axis")], Annotated[ZippedAxes, Tag("zip")]],
+    Union[Annotated[Axis, Tag(_AXIS_TAG)], Annotated[ZippedAxes, Tag(_ZIPPED_TAG)]],
     Discriminator(_grid_entry_tag),
 ]
 """A grid entry: one axis, or (with a `zip` key) several zipped ones."""
+KeptRecordings = one_or_list(Literal["none", "all"], list[Annotated[int, Field(ge=0)]])
+"""Which points keep their full recordings: none, all, or a list of point indices."""
 
 
-class RandomSampling(_Model):
+class RandomSampling(Section):
     """Monte Carlo: `samples` points, each field drawn from its distribution by numpy's default generator
     seeded with `seed`, the fields drawn in file order (the same file gives the same points anywhere)."""
 
@@ -174,7 +183,7 @@ class RandomSampling(_Model):
     fields: dict[FieldPath, Distribution] = Field(min_length=1)
 
 
-class SweepDescription(_Model):
+class SweepDescription(Section):
     """The `sweep` file (see the module docstring)."""
 
     name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")]
@@ -184,7 +193,7 @@ class SweepDescription(_Model):
     command: Literal["simulate", "dlcc"] = "simulate"
     grid: list[GridEntry] = Field(default_factory=list)
     random: RandomSampling | None = None
-    keep_recordings: Union[Literal["none", "all"], list[Annotated[int, Field(ge=0)]]] = "none"
+    keep_recordings: KeptRecordings = "none"
     batch_size: int = Field(8, ge=1, le=1024)
 
     @model_validator(mode="after")
@@ -271,22 +280,15 @@ def read_sweep(path: str | Path) -> Sweep:
     The message names the sweep file, and for a bad point its index, its values and the offending field.
     """
     source = Path(path)
-    try:
-        text = source.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{source}: cannot read the sweep file: {error.strerror or error}") from None
-    try:
-        data = yaml.load(text, Loader=NumberFriendlyYamlLoader)
-    except yaml.YAMLError as error:
-        raise InputError(f"{source}: invalid YAML: {error}") from None
+    sweep_file = read_description_file(source, "sweep file")
+    data = sweep_file.data
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, command and grid or random")
     if "parameters" in data and not ({"grid", "random"} & set(data)):
         raise InputError(f"{source}: this is a tune file (it has parameters, no grid or random): run it with cablebot tune")
-    try:
-        description = SweepDescription.model_validate(data)
-    except ValidationError as error:
-        raise InputError(f"{source}: {_validation_message(error)}") from None
+    description = validate_description(
+        SweepDescription, sweep_file, discriminator_keys=(_DISTRIBUTION_KEY,), tags=GRID_ENTRY_TAGS
+    )
     base_path = (source.parent / description.base).resolve()
     fixed = [override_text(field, value) for field, value in description.set.items()]
     try:
@@ -297,7 +299,9 @@ def read_sweep(path: str | Path) -> Sweep:
         raise InputError(f"{source}: command: dlcc needs a base scenario with a dlcc section (add one with set: {{dlcc.method: grid}})")
     base_yaml = base.to_yaml()
     points = expand_points(source, description, base_yaml)
-    return Sweep(path=source, description=description, text=text, base=base, base_yaml=base_yaml, points=points)
+    return Sweep(
+        path=source, description=description, text=sweep_file.text, base=base, base_yaml=base_yaml, points=points
+    )
 
 
 def point_values(description: SweepDescription) -> list[dict[str, Any]]:
@@ -380,19 +384,3 @@ def _with_overrides(base_data: dict, values: dict[str, Any]) -> dict:
 
 def _short(value: Any) -> str:
     return f"{value:.6g}" if isinstance(value, float) else json.dumps(value)
-
-
-def _validation_message(error: ValidationError) -> str:
-    """The first two problems of a sweep file, each as `field.path: message`."""
-    problems = []
-    for details in error.errors():
-        parts = list(details["loc"])
-        if parts[:1] == ["grid"] and len(parts) > 2:
-            del parts[2]  # the union tag (axis or zip) pydantic puts after the entry's index
-        location = ".".join(str(part) for part in parts)
-        message = details["msg"].removeprefix("Value error, ")
-        problems.append(f"{location}: {message}" if location else message)
-    message = problems[0] if len(problems) == 1 else f"{problems[0]}; also {problems[1]}"
-    if len(problems) > 2:
-        message += f" (and {len(problems) - 2} more)"
-    return message

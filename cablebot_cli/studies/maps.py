@@ -34,13 +34,13 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
 import numpy as np
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, StrictStr, ValidationError, model_validator
+from pydantic import Field, StrictStr, model_validator
 
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.scenario import Scenario, load_scenario
-from cablebot_cli.studies.description import SPACING_DIGITS, FieldPath, override_text
+from cablebot_cli.scenario.fields import FieldError, Section, exact_count
+from cablebot_cli.studies.description import SPACING_DIGITS, FieldPath, Spacing, override_text
+from cablebot_cli.studies.description_files import read_description_file, validate_description
 from cablebot_cli.summary import SummaryRow
 
 if TYPE_CHECKING:
@@ -53,18 +53,16 @@ MAX_MAP_POINTS = 2_000_000
 
 ProgressCallback = Callable[[int, int, str], None]
 """progress(done, total, description)."""
+Steps = Annotated[tuple[float, float, float], exact_count(3, "values [start, stop, step]")]
+"""[start, stop, step] of an axis given by its step."""
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class MapAxis(_Model):
+class MapAxis(Section):
     """One axis of the grid: its values, given as a list, a count or a step."""
 
     values: list[float] | None = Field(None, min_length=1, description="The values [m or rad].")
-    linspace: tuple[float, float, int] | None = Field(None, description="[start, stop, count], evenly spaced.")
-    range: tuple[float, float, float] | None = Field(
+    linspace: Spacing | None = Field(None, description="[start, stop, count], evenly spaced.")
+    range: Steps | None = Field(
         None, description="[start, stop, step]: start, start + step, ... up to stop (included when on the grid)."
     )
 
@@ -74,11 +72,11 @@ class MapAxis(_Model):
         if len(given) != 1:
             raise ValueError(f"give exactly one of values, linspace, range (found {', '.join(given) or 'none'})")
         if self.linspace is not None and self.linspace[2] < 1:
-            raise ValueError("linspace: the count must be at least 1")
+            raise FieldError(("linspace",), "the count must be at least 1")
         if self.range is not None:
             start, stop, step = self.range
             if not step > 0 or stop < start:
-                raise ValueError("range: expected [start, stop, step] with step > 0 and stop >= start")
+                raise FieldError(("range",), "expected [start, stop, step] with step > 0 and stop >= start")
         if not np.all(np.isfinite(self.points())):
             raise ValueError("the values must be finite numbers")
         if self.points().size > MAX_MAP_POINTS:
@@ -101,7 +99,7 @@ class MapAxis(_Model):
         return np.array([float(f"{value:.{SPACING_DIGITS}g}") for value in spaced])
 
 
-class WorkspaceSection(_Model):
+class WorkspaceSection(Section):
     """The `workspace` section of a map file (see the module docstring)."""
 
     axes: dict[str, MapAxis] = Field(min_length=1, max_length=3, description="DOF name → its values.")
@@ -119,13 +117,13 @@ class WorkspaceSection(_Model):
     @model_validator(mode="after")
     def _payloads_and_output(self) -> WorkspaceSection:
         if len(set(self.payloads)) != len(self.payloads):
-            raise ValueError("payloads: a payload is listed twice")
+            raise FieldError(("payloads",), "a payload is listed twice")
         if not (self.capacity or self.condition or self.payloads):
             raise ValueError("nothing to compute: set capacity or condition true, or list payloads")
         return self
 
 
-class MapDescription(_Model):
+class MapDescription(Section):
     """The map file (see the module docstring)."""
 
     name: StrictStr = Field(pattern=r"^[A-Za-z0-9_.-]+$")
@@ -173,20 +171,10 @@ def read_map(path: str | Path) -> WorkspaceMap:
     """Read a map file, load its base scenario and check the grid against the robot; InputError naming the file
     and the field on any problem."""
     source = Path(path)
-    try:
-        text = source.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{source}: cannot read the map file: {error.strerror or error}") from None
-    try:
-        data = yaml.load(text, Loader=NumberFriendlyYamlLoader)
-    except yaml.YAMLError as error:
-        raise InputError(f"{source}: invalid YAML: {error}") from None
-    if not isinstance(data, dict):
+    map_file = read_description_file(source, "map file")
+    if not isinstance(map_file.data, dict):
         raise InputError(f"{source}: expected a mapping with name, base and workspace")
-    try:
-        description = MapDescription.model_validate(data)
-    except ValidationError as error:
-        raise InputError(f"{source}: {_validation_message(error)}") from None
+    description = validate_description(MapDescription, map_file)
     fixed = [override_text(field, value) for field, value in description.set.items()]
     try:
         scenario = load_scenario((source.parent / description.base).resolve(), fixed)
@@ -196,7 +184,7 @@ def read_map(path: str | Path) -> WorkspaceMap:
     axis_names, fixed_pose = _check_axes(source, section, scenario), _fixed_pose(source, section, scenario)
     workspace_map = WorkspaceMap(
         path=source,
-        text=text,
+        text=map_file.text,
         description=description,
         scenario=scenario,
         axis_names=axis_names,
@@ -250,17 +238,6 @@ def _fixed_pose(source: Path, section: WorkspaceSection, scenario: Scenario) -> 
         raise InputError(f"{source}: workspace.pose: z = {z:g} m is outside the frame "
                          f"(0 < z < {scenario.robot.frame_height:g} m)")
     return pose
-
-
-def _validation_message(error: ValidationError) -> str:
-    """The first two problems of a map file, each as `field.path: message` (and how many more)."""
-    problems = []
-    for details in error.errors():
-        location = ".".join(str(part) for part in details["loc"])
-        message = details["msg"].removeprefix("Value error, ")
-        problems.append(f"{location}: {message}" if location else message)
-    message = problems[0] if len(problems) == 1 else f"{problems[0]}; also {problems[1]}"
-    return message + (f" (and {len(problems) - 2} more)" if len(problems) > 2 else "")
 
 
 # ---------------------------------------------------------------------------------------------------

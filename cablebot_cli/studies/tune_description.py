@@ -33,37 +33,40 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, StrictStr, ValidationError, model_validator
+from pydantic import Field, StrictStr, model_validator
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.scenario import Scenario, load_scenario
-from cablebot_cli.studies.description import FieldPath, _validation_message, override_text
+from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
+from cablebot_cli.studies.description import FieldPath, override_text
+from cablebot_cli.studies.description_files import read_description_file, validate_description
+
+Interval = Annotated[tuple[float, float], exact_count(2, "values [low, high]")]
+"""[low, high]."""
+Mutation = one_or_list(float, Interval)
+"""scipy's mutation constant, or [low, high] for dithering."""
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Parameter(_Model):
+class Parameter(Section):
     """One searched value, written to every field in `fields` (tied), between `bounds`, searched on `scale`."""
 
     name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")] | None = Field(
         None, description="Column name in the output (default: the first field)."
     )
     fields: list[FieldPath] = Field(min_length=1, description="Scenario field paths that take this value.")
-    bounds: tuple[float, float] = Field(description="[low, high] of the value, in the field's unit.")
+    bounds: Interval = Field(description="[low, high] of the value, in the field's unit.")
     scale: Literal["linear", "log"] = Field("linear", description="Search on the value (linear) or its log10.")
 
     @model_validator(mode="after")
     def _ordered_bounds(self) -> Parameter:
         low, high = self.bounds
         if not (math.isfinite(low) and math.isfinite(high) and low < high):
-            raise ValueError(f"bounds: expected finite values with low < high, found [{low}, {high}]")
+            raise FieldError(("bounds",), f"expected finite values with low < high, found [{low}, {high}]")
         if self.scale == "log" and low <= 0:
-            raise ValueError(f"bounds: a log scale needs bounds > 0, found low = {low}")
+            raise FieldError(("bounds",), f"a log scale needs bounds > 0, found low = {low}")
         if len(set(self.fields)) != len(self.fields):
-            raise ValueError("fields: a field is listed twice")
+            raise FieldError(("fields",), "a field is listed twice")
         return self
 
     @property
@@ -85,7 +88,7 @@ class Parameter(_Model):
 SECONDARY_FIGURES = ("rms_position_error", "max_position_error")
 
 
-class Secondary(_Model):
+class Secondary(Section):
     """A secondary figure, minimised with weight `weight` [kg/m]: the optimiser minimises
     −DLCC + weight × figure, the figure [m] of one closed-loop run at `payload` [kg]. It separates gains of equal
     DLCC (e.g. a plateau at a static limit) by how closely they track."""
@@ -97,14 +100,14 @@ class Secondary(_Model):
     weight: float = Field(1.0, ge=0, description="kg of DLCC one metre of the figure is worth, kg/m.")
 
 
-class Objective(_Model):
+class Objective(Section):
     """Maximise the DLCC of the base scenario's `dlcc` section under its `limits` (the only objective)."""
 
     maximise: Literal["dlcc"] = "dlcc"
     secondary: Secondary | None = None
 
 
-class Budget(_Model):
+class Budget(Section):
     """When the search stops: after `evaluations` (rounded down to whole generations, at least one) and/or
     after `wall_time` [s] (checked after each generation; a wall-time stop depends on the machine)."""
 
@@ -118,16 +121,16 @@ class Budget(_Model):
         return self
 
 
-class Optimizer(_Model):
+class Optimizer(Section):
     """scipy.optimize.differential_evolution settings (strategy best1bin, updating deferred, no polish)."""
 
     popsize: int = Field(10, ge=2, description="Population members per parameter (scipy's popsize).")
-    mutation: tuple[float, float] | float = (0.5, 1.0)
+    mutation: Mutation = (0.5, 1.0)
     recombination: float = Field(0.7, ge=0, le=1)
     tol: float = Field(0.01, ge=0, description="Relative convergence tolerance of the population's costs.")
 
 
-class TuneDescription(_Model):
+class TuneDescription(Section):
     """The tune file (see the module docstring)."""
 
     name: Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_.-]+$")]
@@ -208,24 +211,15 @@ def read_tune(path: str | Path) -> Tuning:
     """Read a tune file, load its base scenario and check every parameter; InputError on any problem, naming
     the tune file, the parameter and the field."""
     source = Path(path)
-    try:
-        text = source.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{source}: cannot read the tune file: {error.strerror or error}") from None
-    try:
-        data = yaml.load(text, Loader=NumberFriendlyYamlLoader)
-    except yaml.YAMLError as error:
-        raise InputError(f"{source}: invalid YAML: {error}") from None
+    tune_file = read_description_file(source, "tune file")
+    data = tune_file.data
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, parameters, budget and seed")
     if {"grid", "random"} & set(data):
         raise InputError(
             f"{source}: this is a sweep file (it has a grid or random section): run it with cablebot sweep"
         )
-    try:
-        description = TuneDescription.model_validate(data)
-    except ValidationError as error:
-        raise InputError(f"{source}: {_validation_message(error)}") from None
+    description = validate_description(TuneDescription, tune_file)
     fixed = [override_text(name, value) for name, value in description.set.items()]
     try:
         base = load_scenario((source.parent / description.base).resolve(), fixed)
@@ -241,7 +235,9 @@ def read_tune(path: str | Path) -> Tuning:
     start = tuple(
         _start_value(source, number, parameter, base_data) for number, parameter in enumerate(description.parameters)
     )
-    tuning = Tuning(path=source, description=description, text=text, base=base, base_yaml=base_yaml, start=start)
+    tuning = Tuning(
+        path=source, description=description, text=tune_file.text, base=base, base_yaml=base_yaml, start=start
+    )
     _check_bounds(tuning)
     return tuning
 
