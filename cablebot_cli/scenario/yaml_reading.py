@@ -56,9 +56,12 @@ def read_yaml_document(text: str, source: str) -> Any:
 
 
 def _refuse_hostile_text(text: str, source: str) -> None:
-    """Refuse text too long to be a scenario, or holding control characters (named with their line)."""
+    """Refuse text too long to be a scenario or a study description, or holding control characters (named with
+    their line)."""
     if len(text) > MAX_SCENARIO_BYTES:
-        raise ScenarioError(f"{source}: the text has {len(text)} characters; a scenario may have at most {MAX_SCENARIO_BYTES}")
+        raise ScenarioError(
+            f"{source}: the text has {len(text)} characters; a scenario or study file may have at most {MAX_SCENARIO_BYTES}"
+        )
     control = _CONTROL_CHARACTERS.search(text)
     if control is not None:
         line = text.count("\n", 0, control.start()) + 1
