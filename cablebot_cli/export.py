@@ -2,8 +2,9 @@
 
 One wide table per run: a simulation file gives `<stem>.csv`; a DLCC file gives `history.csv` (one row per
 trial), `last_feasible.csv` and `first_infeasible.csv` (the recorded runs either side of the capacity) and, for
-`exact`, `profile.csv`. The header names each column with its unit, `pose x [m]`, `motor/torque motor 1 [N m]`;
-numbers are written with `repr` precision, so they read back exactly. The tables are one output set: they
+`exact`, `profile.csv`. The header names each column with its unit, `pose x [m]`, `motor/torque motor 1 [N m]`,
+and an index column that counts from 0 says so, `binding_motor (0-based)` (the printed tables number motors from
+1); numbers are written with `repr` precision, so they read back exactly. The tables are one output set: they
 appear together or not at all, and existing ones are replaced only with `force`.
 """
 
@@ -33,8 +34,12 @@ def _column_units(units: str, column: str) -> str:
     return mixed["linear"] if column in _LINEAR_COLUMNS else mixed["angular"]
 
 
-def _header(name: str, units: str) -> str:
-    return f"{name} [{units}]" if units and units != "n/a" else name
+def _header(name: str, units: str, description: str = "") -> str:
+    """`name [units]`; an index column (no unit) says when it counts from 0, as its dataset's description does,
+    since the printed tables number motors and cables from 1."""
+    if units and units != "n/a":
+        return f"{name} [{units}]"
+    return f"{name} (0-based)" if description.startswith("0-based") else name
 
 
 def _table(result: ResultFile, paths: list[str], strip: str) -> str:
@@ -47,7 +52,7 @@ def _table(result: ResultFile, paths: list[str], strip: str) -> str:
         units = str(attributes.get("units", ""))
         name = path[len(strip):] if path.startswith(strip) else path
         if values.ndim == 1:
-            header.append(_header(name, units))
+            header.append(_header(name, units, str(attributes.get("description", ""))))
             columns.append(values)
             continue
         names = [part.strip() for part in str(attributes.get("columns", "")).split(",")]

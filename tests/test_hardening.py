@@ -2,6 +2,7 @@
 validation path for `validate`, `simulate` and `dlcc`; size estimates and their refusals; plausibility warnings;
 DLCC searches that stop when their bracket stops shrinking; `--version`, short reprs, `export`."""
 
+import csv
 import os
 import re
 from pathlib import Path
@@ -275,6 +276,23 @@ def test_a_result_file_prints_briefly_naming_its_kind_and_scenario(result_file):
     assert len(text) < 1000, text
     assert text.startswith("ResultFile(") and f"path='{result_file}'" in text
     assert "kind='simulation'" in text and "scenario_name='icasbot_circle'" in text and "status='completed'" in text
+
+
+def test_exported_index_columns_say_they_count_from_zero(tmp_path):
+    """The HDF5 descriptions say the DLCC's motor and round indices are 0-based; the CSV headers say so too, since
+    the printed tables number motors from 1."""
+    from cablebot_cli.results import read_result
+
+    result = tmp_path / "torque.h5"
+    torque_dlcc = str(SCENARIOS / "icasbot_circle_torque_dlcc.yaml")
+    assert runner.invoke(app, ["dlcc", torque_dlcc, *SHORT, "-o", str(result), "-q"]).exit_code == 0
+    assert runner.invoke(app, ["export", str(result), "--csv", str(tmp_path / "csv"), "-q"]).exit_code == 0
+    with open(tmp_path / "csv" / "profile.csv", encoding="utf-8") as table:
+        rows = list(csv.DictReader(table))
+    stored = read_result(result).datasets["dlcc/profile/binding_motor"]
+    assert [int(row["binding_motor (0-based)"]) for row in rows] == stored.tolist()
+    history = (tmp_path / "csv" / "history.csv").read_text(encoding="utf-8").splitlines()[0].split(",")
+    assert "index (0-based)" in history and "search_round (0-based)" in history and "payload_mass [kg]" in history
 
 
 def test_export_writes_one_wide_table_with_units_and_refuses_to_overwrite(tmp_path, result_file):
