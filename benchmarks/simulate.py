@@ -38,8 +38,8 @@ import numba
 import numpy as np
 
 from cablebot_cli.dlcc import find_dlcc
+from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE, available_cores
 from cablebot_cli.outcome import DlccResult
-from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
 
@@ -170,11 +170,16 @@ def search_floor(result: DlccResult, duration: float, cores: int) -> float:
 
 
 def _least_makespan(lengths: list[float], cores: int) -> float:
-    """The least time in which `cores` workers can run jobs of these lengths, each on one worker (every
-    assignment tried: a round has a few jobs)."""
+    """The least time in which `cores` workers can run jobs of these lengths, each on one worker: every
+    assignment is tried (the first job on the first worker, by symmetry) while that is at most 10⁵ of them; for
+    more jobs or cores, the lower bound max(longest job, total / cores)."""
+    if cores >= len(lengths):
+        return max(lengths)
+    if cores ** (len(lengths) - 1) > 100_000:
+        return max(max(lengths), sum(lengths) / cores)
     return min(
-        max(sum(length for length, core in zip(lengths, assignment) if core == worker) for worker in range(cores))
-        for assignment in itertools.product(range(cores), repeat=len(lengths))
+        max(sum(length for length, core in zip(lengths, (0, *assignment)) if core == worker) for worker in range(cores))
+        for assignment in itertools.product(range(cores), repeat=len(lengths) - 1)
     )
 
 
@@ -224,17 +229,16 @@ def main() -> None:
 
     time.sleep(1.0)  # let any spinning worker threads of the yardstick's batch go idle
     dlcc_scenario = load_scenario(DLCC_SCENARIO)
-    find_dlcc(dlcc_scenario)
+    result = find_dlcc(dlcc_scenario)
     figures = interleaved_best({"dlcc": lambda: find_dlcc(dlcc_scenario), "one run": singles["one run"]}, 2,
                                wall_seconds)
     ratio = figures["dlcc"] / figures["one run"]
     print(f"4. circle DLCC (grid, B = {dlcc_scenario.dlcc.batch_size}, nominal, E = 0.1 m):      {figures['dlcc']:.3f} s"
           f" = {ratio:.1f} x one run; target <= 10 x: {verdict(ratio, 10.0)}")
-    result = find_dlcc(dlcc_scenario)
-    floor = search_floor(result, dlcc_scenario.trajectory.duration, os.cpu_count() or 1)
+    floor = search_floor(result, dlcc_scenario.duration, available_cores())
     print(f"   its {len(result.trials)} trials in {1 + max(trial.search_round for trial in result.trials)} rounds "
           f"and {result.runs - len(result.trials)} recorded runs need at least {floor:.1f} run lengths on "
-          f"{os.cpu_count()} cores, each round waiting for the one before: the floor of this search here")
+          f"{available_cores()} cores, each round waiting for the one before: the floor of this search here")
 
     warm = min(end_to_end_seconds(None) for _ in range(3))
     print(f"5. cablebot simulate, fresh process, warm cache:  {warm:.2f} s; target <= 1.0 s: {verdict(warm, 1.0)}")

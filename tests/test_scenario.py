@@ -298,6 +298,11 @@ def test_models_are_frozen(minimal_path):
             "on the circle about this centre (radius 0.05 m, plane xz), z = 1.23 m is outside the workspace "
             "(0 < z < 1.2 m)",
         ),
+        (  # the start pose of a circle run is a pose of its own
+            "simulation.initial_pose=[0, 0, 1.5, 0, 0, 0]",
+            "simulation.initial_pose",
+            "simulation.initial_pose: z = 1.5 m is outside the workspace (0 < z < 1.2 m)",
+        ),
         (
             "simulation.initial_pose=[0, 0, 0.5, 0, 1.4, 0]",
             "simulation.initial_pose",

@@ -132,7 +132,8 @@ class Scenario(Section):
             poses.append((("simulation", "initial_pose"), _full_pose(self.simulation.initial_pose, coordinates)))
         for path, pose in poses:
             problem = _workspace_problem(pose, self.robot.frame_height, self.limits.max_pitch)
-            if problem and self.trajectory.kind == "circle" and pose[2] != self.trajectory.center[2]:
+            on_circle = path == ("trajectory", "center") and pose[2] != self.trajectory.center[2]
+            if problem and on_circle:
                 # The pose is the circle's top or bottom, not the centre the user wrote.
                 trajectory = self.trajectory
                 problem = f"on the circle about this centre (radius {trajectory.radius:g} m, plane {trajectory.plane}), {problem}"
