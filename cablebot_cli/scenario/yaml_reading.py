@@ -27,26 +27,27 @@ _CONTROL_CHARACTERS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
 """Characters a scenario must not hold: C0 and C1 controls other than tab, line feed and carriage return."""
 
 
-def read_scenario_text(path: Path) -> str:
-    """The UTF-8 text of the scenario file at `path`, refusing one larger than `MAX_SCENARIO_BYTES`."""
+def read_scenario_text(path: Path, noun: str = "scenario file") -> str:
+    """The UTF-8 text of the `noun` ("scenario file", "sweep file", …) at `path`, refusing one larger than
+    `MAX_SCENARIO_BYTES` before reading it."""
     try:
         size = path.stat().st_size
     except OSError:
         size = 0  # let the read below report the problem
     if size > MAX_SCENARIO_BYTES:
         raise ScenarioError(
-            f"{path}: the file is {size} bytes; a scenario may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
+            f"{path}: the file is {size} bytes; a {noun} may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
         )
     try:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ScenarioError(f"{path}: no such file; expected a scenario YAML file") from None
+        raise ScenarioError(f"{path}: no such file; expected a {noun} (YAML)") from None
     except IsADirectoryError:
-        raise ScenarioError(f"{path}: is a directory; expected a scenario YAML file") from None
+        raise ScenarioError(f"{path}: is a directory; expected a {noun} (YAML)") from None
     except UnicodeDecodeError as error:
         raise ScenarioError(f"{path}: expected UTF-8 text, found an undecodable byte at offset {error.start}") from None
     except OSError as error:
-        raise ScenarioError(f"{path}: cannot read the file: {error.strerror}") from None
+        raise ScenarioError(f"{path}: cannot read the {noun}: {error.strerror}") from None
 
 
 def read_yaml_document(text: str, source: str) -> Any:

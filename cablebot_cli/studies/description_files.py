@@ -14,7 +14,7 @@ from pydantic import BaseModel, ValidationError
 from cablebot_cli.errors import InputError
 from cablebot_cli.scenario.messages import validation_message
 from cablebot_cli.scenario.origins import Origins
-from cablebot_cli.scenario.yaml_reading import parse_yaml
+from cablebot_cli.scenario.yaml_reading import parse_yaml, read_scenario_text
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
@@ -31,12 +31,7 @@ class DescriptionFile:
 def read_description_file(source: Path, noun: str) -> DescriptionFile:
     """Read and parse the `noun` ("sweep file") at `source`; InputError naming the file (and the line) when it
     cannot be read or is not safe YAML."""
-    try:
-        text = source.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{source}: cannot read the {noun}: {error.strerror or error}") from None
-    except UnicodeDecodeError as error:
-        raise InputError(f"{source}: expected UTF-8 text, found an undecodable byte at offset {error.start}") from None
+    text = read_scenario_text(source, noun)
     data, key_lines = parse_yaml(text, str(source))
     return DescriptionFile(text=text, data=data, origins=Origins(str(source), key_lines))
 
