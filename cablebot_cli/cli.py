@@ -140,10 +140,7 @@ def validate(scenario_file: ScenarioArgument, overrides: OverridesOption = None)
     typer.echo(f"ok: {scenario_file} ({console.scenario_summary(scenario)})")
     for command, report in zip(commands, reports):
         typer.echo(f"  {command}: {report.work.describe()}")
-    from cablebot_cli.jit import kernel_cache_is_warm, kernel_specialisation
-
-    if not kernel_cache_is_warm(kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)):
-        typer.echo("  first run of this robot size: its kernel compiles first (10 to 40 s, then cached)")
+    console.note_first_compile(scenario)
 
 
 @app.command()

@@ -89,9 +89,11 @@ def report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
         typer.echo(f"wrote {len(job.figures)} figures in {job.figures[0].parent}")
 
 
+_COMPILE_SECONDS = "10 to 40 s"
+"""How long numba takes to compile one robot size's kernel on a 2-core machine (benchmarks/simulate.py)."""
 _COMPILE_NOTICE = (
     "compiling the simulation kernel for this robot's size (first run after an install or an edit of the physics; "
-    "10 to 40 s, cached for later runs)..."
+    f"{_COMPILE_SECONDS}, cached for later runs)..."
 )
 
 
@@ -118,7 +120,6 @@ def compile_kernel_ahead(scenario: Scenario, quiet: bool) -> None:
 def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
     """`announce_compile` for scenarios that run in worker processes (`check`), which cannot print it: up front,
     when the kernel of any of them is not cached. A file that does not load is left to the command to report."""
-    from cablebot_cli.jit import kernel_cache_is_warm, kernel_specialisation
     from cablebot_cli.scenario import load_scenario
 
     if quiet:
@@ -128,9 +129,22 @@ def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
             scenario = load_scenario(path)
         except InputError:
             continue
-        if not kernel_cache_is_warm(kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)):
+        if not kernel_is_cached(scenario):
             typer.echo(_COMPILE_NOTICE, err=True)
             return
+
+
+def kernel_is_cached(scenario: Scenario) -> bool:
+    """Whether the compiled kernel of the scenario's robot size is in the cache (else its first run compiles it)."""
+    from cablebot_cli.jit import kernel_cache_is_warm, kernel_specialisation
+
+    return kernel_cache_is_warm(kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count))
+
+
+def note_first_compile(scenario: Scenario) -> None:
+    """For `validate`: one line saying that the scenario's first run will compile its kernel, when it will."""
+    if not kernel_is_cached(scenario):
+        typer.echo(f"  first run of this robot size: its kernel compiles first ({_COMPILE_SECONDS}, then cached)")
 
 
 @contextmanager

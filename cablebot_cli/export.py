@@ -21,6 +21,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.output_set import OutputSet
 from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, read_result
+from cablebot_cli.results.layout import ZERO_BASED
 
 _MIXED_UNITS = re.compile(r"^(?P<linear>.+?) \(x, y, z\), (?P<angular>.+?) \(roll, pitch, yaw\)$")
 _LINEAR_COLUMNS = frozenset({"x", "y", "z"})
@@ -39,7 +40,7 @@ def _header(name: str, units: str, description: str = "") -> str:
     since the printed tables number motors and cables from 1."""
     if units and units != "n/a":
         return f"{name} [{units}]"
-    return f"{name} (0-based)" if description.startswith("0-based") else name
+    return f"{name} ({ZERO_BASED})" if description.startswith(ZERO_BASED) else name
 
 
 def _table(result: ResultFile, paths: list[str], strip: str) -> str:

@@ -62,17 +62,27 @@ def test_the_gains_header_and_notes_name_only_what_the_law_and_the_class_have():
         header_and_notes[name] = (lines[0], lines[-1])
     smc_header, spatial_note = header_and_notes["icasbot_circle"]
     assert "switching sat, boundary layer 10 m/s" in smc_header and spatial_note == "Rotational DOFs: k in rad/s^2."
-    lqr_header, _ = header_and_notes["fig9_fl"]
-    assert "law lqr" in lqr_header and "switching" not in lqr_header and "boundary layer" not in lqr_header
+    lqr_header, lqr_last = header_and_notes["fig9_fl"]
+    assert lqr_header == (
+        "gains of 'fig9_fl': law lqr (feedback linearisation: a = Xdd_d - k_d de - k_p e), design linear"
+    )
+    assert "Rotational DOFs" not in lqr_last  # the Fig. 9 point robot moves in x and z only
     point_header, point_last = header_and_notes["fig9_planar_point"]
-    assert "switching sat" in point_header and point_last.startswith("z ")
+    assert "switching sat" in point_header and "Rotational DOFs" not in point_last
 
 
 @pytest.mark.parametrize("cached", [True, False])
 def test_validate_says_when_the_first_run_will_compile_the_kernel(monkeypatch, cached):
-    monkeypatch.setattr("cablebot_cli.jit.kernel_cache_is_warm", lambda specialisation: cached)
+    asked = []
+
+    def cache_holds(specialisation: str) -> bool:
+        asked.append(specialisation)
+        return cached
+
+    monkeypatch.setattr("cablebot_cli.jit.kernel_cache_is_warm", cache_holds)
     printed = CliRunner().invoke(app, ["validate", "scenarios/spatial_8cable_move.yaml"])
     assert printed.exit_code == 0, printed.output
+    assert asked == ["6x8"]  # the 8-cable robot's own size: 6 DOFs on 8 cables
     assert ("its kernel compiles first" in printed.output) is not cached
 
 

@@ -13,8 +13,6 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from cablebot_cli.compare import Comparison
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import Recording, Run

@@ -25,6 +25,8 @@ DOF_SCALE = "dof"
 CABLE_SCALE = "cable_number"
 TIME_SCALE = "time"
 UNIT_SUFFIX = ".unit"
+ZERO_BASED = "0-based"
+"""How the description of an index dataset that counts from 0 begins (the printed tables count from 1)."""
 
 
 @dataclass(frozen=True)
@@ -84,7 +86,7 @@ MONITOR_SPECS: tuple[DatasetSpec, ...] = (
                  "true when the integration ended before the end time t_f"),
     DatasetSpec("monitors/event_time", "event_time", "s", "time of the event; NaN when no event"),
     DatasetSpec("monitors/event_index", "event_index", NOT_A_QUANTITY,
-                 "0-based motor (torque), cable (tension, tension_infeasible) or DOF (error) of the event; -1 when "
+                 f"{ZERO_BASED} motor (torque), cable (tension, tension_infeasible) or DOF (error) of the event; -1 when "
                  "not applicable"),
     DatasetSpec("monitors/event_value", "event_value", NOT_A_QUANTITY,
                  "offending value of the event (torque ratio, error, tension, z, condition number or |pitch|)"),
@@ -127,7 +129,7 @@ PAYLOAD_MASS_PATH = "payload_mass"
 BINDING_INDEX_CONVENTION = (
     "1-based, as tables name them: motor number (torque_limit), cable number (min_tension) or DOF number "
     "1..6 = x, y, z, roll, pitch, yaw (error_bound); 0 when none. The index datasets (history/index, "
-    "monitors/event_index, profile/binding_motor) are 0-based, as their descriptions say."
+    "history/search_round, monitors/event_index, profile/binding_motor) are 0-based, as their descriptions say."
 )
 """The `dlcc/binding_index.convention` attribute: how `dlcc/binding_index` numbers what binds."""
 

@@ -37,6 +37,7 @@ from cablebot_cli.results.layout import (
     TIME_SCALE,
     TORQUE_UNITS,
     UNIT_SUFFIX,
+    ZERO_BASED,
     DatasetSpec,
 )
 from cablebot_cli.summary import SummaryRow, event_value_unit, summary_table_paths, write_summary_tables
@@ -383,13 +384,13 @@ _TRIAL_SPECS: tuple[tuple[str, str, str], ...] = (
     ("payload_mass", "kg", "payload mass tried"),
     ("feasible", NOT_A_QUANTITY, "whether every constraint held along the whole trajectory"),
     ("constraint", NOT_A_QUANTITY, "what made the trial infeasible ('none' when feasible): a run status"),
-    ("index", NOT_A_QUANTITY, "0-based motor (torque_limit), cable (min_tension, tension_infeasible) or DOF (error_bound) of the violation, -1 if none"),
+    ("index", NOT_A_QUANTITY, f"{ZERO_BASED} motor (torque_limit), cable (min_tension, tension_infeasible) or DOF (error_bound) of the violation, -1 if none"),
     ("time", "s", "time of the first violation, NaN when feasible"),
     ("torque_ratio", DIMENSIONLESS, "peak commanded torque / torque-speed envelope over motors and time (> 1 = outside)"),
     ("error_ratio", DIMENSIONLESS, "max position error over the window / error bound E (> 1 = outside); NaN without E"),
     ("torque_margin", TORQUE_UNITS, "min over motors and time of the distance to the envelope (< 0 = outside)"),
     ("error_margin", "m", "E minus the max position error over the window; NaN without E"),
-    ("search_round", NOT_A_QUANTITY, "0-based round (grid, bisect, exact) or batch of increments (linear) of the search"),
+    ("search_round", NOT_A_QUANTITY, f"{ZERO_BASED} round (grid, bisect, exact) or batch of increments (linear) of the search"),
 )
 
 
@@ -435,7 +436,7 @@ def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
         for name, values, units, description in (
             ("time", profile.time, "s", "sample times of the capacity profile"),
             ("capacity", profile.capacity, "kg", "payload each instant alone allows (inf where no motor limits it)"),
-            ("binding_motor", profile.binding_motor, NOT_A_QUANTITY, "0-based motor setting the capacity, -1 if none"),
+            ("binding_motor", profile.binding_motor, NOT_A_QUANTITY, f"{ZERO_BASED} motor setting the capacity, -1 if none"),
             ("binding_constraint", profile.binding_constraint, NOT_A_QUANTITY,
              "constraint setting the capacity: torque_limit or min_tension, none where nothing binds"),
         ):
