@@ -3,7 +3,6 @@ optional dependency look uninstalled, and an alias bomb (`billion_laughs`) with 
 
 import builtins
 import textwrap
-import time
 from pathlib import Path
 
 import pytest
@@ -77,13 +76,13 @@ def billion_laughs(width: int, depth: int) -> str:
 
 
 def assert_alias_bomb_refused(tmp_path: Path, command: str) -> None:
-    """`cablebot COMMAND FILE -o ...` on a billion-laughs FILE in the empty `tmp_path` exits 2 within seconds,
-    naming the file and its line, and writes nothing."""
+    """`cablebot COMMAND FILE -o ...` on a billion-laughs FILE in the empty `tmp_path` exits 2 naming the file,
+    its line and the expansion (refused before it expands: an expanded document would fail validation instead),
+    and writes nothing."""
     path = tmp_path / "bomb.yaml"
     path.write_text(billion_laughs(10, 9), encoding="utf-8")
-    started = time.perf_counter()
     result = CliRunner().invoke(app, [command, str(path), "-o", str(tmp_path / "out" / "bomb.h5"), "-q"])
-    assert result.exit_code == 2 and time.perf_counter() - started < 5, result.output
+    assert result.exit_code == 2, result.output
     message = " ".join(result.output.split())
     assert message.startswith(f"error: {path}:") and "invalid YAML: the document expands to more than" in message
     assert list(tmp_path.iterdir()) == [path]

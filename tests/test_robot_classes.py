@@ -182,19 +182,27 @@ def test_icasbot_statics_through_the_class_code_are_part_one_check_7():
     assert not equilibrium.distributed and equilibrium.feasible
 
 
-
 def test_the_statics_verdict_names_the_cable_furthest_below_its_bound():
-    """Far outside the ICaSbot's anchors three cables would push: the verdict names the one that would push
-    hardest (not the first by number) and counts the others."""
+    """Far outside the ICaSbot's anchors cables 1, 3 and 4 would push (-21.2, -24.6 and -61.0 N): the verdict
+    names cable 4, which would push hardest, not cable 1, and counts the other two."""
     equilibrium = statics_of(_scenario("icasbot_circle.yaml"), pose=(2, 0, 0.45, 0, 0, 0))
-    shortfall = equilibrium.tension_lower - equilibrium.tension
-    below = np.flatnonzero(shortfall > 0)
-    worst = int(np.argmax(shortfall))
-    assert below.size > 1 and worst != below[0]
+    assert np.flatnonzero(equilibrium.tension < 0).tolist() == [0, 2, 3]
     assert statics_verdict(equilibrium) == (
-        f"cannot hold: cable {worst + 1} would need {equilibrium.tension[worst]:.6g} N (a cable cannot push); "
-        f"{below.size - 1} more below their bounds"
+        f"cannot hold: cable 4 would need {equilibrium.tension[3]:.6g} N (a cable cannot push); "
+        "2 more below their bounds"
     )
+
+
+def test_the_statics_verdict_says_when_a_tension_only_falls_short_of_min_tension():
+    """Off centre every tension is positive (2.7–3.5 N) but below a 4 N min_tension: the verdict names the lowest,
+    cable 4, as short of that bound, not as pushing."""
+    equilibrium = statics_of(_scenario("icasbot_circle.yaml", "limits.min_tension=4"), pose=(0.05, 0, 0.45, 0, 0, 0))
+    assert np.all((equilibrium.tension > 0) & (equilibrium.tension < 4)) and np.argmin(equilibrium.tension) == 3
+    assert statics_verdict(equilibrium) == (
+        f"cannot hold: cable 4 would need {equilibrium.tension[3]:.6g} N (below its 4 N bound); "
+        "5 more below their bounds"
+    )
+
 
 # --- Closed loop of each class ---------------------------------------------------------------------------------------
 

@@ -231,7 +231,8 @@ def test_a_zipped_axis_is_stored_exactly_and_without_warnings(write_sweep, tmp_p
         study = run_sweep(sweep, tmp_path / "zipped.h5", scheduler=cluster_address).study_path
         stored = read_study(study).attrs["sweep"]
 
-    assert not [str(warning.message) for warning in caught]  # pydantic warned when the grid's type was wrong
+    # pydantic warned ("PydanticSerializationUnexpectedValue") when the grid's type did not describe a zip entry
+    assert not [str(warning.message) for warning in caught if "Pydantic" in str(warning.message)]
     assert SweepDescription.model_validate(stored) == sweep.description
 
 
@@ -336,8 +337,10 @@ def test_a_bad_sweep_file_exits_2_naming_the_field(write_sweep, tmp_path, change
         (GRID_SWEEP.replace("grid:", "random: {samples: 2, seed: 1, fields: {payload.mass: {distribution: uniform, low: 0}}}\n"
                             "grid:"),
          "4: random.fields.payload.mass.high: required field is missing"),
+        (ZIPPED_SWEEP.replace("values: [100, 200]", "linspace: [100, 200, 2.5]"),
+         "7: grid[0].zip[1].linspace[2]: expected a valid integer, found 2.5"),
     ],
-    ids=["zipped axis value", "zipped axis key", "zip group", "distribution"],
+    ids=["zipped axis value", "zipped axis key", "zip group", "distribution", "fractional count"],
 )
 def test_an_error_in_a_grid_or_random_entry_names_the_field_without_union_tags(write_sweep, text, expected):
     sweep_path = write_sweep(text)

@@ -130,8 +130,9 @@ def _expected(kind: str, message: str, context: Mapping[str, Any]) -> str:
         return "expected a list"
     if kind == "string_pattern_mismatch":
         return f"expected a string matching {context['pattern']}"
-    if kind.endswith("_parsing"):
-        # "a valid integer, unable to parse string as an integer": the rest only repeats what was found.
+    if kind.endswith("_parsing") or kind == "int_from_float":
+        # "a valid integer, unable to parse string as an integer" or "..., got a number with a fractional part":
+        # the rest only repeats what was found, which the message gives.
         message = message.partition(",")[0]
     qualifier = "a number " if kind in _COMPARISONS else ""
     return f"expected {qualifier}{message.removeprefix('Input should be ')}"
