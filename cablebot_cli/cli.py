@@ -10,7 +10,8 @@ print and check around that call is in console.py). The exit codes are applied o
 * 1 — an unexpected internal failure (printed as `internal error: <type>: <message>`; `--debug` re-raises
   it to show the traceback);
 * 130 / 143 — interrupted by SIGINT / SIGTERM (printed as `interrupted by SIGINT; ...`, saying whether the
-  output set was written).
+  output set was written);
+* 141 — the reader of standard output closed the pipe (`| head`): ended quietly, as a shell tool is.
 
 Library modules are imported inside the commands, so that `cablebot --help` never loads numba, scipy, h5py or
 python-control (`validate` loads the kernel module: it runs the same checks as `simulate`, `preflight`).
@@ -34,6 +35,8 @@ from cablebot_cli.interrupts import Interrupted, abandoned_work, handling_interr
 EXIT_INTERNAL_ERROR = 1
 EXIT_INPUT_ERROR = 2
 EXIT_REGRESSION = 3
+EXIT_BROKEN_PIPE = 141
+"""128 + SIGPIPE: what a shell reports for a tool whose reader closed the pipe."""
 
 
 class _ExitCodeGroup(TyperGroup):
@@ -56,6 +59,11 @@ class _ExitCodeGroup(TyperGroup):
         except InputError as error:
             typer.echo(f"error: {error}", err=True)
             raise typer.Exit(EXIT_INPUT_ERROR) from None
+        except BrokenPipeError:
+            # The reader of standard output left (`cablebot ... | head`): stop quietly, as a shell tool does, and
+            # point the stream at /dev/null so that the interpreter's last flush does not fail again.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            raise typer.Exit(EXIT_BROKEN_PIPE) from None
         except Exception as error:
             if ctx.params.get("debug"):
                 raise

@@ -6,7 +6,8 @@
 # net force of about 10× the platform weight (docs/model.md §8 item 8). With the default boundary layer Φ = 10 the
 # platform leaves the workspace (docs/model.md §7 check 16: try `--set controller.boundary_layer=10.0`); the paper's
 # "disturbance filtered, acceptable error" holds with a thin layer, Φ = 1, used here: ‖e‖ ≤ 0.026 m, T > 0.
-# The reading as an acceleration disturbance is `--set disturbance.kind=acceleration` (‖e‖ ≤ 2 mm).
+# The reading as an acceleration disturbance is `--set disturbance.kind=acceleration` (‖e‖ ≤ 0.21 mm;
+# 2.04 mm with Φ = 10).
 # Otherwise as icasbot_circle.yaml: [R1] z down, [R4]/[A1] geometry, [R5] inertia, [A2] friction, [R8] sat.
 name: icasbot_circle_disturbed
 description: Table 1 circle, Table 2 gains, Eq. 23 torque disturbance, boundary layer 1 m/s.

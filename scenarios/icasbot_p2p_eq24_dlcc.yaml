@@ -1,6 +1,6 @@
 # DLCC of the ICaSbot's point-to-point move (0.05, 0, 0.45) → (0, 0, 0.1) m with the paper's Eq. 24 LQR gains.
 #
-# Reproduces: docs/model.md §7 check 12: 2.918 kg, bound at t = 0, where the large initial z command
+# Reproduces: docs/model.md §7 check 12: 2.918 kg (2.916 kg by this grid search to 0.01 kg), bound at t = 0, where the large initial z command
 # k_p e = 83.67 × 0.35 ≈ 29 m/s² asks the most torque — the stiffer Eq. 24 gains carry less than Table 3's.
 # Spec choices: Eq. 24 from r = 0.1 with Q_x = Q_ψ = Q_θ = Q_φ = diag(10, 10), Q_y = diag(10, 50),
 # Q_z = diag(700, 500) [R10]; the LQR law a = Ẍ_d − k_d ė − k_p e for point-to-point (§4.2); the controller knows

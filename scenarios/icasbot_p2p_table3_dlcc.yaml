@@ -1,9 +1,10 @@
 # DLCC of the ICaSbot's point-to-point move (0.05, 0, 0.45) → (0, 0, 0.1) m with the paper's Table 3 gains.
 #
-# Reproduces: Section 6 of the paper, "DLCC ≈ 4 kg": here 3.636 kg (−9%), bound by the torque at the final hold, where
-# all six motors tie (docs/model.md §7 check 11) — the static limit at (0, 0, 0.1), 3.636 kg (check 10). z is down
-# from the base [R1], so the move is upward, towards nearly horizontal cables where the torque per kg is 4× that
-# at z = 0.45; with 4 kg the motors saturate "in the final moments" (first violation at t ≈ 3.8 s).
+# Reproduces: Section 6 of the paper, "DLCC ≈ 4 kg": here 3.635 kg by the grid search to 0.01 kg (−9%), bound by the
+# torque at the final hold, where all six motors tie (docs/model.md §7 check 11) — the static limit at (0, 0, 0.1),
+# 3.636 kg (check 10). z is down from the base [R1], so the move is upward, towards nearly horizontal cables where
+# the torque per kg is 4× that at z = 0.45; with 4 kg the motors saturate "in the final moments" (first violation at
+# t ≈ 3.8 s).
 # Spec choices: Table 3 read as Q = R = 1 for x, y and the angles and Q = 10, R = 0.1 for z (docs/model.md §4.2);
 # point-to-point control is the LQR law a = Ẍ_d − k_d ė − k_p e (§4.2: the optimal SMC equals it in every band;
 # the x weights have no real Eq. 20 mapping); the controller knows the payload; the error bound (0.01 m) applies

@@ -253,6 +253,22 @@ def test_a_tolerance_below_the_float_spacing_ends(method):
 # ---- first hour -------------------------------------------------------------------------------------------
 
 
+def test_a_reader_that_closes_the_pipe_ends_the_command_quietly():
+    """`cablebot gains ... | head -0`: standard output is a pipe nobody reads. The command stops with the shell's
+    code for it, 128 + SIGPIPE, without an "internal error" (Python ignores SIGPIPE and raises BrokenPipeError)."""
+    import subprocess
+    import sys
+
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # the reader is gone before the first line is written
+    try:
+        finished = subprocess.run([sys.executable, "-m", "cablebot_cli", "gains", CIRCLE], stdout=write_end,
+                                  stderr=subprocess.PIPE, text=True, timeout=120)
+    finally:
+        os.close(write_end)
+    assert finished.returncode == 141 and finished.stderr == ""
+
+
 def test_version():
     from cablebot_cli import __version__
 
