@@ -306,7 +306,7 @@ def test_a_bad_point_exits_2_naming_the_file_point_and_field(write_sweep, tmp_pa
     [
         (("values: [10, 20.5]}", "values: [10, 20.5], linspace: [0, 1, 2]}"), "grid[0]: axis 'controller.gains.sliding_slope': give exactly one of"),
         (("batch_size: 3", "batch_sise: 3"), "sweep.yaml:8: batch_sise: unknown key 'batch_sise'; did you mean 'batch_size'?"),
-        (("keep_recordings: [1]", "keep_recordings: [8]"), "keep_recordings: point indices must be below 8"),
+        (("keep_recordings: [1]", "keep_recordings: [8]"), "sweep.yaml:7: keep_recordings: point indices must be below 8"),
         (("grid:", "gird:"), "sweep.yaml:4: gird: unknown key 'gird'; did you mean 'grid'? valid keys here: name, description,"),
         (("batch_size: 3", "batch_size: 3\ncommand: simulat"),
          "sweep.yaml:9: command: expected 'simulate' or 'dlcc', found 'simulat' (a string)"),

@@ -218,8 +218,8 @@ def test_workspace_command_writes_a_labelled_map_with_its_summary(tmp_path):
     [
         ("axes: {w: {values: [0.1]}}", "workspace.axes.w"),
         ("axes: {x: {values: [0.1]}, roll: {values: [0.0]}}", "workspace.axes"),
-        ("axes: {z: {linspace: [0.0, 1.0, 3]}}", "workspace.axes.z"),
-        ("axes: {x: {values: [0.1]}}\npose: [0, 0, 0.45]", "workspace.pose"),
+        ("axes: {z: {linspace: [0.0, 1.0, 3]}}", "map.yaml:4: workspace.axes.z"),
+        ("axes: {x: {values: [0.1]}}\npose: [0, 0, 0.45]", "map.yaml:5: workspace.pose"),
         ("axes: {x: {values: [0.1]}}\npayloads: [-1.0]", "workspace.payloads"),
         ("axes: {x: {range: [0.0, 1.0, -0.1]}}", "workspace.axes.x"),
         ("axes: {x: {values: [0.1], linspace: [0, 1, 2]}}", "workspace.axes.x"),

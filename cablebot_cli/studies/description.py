@@ -294,11 +294,20 @@ def read_sweep(path: str | Path) -> Sweep:
     try:
         base = load_scenario(base_path, fixed)
     except InputError as error:
-        raise InputError(f"{source}: base scenario: {error}") from None
+        raise InputError(f"{sweep_file.origins.describe(('base',))}: base scenario: {error}") from None
     if description.command == "dlcc" and base.dlcc is None:
-        raise InputError(f"{source}: command: dlcc needs a base scenario with a dlcc section (add one with set: {{dlcc.method: grid}})")
+        raise InputError(
+            f"{sweep_file.origins.describe(('command',))}: command: dlcc needs a base scenario with a dlcc section "
+            "(add one with set: {dlcc.method: grid})"
+        )
     base_yaml = base.to_yaml()
     points = expand_points(source, description, base_yaml)
+    keep = description.keep_recordings
+    if isinstance(keep, list) and any(index >= len(points) for index in keep):
+        raise InputError(
+            f"{sweep_file.origins.describe(('keep_recordings',))}: keep_recordings: point indices must be below "
+            f"{len(points)} (found {max(keep)})"
+        )
     return Sweep(
         path=source, description=description, text=sweep_file.text, base=base, base_yaml=base_yaml, points=points
     )
@@ -347,9 +356,6 @@ def expand_points(source: Path, description: SweepDescription, base_yaml: str) -
                 shown = ", ".join(f"{field} = {_short(value)}" for field, value in values.items())
                 raise InputError(f"{source}: point {index} ({shown}) is invalid: {error}") from None
         points.append(Point(index=index, values=values, scenario=scenario))
-    keep = description.keep_recordings
-    if isinstance(keep, list) and any(index >= len(points) for index in keep):
-        raise InputError(f"{source}: keep_recordings: point indices must be below {len(points)} (found {max(keep)})")
     return points
 
 

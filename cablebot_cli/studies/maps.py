@@ -39,6 +39,7 @@ from pydantic import Field, StrictStr, model_validator
 from cablebot_cli.errors import InputError
 from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.scenario.fields import FieldError, Section, exact_count
+from cablebot_cli.scenario.origins import Origins
 from cablebot_cli.studies.description import SPACING_DIGITS, FieldPath, Spacing, override_text
 from cablebot_cli.studies.description_files import read_description_file, validate_description
 from cablebot_cli.summary import SummaryRow
@@ -179,9 +180,10 @@ def read_map(path: str | Path) -> WorkspaceMap:
     try:
         scenario = load_scenario((source.parent / description.base).resolve(), fixed)
     except InputError as error:
-        raise InputError(f"{source}: base scenario: {error}") from None
+        raise InputError(f"{map_file.origins.describe(('base',))}: base scenario: {error}") from None
     section = description.workspace
-    axis_names, fixed_pose = _check_axes(source, section, scenario), _fixed_pose(source, section, scenario)
+    origins = map_file.origins
+    axis_names, fixed_pose = _check_axes(origins, section, scenario), _fixed_pose(origins, section, scenario)
     workspace_map = WorkspaceMap(
         path=source,
         text=map_file.text,
@@ -192,36 +194,44 @@ def read_map(path: str | Path) -> WorkspaceMap:
         fixed_pose=fixed_pose,
     )
     if workspace_map.point_count > MAX_MAP_POINTS:
-        raise InputError(f"{source}: workspace.axes: {workspace_map.point_count} poses; at most {MAX_MAP_POINTS}")
+        raise InputError(
+            f"{origins.describe(('workspace', 'axes'))}: workspace.axes: {workspace_map.point_count} poses; at most "
+            f"{MAX_MAP_POINTS}"
+        )
     return workspace_map
 
 
-def _check_axes(source: Path, section: WorkspaceSection, scenario: Scenario) -> tuple[str, ...]:
-    """The axis names, checked: DOFs of the robot class, all positions or all angles, z inside the frame."""
+def _check_axes(origins: Origins, section: WorkspaceSection, scenario: Scenario) -> tuple[str, ...]:
+    """The axis names, checked: DOFs of the robot class, all positions or all angles, z inside the frame (an
+    error names the line of the map file, `origins`)."""
     robot_class = scenario.robot_class
     for name in section.axes:
         if name not in robot_class.dof_names:
             raise InputError(
-                f"{source}: workspace.axes.{name}: not a DOF of a {scenario.robot.kind} robot; expected one of "
+                f"{origins.describe(('workspace', 'axes', name))}: workspace.axes.{name}: not a DOF of a {scenario.robot.kind} robot; expected one of "
                 f"{', '.join(robot_class.dof_names)}"
             )
     positions = [name for name in section.axes if robot_class.dof_names.index(name) < robot_class.translational_count]
     if positions and len(positions) != len(section.axes):
         raise InputError(
-            f"{source}: workspace.axes: a map varies positions at a fixed orientation or orientations at a fixed "
+            f"{origins.describe(('workspace', 'axes'))}: workspace.axes: a map varies positions at a fixed orientation or orientations at a fixed "
             f"position; found both ({', '.join(section.axes)})"
         )
     if "z" in section.axes:
         z_values = section.axes["z"].points()
         height = scenario.robot.frame_height
         if not np.all((z_values > 0.0) & (z_values < height)):
-            raise InputError(f"{source}: workspace.axes.z: every z must lie inside the frame, 0 < z < {height:g} m "
-                             f"(z is down from the base plane); found {z_values.min():g} to {z_values.max():g} m")
+            raise InputError(
+                f"{origins.describe(('workspace', 'axes', 'z'))}: workspace.axes.z: every z must lie inside the "
+                f"frame, 0 < z < {height:g} m (z is down from the base plane); found {z_values.min():g} to "
+                f"{z_values.max():g} m"
+            )
     return tuple(section.axes)
 
 
-def _fixed_pose(source: Path, section: WorkspaceSection, scenario: Scenario) -> np.ndarray:
-    """The pose of the DOFs the axes do not vary: `workspace.pose`, or the scenario's start pose."""
+def _fixed_pose(origins: Origins, section: WorkspaceSection, scenario: Scenario) -> np.ndarray:
+    """The pose of the DOFs the axes do not vary: `workspace.pose`, or the scenario's start pose (an error names
+    the line of the map file, `origins`)."""
     from cablebot_cli.simulator import reference_samples, start_pose
 
     robot_class = scenario.robot_class
@@ -229,14 +239,14 @@ def _fixed_pose(source: Path, section: WorkspaceSection, scenario: Scenario) -> 
         return start_pose(scenario, reference_samples(scenario, np.zeros(1)))
     if len(section.pose) != robot_class.dof_count:
         raise InputError(
-            f"{source}: workspace.pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) "
+            f"{origins.describe(('workspace', 'pose'))}: workspace.pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) "
             f"for a {scenario.robot.kind} robot, got {len(section.pose)}"
         )
     pose = np.array(section.pose, dtype=float)
     z = pose[robot_class.z_slot]
     if "z" not in section.axes and not 0.0 < z < scenario.robot.frame_height:
-        raise InputError(f"{source}: workspace.pose: z = {z:g} m is outside the frame "
-                         f"(0 < z < {scenario.robot.frame_height:g} m)")
+        raise InputError(f"{origins.describe(('workspace', 'pose'))}: workspace.pose: z = {z:g} m is outside the "
+                         f"frame (0 < z < {scenario.robot.frame_height:g} m)")
     return pose
 
 

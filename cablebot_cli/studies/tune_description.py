@@ -39,6 +39,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
+from cablebot_cli.scenario.origins import Origins
 from cablebot_cli.studies.description import FieldPath, override_text
 from cablebot_cli.studies.description_files import read_description_file, validate_description
 
@@ -224,27 +225,29 @@ def read_tune(path: str | Path) -> Tuning:
     try:
         base = load_scenario((source.parent / description.base).resolve(), fixed)
     except InputError as error:
-        raise InputError(f"{source}: base scenario: {error}") from None
+        raise InputError(f"{tune_file.origins.describe(('base',))}: base scenario: {error}") from None
     if base.dlcc is None:
         raise InputError(
-            f"{source}: base: the scenario has no dlcc section, which the objective needs "
+            f"{tune_file.origins.describe(('base',))}: base: the scenario has no dlcc section, which the objective needs "
             "(add one with set: {dlcc.method: grid})"
         )
     base_yaml = base.to_yaml()
     base_data = yaml.load(base_yaml, Loader=NumberFriendlyYamlLoader)
     start = tuple(
-        _start_value(source, number, parameter, base_data) for number, parameter in enumerate(description.parameters)
+        _start_value(tune_file.origins, number, parameter, base_data)
+        for number, parameter in enumerate(description.parameters)
     )
     tuning = Tuning(
         path=source, description=description, text=tune_file.text, base=base, base_yaml=base_yaml, start=start
     )
-    _check_bounds(tuning)
+    _check_bounds(tuning, tune_file.origins)
     return tuning
 
 
-def _start_value(source: Path, number: int, parameter: Parameter, base_data: dict) -> float:
-    """The base scenario's value of the parameter's fields (equal for tied fields), inside the bounds."""
-    where = f"{source}: parameters.{number} ({parameter.label})"
+def _start_value(origins: Origins, number: int, parameter: Parameter, base_data: dict) -> float:
+    """The base scenario's value of the parameter's fields (equal for tied fields), inside the bounds (an error
+    names the parameter's line of the tune file, `origins`)."""
+    where = f"{origins.describe(('parameters', number))}: parameters.{number} ({parameter.label})"
     values = []
     for name in parameter.fields:
         value = _lookup(base_data, name)
@@ -280,8 +283,9 @@ def _lookup(data: Any, name: str) -> Any:
     return data
 
 
-def _check_bounds(tuning: Tuning) -> None:
-    """Each parameter at each bound (the others at their start) is a valid scenario for the schema."""
+def _check_bounds(tuning: Tuning, origins: Origins) -> None:
+    """Each parameter at each bound (the others at their start) is a valid scenario for the schema (an error
+    names the parameter's line of the tune file, `origins`)."""
     for number, parameter in enumerate(tuning.parameters):
         for bound in parameter.bounds:
             values = list(tuning.start)
@@ -290,5 +294,6 @@ def _check_bounds(tuning: Tuning) -> None:
                 Scenario.from_yaml(tuning.base_yaml, "the base scenario", tuning.overrides(tuple(values)))
             except InputError as error:
                 raise InputError(
-                    f"{tuning.path}: parameters.{number} ({parameter.label}): bounds: {bound:g} is not a valid value: {error}"
+                    f"{origins.describe(('parameters', number, 'bounds'))}: parameters.{number} ({parameter.label}): "
+                    f"bounds: {bound:g} is not a valid value: {error}"
                 ) from None
