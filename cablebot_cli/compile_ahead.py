@@ -7,6 +7,10 @@ while this process runs the checks; the kernel's first call here waits for that 
 left (`jit.compiling_elsewhere`). Where it cannot help — the kernel is cached, one core, no `fork`, or other
 threads in this process (a forked copy of a thread's lock can never be released) — it does nothing, and the
 kernel compiles here as before. Either way the numbers are the same: the cache holds the same machine code.
+
+The two processes meet in the tension distribution (more cables than DOFs), which both compile: its
+bound-active stages are this process's to compile first (`compile_what_the_fork_waits_for`), and the fork waits
+for them rather than compiling them a second time.
 """
 
 from __future__ import annotations
@@ -16,12 +20,21 @@ import multiprocessing
 import os
 import signal
 import threading
+from collections.abc import Callable
 from multiprocessing.process import BaseProcess
+from typing import TYPE_CHECKING
 
 from cablebot_cli.jit import available_cores, compiling_elsewhere, kernel_cache_is_warm, kernel_specialisation
 from cablebot_cli.scenario import Scenario
 
+if TYPE_CHECKING:
+    from multiprocessing.synchronize import Event as EventType
+
 _started: list[BaseProcess] = []
+_stages_ready: list[EventType] = []
+"""Set once this process has compiled the distribution's bound-active stages, which the fork then waits for."""
+_STAGES_WAIT_S = 120.0
+"""The longest the fork waits for them (the command ends and kills it first if its checks fail)."""
 
 
 def compile_ahead(scenario: Scenario) -> bool:
@@ -30,13 +43,36 @@ def compile_ahead(scenario: Scenario) -> bool:
     specialisation = kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)
     if kernel_cache_is_warm(specialisation) or not can_fork_here():
         return False
-    compiler = multiprocessing.get_context("fork").Process(
-        target=_compile_kernel, args=(scenario,), name=f"cablebot kernel compile {specialisation}", daemon=True
+    context = multiprocessing.get_context("fork")
+    stages_ready = context.Event() if scenario.robot.cable_count > scenario.robot_class.dof_count else None
+    compiler = context.Process(
+        target=_compile_kernel, args=(scenario, stages_ready), name=f"cablebot kernel compile {specialisation}",
+        daemon=True,
     )
     compiler.start()
     _started.append(compiler)
+    if stages_ready is not None:
+        _stages_ready.append(stages_ready)
     compiling_elsewhere(specialisation, compiler.join)
     return True
+
+
+def compile_what_the_fork_waits_for() -> None:
+    """Called just before this process's checks compile the start pose's statics, and with it the tension
+    distribution of a robot with more cables than DOFs: compile first the distribution's bound-active stages
+    (the least-squares fallback and the dual Newton iteration), which the fork compiling the kernel waits for and
+    then loads from the cache instead of compiling them too. The statics would compile them anyway; only the
+    order changes. Does nothing unless a fork waits."""
+    if not _stages_ready:
+        return
+    from cablebot_cli.robot.distribution.quadratic import compile_bound_active_stages
+
+    try:
+        compile_bound_active_stages()
+    finally:
+        for stages_ready in _stages_ready:
+            stages_ready.set()
+        _stages_ready.clear()
 
 
 def can_fork_here() -> bool:
@@ -56,15 +92,22 @@ def stop_compiling_ahead() -> None:
     _started.clear()
 
 
-def _compile_kernel(scenario: Scenario) -> None:
+def _compile_kernel(scenario: Scenario, stages_ready: EventType | None) -> None:
     """In the forked process: compile the kernel by running the scenario's closed loop for zero steps, which also
-    caches it. Any failure is left for the parent to meet and report (it then compiles the kernel itself)."""
+    caches it. Any failure is left for the parent to meet and report (it then compiles the kernel itself).
+
+    With `stages_ready`, the distribution's bound-active stages are the parent's to compile: numba compiles a
+    function's callees while it types the function, and here each of them first waits for the parent to say they
+    are in the cache, then loads them from it. (Where a numba release types callees otherwise, the wait is not
+    called and this copy compiles them itself, as it did before.)"""
     from cablebot_cli.simulator import prepare, run_payloads
 
     # The parent's signal handlers would have this copy raise and clean up; it has nothing to clean up (numba
     # writes each cache file whole, by a rename), so a signal ends it at once.
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if stages_ready is not None:
+        _wait_for_bound_active_stages(stages_ready)
     try:
         # The command checks the start pose itself; the kernel then finds the kinematics it compiles for that
         # in the cache rather than compiling them first.
@@ -72,3 +115,19 @@ def _compile_kernel(scenario: Scenario) -> None:
         run_payloads(prepared, [scenario.payload.mass], record=False, threads=1)
     except Exception:  # an input error: the parent's to report, not this copy's
         os._exit(1)
+
+
+def _wait_for_bound_active_stages(stages_ready: EventType) -> None:
+    """In the forked process: have the bound-active stages' dispatchers wait for `stages_ready` before they
+    compile (or, by then, load) a signature."""
+    from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
+    from cablebot_cli.robot.distribution.quadratic import _dual_newton_into
+
+    for dispatcher in (least_squares_fallback, _dual_newton_into):
+        compile_here = dispatcher.compile
+
+        def compile_when_ready(signature: tuple, compile_here: Callable = compile_here) -> Callable:
+            stages_ready.wait(_STAGES_WAIT_S)
+            return compile_here(signature)
+
+        dispatcher.compile = compile_when_ready

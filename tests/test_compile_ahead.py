@@ -22,6 +22,7 @@ from cablebot_cli.simulator import simulate
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
+PLANAR_POINT = REPOSITORY / "scenarios" / "fig9_planar_point.yaml"
 SHORT = ["--set", "trajectory.duration=0.5", "--set", "trajectory.radius=0.000195", "--set", "simulation.time_step=0.002"]
 """Half a second of the circle (its radius scaled by (0.5/8)², as in test_output_safety): the compile is the work."""
 NOTICE = "compiling the simulation kernel"
@@ -93,15 +94,17 @@ def test_nothing_starts_beside_another_thread(monkeypatch):
 
 
 @needs_fork
-def test_a_first_run_compiled_ahead_gives_the_numbers_of_a_cached_run(tmp_path):
+@pytest.mark.parametrize("scenario_path", [CIRCLE, PLANAR_POINT], ids=["6x6", "2x3, tension distribution"])
+def test_a_first_run_compiled_ahead_gives_the_numbers_of_a_cached_run(tmp_path, scenario_path):
+    """Also with more cables than DOFs, where the fork waits for the distribution stages this process compiles."""
     cache = tmp_path / "cache"
-    first = cablebot(cache, "simulate", str(CIRCLE), *SHORT, "-o", str(tmp_path / "first.h5"))
+    first = cablebot(cache, "simulate", str(scenario_path), *SHORT, "-o", str(tmp_path / "first.h5"))
     _, first_errors = first.communicate(timeout=600)
     assert first.returncode == 0, first_errors
     assert first_errors.count(NOTICE) == 1, first_errors
     assert not children_of(first.pid)
 
-    second = cablebot(cache, "simulate", str(CIRCLE), *SHORT, "-o", str(tmp_path / "second.h5"))
+    second = cablebot(cache, "simulate", str(scenario_path), *SHORT, "-o", str(tmp_path / "second.h5"))
     _, second_errors = second.communicate(timeout=600)
     assert second.returncode == 0, second_errors
     assert NOTICE not in second_errors  # the kernel the background process cached is the one this run loads
@@ -139,3 +142,39 @@ def test_a_signal_during_the_first_compile_ends_the_background_compile_too(tmp_p
     assert not (tmp_path / "out.h5").exists()
     # Ended, not waited for: a compile that had been let finish would have left its marker in the cache.
     assert not list((tmp_path / "cache").rglob("kernel-*.cached"))
+
+
+def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compiled_them(monkeypatch):
+    """In the fork, the bound-active stages' dispatchers wait for the parent's word before each compile (which
+    then loads what the parent cached); the parent compiles them in the order it says, then gives the word."""
+    from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
+    from cablebot_cli.robot.distribution.quadratic import _dual_newton_into, compile_bound_active_stages
+
+    events = []
+
+    class Word:
+        def wait(self, timeout: float) -> None:
+            events.append(("wait", timeout))
+
+        def set(self) -> None:
+            events.append(("set",))
+
+    def record_compiles() -> None:
+        for dispatcher in (least_squares_fallback, _dual_newton_into):
+            monkeypatch.setattr(dispatcher, "compile",
+                                lambda signature, name=dispatcher.py_func.__name__: events.append(("compile", name)))
+
+    record_compiles()
+    ahead._wait_for_bound_active_stages(Word())  # what the fork does
+    compile_bound_active_stages()
+    assert events == [("wait", ahead._STAGES_WAIT_S), ("compile", "least_squares_fallback"),
+                      ("wait", ahead._STAGES_WAIT_S), ("compile", "_dual_newton_into")]
+
+    events.clear()
+    record_compiles()  # what the parent does
+    monkeypatch.setattr(ahead, "_stages_ready", [Word()])
+    ahead.compile_what_the_fork_waits_for()
+    assert events == [("compile", "least_squares_fallback"), ("compile", "_dual_newton_into"), ("set",)]
+    assert ahead._stages_ready == []
+    ahead.compile_what_the_fork_waits_for()  # no fork waits: nothing to do
+    assert events[-1] == ("set",) and len(events) == 3

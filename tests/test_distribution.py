@@ -18,10 +18,13 @@ from cablebot_cli.robot.distribution import (
     BOUND_UPPER,
     DISTRIBUTION_CLOSED_FORM,
     DISTRIBUTION_QUADRATIC,
+    distribute_redundant_tensions_into,
     distribute_tensions,
     distribute_tensions_into,
     new_distribution_workspace,
 )
+from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
+from cablebot_cli.robot.distribution.quadratic import _dual_newton_into, compile_bound_active_stages
 from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 
 GRAVITY = 9.81
@@ -330,20 +333,30 @@ def test_crossed_bounds_are_infeasible_at_the_lower_bound_and_hold_the_upper():
     assert np.all(result.tensions >= np.minimum(lower, upper)) and np.all(result.tensions <= upper)
 
 
-def test_kernel_entry_point_reuses_one_workspace():
-    """The compiled entry point with one workspace per size gives the wrapper's answers, call after call."""
+def test_kernel_entry_points_reuse_one_workspace():
+    """The compiled entry points with one workspace per size give the wrapper's answers bit for bit, call after
+    call: `distribute_tensions_into` for any m ≥ n, and the kernel's `distribute_redundant_tensions_into` (which
+    leaves out the m = n branch) wherever m > n."""
     rng = np.random.default_rng(3)
-    jacobian, force, lower, upper, weights = random_problem(rng)
-    n_cables, n_dof = jacobian.shape
-    work = new_distribution_workspace(n_dof)
-    tensions = np.empty(n_cables)
-    for method, name in ((DISTRIBUTION_QUADRATIC, "quadratic"), (DISTRIBUTION_CLOSED_FORM, "closed_form")):
-        for _ in range(2):
-            feasible, cable, bound = distribute_tensions_into(method, jacobian, force, lower, upper, weights, work, tensions)
+    redundant_problems = 0
+    for _ in range(40):
+        jacobian, force, lower, upper, weights = random_problem(rng)
+        n_cables, n_dof = jacobian.shape
+        entry_points = [distribute_tensions_into]
+        if n_cables > n_dof:
+            entry_points.append(distribute_redundant_tensions_into)
+            redundant_problems += 1
+        work = new_distribution_workspace(n_dof)
+        tensions = np.empty(n_cables)
+        for method, name in ((DISTRIBUTION_QUADRATIC, "quadratic"), (DISTRIBUTION_CLOSED_FORM, "closed_form")):
             expected = distribute_tensions(jacobian, force, lower, upper, weights, method=name)
-            np.testing.assert_array_equal(tensions, expected.tensions)
-            assert feasible == expected.feasible and cable == expected.binding_cable
-            assert {BOUND_LOWER: "lower", BOUND_UPPER: "upper", -1: None}[bound] == expected.binding_bound
+            for entry_point in entry_points:
+                for _ in range(2):
+                    feasible, cable, bound = entry_point(method, jacobian, force, lower, upper, weights, work, tensions)
+                    np.testing.assert_array_equal(tensions, expected.tensions)
+                    assert feasible == expected.feasible and cable == expected.binding_cable
+                    assert {BOUND_LOWER: "lower", BOUND_UPPER: "upper", -1: None}[bound] == expected.binding_bound
+    assert redundant_problems >= 20
 
 
 @st.composite
@@ -427,3 +440,16 @@ def test_bad_inputs_raise_clear_value_errors(arguments, message):
     problem.update(arguments)
     with pytest.raises(ValueError, match=message):
         distribute_tensions(**problem)
+
+
+def test_bound_active_stages_compile_for_the_signature_the_distribution_calls():
+    """`compile_bound_active_stages` (the first-run compile order, compile_ahead.py) is only of use if it compiles
+    the very signatures the distribution then calls: an infeasible 8-cable problem, which runs the dual Newton
+    iteration and the least-squares fallback, compiles no further overload of either."""
+    compile_bound_active_stages()
+    overloads = (len(_dual_newton_into.overloads), len(least_squares_fallback.overloads))
+    jacobian = spatial_eight_cable_jacobian()
+    force = np.array([0.0, 0.0, -GRAVITY, 0.0, 0.0, 0.0])
+    result = distribute_tensions(jacobian, force, np.zeros(8), np.full(8, 0.1))
+    assert not result.feasible
+    assert (len(_dual_newton_into.overloads), len(least_squares_fallback.overloads)) == overloads

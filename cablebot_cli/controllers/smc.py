@@ -12,7 +12,7 @@ COMMANDED winding acceleration β̈_cmd = −(S_j a + Ṡ_jẊ)/r.
 import numpy as np
 
 from cablebot_cli.jit import compiled_inline
-from cablebot_cli.robot.distribution import BOUND_UPPER, DistributionWorkspace, distribute_tensions_into
+from cablebot_cli.robot.distribution import BOUND_UPPER, DistributionWorkspace, distribute_redundant_tensions_into
 from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 from cablebot_cli.robot.motors import cable_tension, torque_envelope, torque_for_tension, winding_speed
 
@@ -205,7 +205,7 @@ def redundant_torque_command_into(
             min_tension, cable_tension(lower_torque, acceleration, cable_speed[cable], radius, inertia, friction)
         )
         tension_upper[cable] = cable_tension(upper_torque, acceleration, cable_speed[cable], radius, inertia, friction)
-    feasible, cable, bound = distribute_tensions_into(
+    feasible, cable, bound = distribute_redundant_tensions_into(
         distribution_method, jacobian, generalised_force, tension_lower, tension_upper, tension_weights,
         distribution_work, tension,
     )

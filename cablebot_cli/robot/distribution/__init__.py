@@ -19,8 +19,9 @@ lo_i > hi_i is allowed (then no tension is feasible). Two methods:
 
 The package's modules: `common` (bound codes, tolerances, workspaces, the residual), `quadratic` (the start, the
 dual Newton iteration, m = n), `least_squares` (the fallback) and `closed_form`; this one holds the entry points.
-`distribute_tensions_into` is the entry point of the compiled kernel (one call per RK4 stage; allocation-free when
-no bound is active, the later stages allocate their scratch when they run);
+`distribute_tensions_into` is the compiled entry point for any m ≥ n and `distribute_redundant_tensions_into` the
+kernel's, for m > n (one call per RK4 stage; allocation-free when no bound is active, the later stages allocate
+their scratch when they run);
 `distribute_tensions` wraps it for tests, notebooks and the statics command.
 
 Infeasibility and the binding cable (0-based) are decided as follows:
@@ -51,7 +52,7 @@ from cablebot_cli.robot.distribution.common import (
     DistributionWorkspace,
     new_distribution_workspace,
 )
-from cablebot_cli.robot.distribution.quadratic import quadratic_into
+from cablebot_cli.robot.distribution.quadratic import quadratic_into, redundant_quadratic_into
 
 __all__ = [
     "BOUND_LOWER",
@@ -62,6 +63,7 @@ __all__ = [
     "DISTRIBUTION_QUADRATIC",
     "DistributionWorkspace",
     "TensionDistribution",
+    "distribute_redundant_tensions_into",
     "distribute_tensions",
     "distribute_tensions_into",
     "new_distribution_workspace",
@@ -94,6 +96,18 @@ def distribute_tensions_into(
     if method == DISTRIBUTION_CLOSED_FORM:
         return closed_form_into(jacobian, force, lower, upper, work, tensions)
     return quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
+
+
+@compiled_inline
+def distribute_redundant_tensions_into(
+    method: int, jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+    weights: np.ndarray, work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    """`distribute_tensions_into` for m > n only, the kernel's entry point: without the m = n branch, which its
+    compile would otherwise include (numba compiles every function a function calls, whether or not it runs)."""
+    if method == DISTRIBUTION_CLOSED_FORM:
+        return closed_form_into(jacobian, force, lower, upper, work, tensions)
+    return redundant_quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
 
 
 class TensionDistribution(NamedTuple):

@@ -3,6 +3,7 @@ and the only stage inlined into the kernel; the semismooth Newton ascent on the 
 Where these do not end it, the least-squares fallback (`least_squares.py`).
 """
 
+import numba
 import numpy as np
 
 from cablebot_cli.jit import compiled, compiled_inline
@@ -202,8 +203,8 @@ def _square_into(
 ) -> bool:
     """m = n: T = −S_j⁻ᵀF (m,) into `tensions`; True when S_j is regular and T lies in the box.
 
-    Not inlined, like the rest of `_quadratic_from_start_into`: the kernel distributes only for m > n, where this
-    branch is dead, and inlining it there cost 8 s of its first compile (jit.py).
+    Not in the kernel's call chain at all (`redundant_quadratic_into`): the kernel distributes only for m > n, and
+    typing compiles every callee of a function, taken or not (0.7 s of the 8-cable kernel's first compile).
     """
     n_cables, n_dof = jacobian.shape
     for j in range(n_dof):
@@ -221,14 +222,22 @@ def quadratic_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
+    """The quadratic method for m ≥ n (the package's `distribute_tensions_into`)."""
     n_cables, n_dof = jacobian.shape
-    crossed_cable = -1
-    for i in range(n_cables):
-        if lower[i] > upper[i]:
-            crossed_cable = i
-            break
+    if n_cables == n_dof:
+        return _square_quadratic_into(jacobian, force, lower, upper, weights, _crossed_cable(lower, upper), work, tensions)
+    return redundant_quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
+
+
+@compiled_inline
+def redundant_quadratic_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    """The quadratic method for m > n, the kernel's: the minimum-norm start inlined, the rest a call."""
+    crossed_cable = _crossed_cable(lower, upper)
     start = -1
-    if crossed_cable < 0 and n_cables > n_dof:
+    if crossed_cable < 0:
         start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work.target, work.multiplier,
                                          work.normal_matrix, work.residual, tensions)
         if start == 1:
@@ -236,22 +245,54 @@ def quadratic_into(
     return _quadratic_from_start_into(jacobian, force, lower, upper, weights, crossed_cable, start, work, tensions)
 
 
+@compiled_inline
+def _crossed_cable(lower: np.ndarray, upper: np.ndarray) -> int:
+    """The first cable whose bounds cross (lo > hi), or −1."""
+    for i in range(lower.shape[0]):
+        if lower[i] > upper[i]:
+            return i
+    return -1
+
+
+@compiled
+def _square_quadratic_into(
+    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
+    crossed_cable: int, work: DistributionWorkspace, tensions: np.ndarray,
+) -> tuple:
+    """m = n: T = −S_j⁻ᵀF by LU when the bounds do not cross and it lies in the box, else the least-squares
+    fallback."""
+    solver_work = solver_workspace(work, jacobian.shape[0])
+    if crossed_cable < 0 and _square_into(jacobian, force, lower, upper, solver_work, tensions):
+        return True, -1, -1
+    return least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, solver_work, tensions)
+
+
 @compiled
 def _quadratic_from_start_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     crossed_cable: int, start: int, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
-    """The quadratic method after its start (`quadratic_into`), with the scratch it allocates: m = n by LU; the
-    dual Newton iteration from the minimum-norm multiplier (`start`: the code `_minimum_norm_start_into` returned,
-    0 to go on from its multiplier, −1 for a singular S_jᵀW⁻¹S_j; −1 also where it did not run); the
-    least-squares fallback where those do not end it (crossed bounds, a singular S_jᵀW⁻¹S_j, a Newton iteration
+    """The quadratic method for m > n after its start (`redundant_quadratic_into`), with the scratch it allocates:
+    the dual Newton iteration from the minimum-norm multiplier (`start`: the code `_minimum_norm_start_into`
+    returned, 0 to go on from its multiplier, −1 for a singular S_jᵀW⁻¹S_j; −1 also where it did not run); the
+    least-squares fallback where that does not end it (crossed bounds, a singular S_jᵀW⁻¹S_j, a Newton iteration
     without an answer)."""
-    n_cables, n_dof = jacobian.shape
-    solver_work = solver_workspace(work, n_cables)
-    if crossed_cable < 0:
-        if n_cables == n_dof:
-            if _square_into(jacobian, force, lower, upper, solver_work, tensions):
-                return True, -1, -1
-        elif start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, solver_work, tensions):
-            return True, -1, -1
+    solver_work = solver_workspace(work, jacobian.shape[0])
+    if crossed_cable < 0 and start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, solver_work, tensions):
+        return True, -1, -1
     return least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, solver_work, tensions)
+
+
+def compile_bound_active_stages() -> None:
+    """Compile (or load from the cache) the stages that run only when some bound is active, the least-squares
+    fallback and then the dual Newton iteration, for the one signature that every robot size uses (their sizes
+    are not compile-time constants). What calls them compiles them anyway; this only lets a process choose when
+    (compile_ahead.py)."""
+    vector, indices, flags, matrix = np.empty(1), np.empty(1, dtype=np.int64), np.empty(1, dtype=np.bool_), np.empty((1, 1))
+    work = SolverWorkspace(matrix, indices, vector, vector, vector, vector, vector, vector, vector, vector, vector,
+                           indices, indices, flags)
+    vector_type, matrix_type, work_type = numba.typeof(vector), numba.typeof(matrix), numba.typeof(work)
+    least_squares_fallback.compile(
+        (matrix_type, vector_type, vector_type, vector_type, vector_type, numba.types.int64, work_type, vector_type)
+    )
+    _dual_newton_into.compile((matrix_type, vector_type, vector_type, vector_type, vector_type, work_type, vector_type))
