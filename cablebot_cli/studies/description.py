@@ -28,6 +28,7 @@ This module stays light (no numpy-heavy imports beyond the sampler, no dask, no 
 from __future__ import annotations
 
 import copy
+import functools
 import hashlib
 import itertools
 import json
@@ -380,12 +381,19 @@ def _with_overrides(base_data: dict, values: dict[str, Any]) -> dict:
             else:
                 raise _NotSettable(field)
             if position == len(keys) - 1:
-                container[step] = yaml.load(json.dumps(_plain(value)), Loader=NumberFriendlyYamlLoader)
+                container[step] = copy.deepcopy(_command_line_value(json.dumps(_plain(value))))
             else:
                 if isinstance(container, dict) and container.get(step) is None:
                     container[step] = {}
                 container = container[step]
     return data
+
+
+@functools.lru_cache(maxsize=4096)
+def _command_line_value(text: str) -> Any:
+    """`text` read as `--set` reads VALUE: parsed once per distinct text (a grid's points repeat their axes'
+    values; 512 parses were 0.15 s of a 256-point sweep's start). Callers copy it before they change it."""
+    return yaml.load(text, Loader=NumberFriendlyYamlLoader)
 
 
 def _short(value: Any) -> str:
