@@ -53,8 +53,21 @@ def compile_ahead(scenario: Scenario) -> bool:
     _started.append(compiler)
     if stages_ready is not None:
         _stages_ready.append(stages_ready)
-    compiling_elsewhere(specialisation, compiler.join)
+    compiling_elsewhere(specialisation, lambda: _join(compiler))
     return True
+
+
+def _join(compiler: BaseProcess) -> None:
+    """Wait for the fork's compile, first releasing it from any wait for stages this process has not compiled
+    (its checks did not get that far): it then compiles them itself rather than waiting for nothing."""
+    _release_the_forks()
+    compiler.join()
+
+
+def _release_the_forks() -> None:
+    for stages_ready in _stages_ready:
+        stages_ready.set()
+    _stages_ready.clear()
 
 
 def compile_what_the_fork_waits_for() -> None:
@@ -70,9 +83,7 @@ def compile_what_the_fork_waits_for() -> None:
     try:
         compile_bound_active_stages()
     finally:
-        for stages_ready in _stages_ready:
-            stages_ready.set()
-        _stages_ready.clear()
+        _release_the_forks()
 
 
 def can_fork_here() -> bool:

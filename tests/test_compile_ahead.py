@@ -178,3 +178,22 @@ def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compile
     assert ahead._stages_ready == []
     ahead.compile_what_the_fork_waits_for()  # no fork waits: nothing to do
     assert events[-1] == ("set",) and len(events) == 3
+
+
+def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatch):
+    """Where this process's checks never compiled the stages, its wait for the fork's kernel first releases the
+    fork, which then compiles them itself instead of waiting out its limit."""
+    events = []
+
+    class Word:
+        def set(self) -> None:
+            events.append("set")
+
+    class Compiler:
+        def join(self) -> None:
+            events.append("join")
+
+    monkeypatch.setattr(ahead, "_stages_ready", [Word()])
+    ahead._join(Compiler())
+    assert events == ["set", "join"]
+    assert ahead._stages_ready == []
