@@ -356,7 +356,7 @@ def test_kernel_entry_points_reuse_one_workspace():
                     np.testing.assert_array_equal(tensions, expected.tensions)
                     assert feasible == expected.feasible and cable == expected.binding_cable
                     assert {BOUND_LOWER: "lower", BOUND_UPPER: "upper", -1: None}[bound] == expected.binding_bound
-    assert redundant_problems >= 20
+    assert redundant_problems >= 20  # random_problem draws m from n … 12: most draws have m > n (36 of 40 with this seed)
 
 
 @st.composite

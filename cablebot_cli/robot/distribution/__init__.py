@@ -52,7 +52,7 @@ from cablebot_cli.robot.distribution.common import (
     DistributionWorkspace,
     new_distribution_workspace,
 )
-from cablebot_cli.robot.distribution.quadratic import quadratic_into, redundant_quadratic_into
+from cablebot_cli.robot.distribution.quadratic import redundant_quadratic_into, square_quadratic_into
 
 __all__ = [
     "BOUND_LOWER",
@@ -93,9 +93,10 @@ def distribute_tensions_into(
     closed_form: T = T_m + S_j(S_jᵀS_j)⁻¹(−F − S_jᵀT_m), unclipped, feasible iff it lies in the box.
     How the verdict and the binding cable are decided: see the module docstring.
     """
-    if method == DISTRIBUTION_CLOSED_FORM:
-        return closed_form_into(jacobian, force, lower, upper, work, tensions)
-    return quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
+    n_cables, n_dof = jacobian.shape
+    if n_cables == n_dof and method != DISTRIBUTION_CLOSED_FORM:
+        return square_quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
+    return distribute_redundant_tensions_into(method, jacobian, force, lower, upper, weights, work, tensions)
 
 
 @compiled_inline

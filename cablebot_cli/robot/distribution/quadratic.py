@@ -218,18 +218,6 @@ def _square_into(
 
 
 @compiled_inline
-def quadratic_into(
-    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    work: DistributionWorkspace, tensions: np.ndarray,
-) -> tuple:
-    """The quadratic method for m ≥ n (the package's `distribute_tensions_into`)."""
-    n_cables, n_dof = jacobian.shape
-    if n_cables == n_dof:
-        return _square_quadratic_into(jacobian, force, lower, upper, weights, _crossed_cable(lower, upper), work, tensions)
-    return redundant_quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
-
-
-@compiled_inline
 def redundant_quadratic_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     work: DistributionWorkspace, tensions: np.ndarray,
@@ -255,12 +243,13 @@ def _crossed_cable(lower: np.ndarray, upper: np.ndarray) -> int:
 
 
 @compiled
-def _square_quadratic_into(
+def square_quadratic_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    crossed_cable: int, work: DistributionWorkspace, tensions: np.ndarray,
+    work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
-    """m = n: T = −S_j⁻ᵀF by LU when the bounds do not cross and it lies in the box, else the least-squares
-    fallback."""
+    """The quadratic method for m = n: T = −S_j⁻ᵀF by LU when the bounds do not cross and it lies in the box, else
+    the least-squares fallback."""
+    crossed_cable = _crossed_cable(lower, upper)
     solver_work = solver_workspace(work, jacobian.shape[0])
     if crossed_cable < 0 and _square_into(jacobian, force, lower, upper, solver_work, tensions):
         return True, -1, -1
