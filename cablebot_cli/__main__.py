@@ -8,11 +8,11 @@ import sys
 
 from cablebot_cli.interrupts import Interrupted, handling_interrupts
 
-with handling_interrupts():
-    try:
+try:
+    with handling_interrupts():
         from cablebot_cli.cli import main
 
         main()
-    except Interrupted as interruption:
-        print(f"interrupted by {interruption.signal.name}; no output written", file=sys.stderr)
-        sys.exit(interruption.exit_code)
+except Interrupted as interruption:
+    print(f"interrupted by {interruption.signal.name}; no output written", file=sys.stderr)
+    sys.exit(interruption.exit_code)

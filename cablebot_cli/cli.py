@@ -538,20 +538,20 @@ def _collect_garbage_from_here() -> None:
 
 
 def _run_app() -> None:
-    with handling_interrupts():  # from the start: a signal during the imports is an interruption too
-        try:
+    try:
+        with handling_interrupts():  # from the start: a signal during the imports is an interruption too
             app(prog_name="cablebot")
-        except SystemExit as exit:
-            if abandoned_work():
-                # An interrupted computation still runs in a worker thread, which the interpreter would wait
-                # for at exit; the output set is already rolled back, so end the process now.
-                from cablebot_cli.compile_ahead import stop_compiling_ahead
+    except SystemExit as exit:
+        if abandoned_work():
+            # An interrupted computation still runs in a worker thread, which the interpreter would wait
+            # for at exit; the output set is already rolled back, so end the process now.
+            from cablebot_cli.compile_ahead import stop_compiling_ahead
 
-                stop_compiling_ahead()
-                sys.stdout.flush()
-                sys.stderr.flush()
-                os._exit(exit.code if isinstance(exit.code, int) else EXIT_INTERNAL_ERROR)
-            raise
-        except Interrupted as interruption:
-            typer.echo(f"interrupted by {interruption.signal.name}; no output written", err=True)
-            sys.exit(interruption.exit_code)
+            stop_compiling_ahead()
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(exit.code if isinstance(exit.code, int) else EXIT_INTERNAL_ERROR)
+        raise
+    except Interrupted as interruption:
+        typer.echo(f"interrupted by {interruption.signal.name}; no output written", err=True)
+        sys.exit(interruption.exit_code)

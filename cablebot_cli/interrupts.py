@@ -10,6 +10,9 @@
   "Exception ignored in ...". The handler therefore also records the signal, `raise_if_interrupted()` (called
   after each write) raises it again, and while the handlers are installed such a dropped `Interrupted` is not
   printed: the command's one line says what happened.
+* A library that runs Python code from native code may wrap the handler's exception in its own: pydantic-core
+  reports an `Interrupted` raised while it builds a model's validator as a `SchemaError`. Any exception that
+  leaves `handling_interrupts()` after a signal arrived is therefore the interruption, raised as `Interrupted`.
 """
 
 from __future__ import annotations
@@ -83,7 +86,10 @@ def _quiet_about_interruptions(default_hook: Callable) -> Callable:
 
 @contextmanager
 def handling_interrupts() -> Iterator[None]:
-    """Raise `Interrupted` on SIGINT and SIGTERM inside the block (main thread only; a no-op elsewhere)."""
+    """Raise `Interrupted` on SIGINT and SIGTERM inside the block (main thread only; a no-op elsewhere).
+
+    An exception that ends the block after a signal arrived leaves it as that signal's `Interrupted`.
+    """
     global _pending
     if threading.current_thread() is not threading.main_thread():
         yield
@@ -94,6 +100,10 @@ def handling_interrupts() -> Iterator[None]:
     sys.unraisablehook = _quiet_about_interruptions(previous_hook)
     try:
         yield
+    except Exception as error:
+        if _pending is not None:
+            raise Interrupted(_pending) from error
+        raise
     finally:
         sys.unraisablehook = previous_hook
         for number, handler in previous.items():

@@ -182,6 +182,28 @@ def test_a_signal_that_reaches_another_thread_waits_for_the_renames(tmp_path):
     assert debris(tmp_path) == []
 
 
+def test_a_signal_wrapped_in_a_library_error_is_still_the_interruption():
+    """pydantic-core reports an `Interrupted` raised while it builds a validator as a `SchemaError` (the CI run of
+    fa45c9c ended a SIGTERM'd command as an internal error that way); the stand-in wraps it the same way."""
+
+    def build_a_validator() -> None:
+        try:
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(1.0)  # the handler raises here, in the main thread
+        except Interrupted as interruption:
+            raise RuntimeError(f"Error building validator: {interruption}") from interruption
+
+    with pytest.raises(Interrupted) as interruption, handling_interrupts():
+        build_a_validator()
+    assert interruption.value.signal == signal.SIGTERM
+    assert isinstance(interruption.value.__cause__, RuntimeError)
+
+
+def test_an_error_without_a_signal_leaves_the_handlers_unchanged():
+    with pytest.raises(ValueError, match="a plain error"), handling_interrupts():
+        raise ValueError("a plain error")
+
+
 def test_sigkill_leaves_a_staging_directory_that_the_next_run_removes(tmp_path, old_set):
     target = copy_of(old_set, tmp_path)
     before = read_result(target).attrs["created_utc"]
