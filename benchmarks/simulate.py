@@ -137,12 +137,13 @@ def end_to_end_seconds(cache_directory: str | None, scenario: Path = SCENARIO) -
 def peak_memory_bytes(steps: int) -> tuple[int, int]:
     """Peak resident memory of a fresh `cablebot simulate` of the circle integrated for `steps` steps of 1 ms,
     recording every step, and the bytes of the datasets its HDF5 file holds."""
+    # VmHWM starts afresh at exec; ru_maxrss would keep the peak of this process, which forked the command.
     script = (
-        "import resource, sys\n"
+        "import sys\n"
         "from cablebot_cli.cli import main\n"
         "sys.argv = ['cablebot', *sys.argv[1:]]\n"
         "try:\n    main()\nexcept SystemExit:\n    pass\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024)\n"
+        "print(int(open('/proc/self/status').read().split('VmHWM:')[1].split()[0]) * 1024)\n"
     )
     with tempfile.TemporaryDirectory() as output_directory:
         result_path = Path(output_directory) / "long.h5"

@@ -1,15 +1,22 @@
 """The size of a command before it starts: steps, memory and wall time, and a refusal when it cannot fit.
 
-Memory is dominated by two arrays whose size follows from the scenario alone:
+Memory is dominated by two arrays whose size follows from the scenario alone, for n DOFs and m cables:
 
-* the reference and disturbance sampled on the RK4 half-step grid, (2N + 1) rows of five (6,) float64 arrays
-  (X_d, Ẋ_d, Ẍ_d, torque and acceleration disturbance), allocated in full whatever `record_every` is, with
-  their temporaries: `GRID_BYTES_PER_STEP` per step N (measured peak of `simulator.prepare`);
-* the recorded trace of each recorded run, N / record_every + 2 samples of 55 float64 channels, with the
-  recording built from it: `RECORD_BYTES_PER_SAMPLE` per sample and recorded run (measured peak).
+* the reference and disturbance sampled on the RK4 half-step grid, 2N + 1 rows for N steps, allocated in full
+  whatever `record_every` is: `grid_bytes_per_step(n, m)`;
+* the recorded trace of each recorded run, N / record_every + 2 samples, with the recording built from it and
+  written to the HDF5 file: `record_bytes_per_sample(n, m)` per sample and recorded run.
+
+Both count the float64 columns numpy allocates, times `MEMORY_MARGIN` for what the resident memory adds to them
+(allocator slack, HDF5 buffers). Measured on the shipped scenarios (growth of the peak resident memory between a
+1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 1323 B per step
+for the ICaSbot (estimate 1672), 1658 and 1393 for the 8-cable move and hold (1848), 883 for the 4-cable camera
+(1100), 789 for the 4-cable planar bar (1100), 560 for the Fig. 9 point (880).
 
 Wall time is `SECONDS_PER_STEP` per step and payload on one core (6-cable robot, measured on the 2-core
-development machine: 3.5 µs for one payload, 1.75 µs per payload for a batch of 32 on two cores).
+development machine: 3.5 µs for one payload, 1.75 µs per payload for a batch of 32 on two cores), whatever the
+robot: the 8-cable robot's runs, which solve a tension distribution every step, take 1.7 times as long, the
+planar robots' 0.7–0.8 times, all within what "about" covers in a message.
 
 A command is refused (InputError naming the field and the largest value that fits) when its memory would exceed
 `MEMORY_FRACTION` of the memory available to the process (MemAvailable of /proc/meminfo, or the cgroup limit
@@ -24,12 +31,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.kernel_arrays import trace_width
 from cablebot_cli.scenario import Scenario
 
-GRID_BYTES_PER_STEP = 720.0
-"""Peak bytes per integration step of the half-step reference and disturbance grid (measured: 523–688 B)."""
-RECORD_BYTES_PER_SAMPLE = 720.0
-"""Peak bytes per recorded sample and recorded run: kernel trace (440 B) and the recording built from it."""
+MEMORY_MARGIN = 1.1
+"""Resident memory per byte numpy allocates for the grid and the recordings (measured 0.8–1.0 before it)."""
+_FLOAT_BYTES = 8
+_FULL_POSE_COORDINATES = 6
 TRIAL_BYTES = 2048.0
 """Bytes per DLCC trial kept in the search history (a `Trial` and its row in the result file), generous."""
 SECONDS_PER_STEP = 3.6e-6
@@ -46,6 +54,22 @@ MAX_TIME_STEP_S = 0.05
 """The schema's largest `simulation.time_step`, s."""
 
 
+def grid_bytes_per_step(dof_count: int, cable_count: int) -> float:
+    """Peak bytes per integration step of the half-step grid (two rows a step) for n DOFs and m cables: the time,
+    the reference X_d, Ẋ_d, Ẍ_d computed on all six coordinates of X and the class's n-column copies of them, and
+    the disturbance torque (m) and acceleration (n)."""
+    columns = 1 + 3 * _FULL_POSE_COORDINATES + 3 * dof_count + cable_count + dof_count
+    return MEMORY_MARGIN * 2 * _FLOAT_BYTES * columns
+
+
+def record_bytes_per_sample(dof_count: int, cable_count: int) -> float:
+    """Peak bytes per recorded sample of one run for n DOFs and m cables: the kernel's trace row, what the
+    recording computes from it (its time, X_d, Ẋ_d, Ẍ_d and the error: 1 + 4n; the applied torque: m), and the
+    contiguous copy of a per-cable channel that h5py makes to write it (m)."""
+    columns = trace_width(dof_count, cable_count) + 1 + 4 * dof_count + 2 * cable_count
+    return MEMORY_MARGIN * _FLOAT_BYTES * columns
+
+
 @dataclass(frozen=True)
 class WorkEstimate:
     """What a command will cost, from the scenario alone."""
@@ -54,6 +78,8 @@ class WorkEstimate:
     kernel_runs: float  # payload runs integrated (DLCC: the expected search, worst case for linear)
     recorded_runs: int  # runs kept with a full recording
     samples: float  # recorded samples of each recorded run
+    grid_bytes_per_step: float  # `grid_bytes_per_step` of the scenario's robot
+    record_bytes_per_sample: float  # `record_bytes_per_sample` of the scenario's robot
     memory_bytes: float  # planned peak memory
     seconds: float  # estimated wall time of the integrations
 
@@ -155,12 +181,16 @@ def estimate(scenario: Scenario, command: str) -> WorkEstimate:
         trials = runs * TRIAL_BYTES
     else:
         runs, calls, recorded, trials = 1.0, 1.0, 1, 0.0
-    memory = steps * GRID_BYTES_PER_STEP + recorded * samples * RECORD_BYTES_PER_SAMPLE + trials
+    dof_count, cable_count = scenario.robot_class.dof_count, scenario.robot.cable_count
+    grid_bytes, record_bytes = grid_bytes_per_step(dof_count, cable_count), record_bytes_per_sample(dof_count, cable_count)
+    memory = steps * grid_bytes + recorded * samples * record_bytes + trials
     return WorkEstimate(
         steps=steps,
         kernel_runs=runs,
         recorded_runs=recorded,
         samples=samples,
+        grid_bytes_per_step=grid_bytes,
+        record_bytes_per_sample=record_bytes,
         memory_bytes=memory,
         seconds=steps * calls * SECONDS_PER_STEP,
     )
@@ -175,10 +205,11 @@ def check_fits(scenario: Scenario, command: str, source: str) -> WorkEstimate:
         return work
     have = f"this machine has {format_bytes(budget / MEMORY_FRACTION)} available (a run may plan to use half)"
     time_step = scenario.simulation.time_step
-    grid_bytes = work.steps * GRID_BYTES_PER_STEP
+    grid_bytes = work.steps * work.grid_bytes_per_step
     if grid_bytes > _GRID_SHARE * budget or not math.isfinite(work.steps):
         # The half-step grid alone (nearly) fills the budget: only fewer steps help.
-        steps_fitting = _GRID_SHARE * budget / (GRID_BYTES_PER_STEP + work.recorded_runs * RECORD_BYTES_PER_SAMPLE / scenario.simulation.record_every)
+        recorded_bytes_per_step = work.recorded_runs * work.record_bytes_per_sample / scenario.simulation.record_every
+        steps_fitting = _GRID_SHARE * budget / (work.grid_bytes_per_step + recorded_bytes_per_step)
         size = (
             f"is {work.steps:.3g} integration steps, which need about {format_bytes(work.memory_bytes)} (the "
             f"reference grid alone {format_bytes(grid_bytes)})" if math.isfinite(work.memory_bytes)
@@ -200,7 +231,7 @@ def check_fits(scenario: Scenario, command: str, source: str) -> WorkEstimate:
             f"{source}: {field}: the search would try about {work.kernel_runs:.3g} payloads, whose history needs "
             f"{format_bytes(work.kernel_runs * TRIAL_BYTES)}; {have}. Use a larger {field}"
         )
-    samples_fitting = (budget - grid_bytes) / (work.recorded_runs * RECORD_BYTES_PER_SAMPLE) - _TRACE_EXTRA_SAMPLES
+    samples_fitting = (budget - grid_bytes) / (work.recorded_runs * work.record_bytes_per_sample) - _TRACE_EXTRA_SAMPLES
     every_fitting = math.ceil(work.steps / max(samples_fitting, 1.0))
     raise InputError(
         f"{source}: simulation.record_every: recording every {scenario.simulation.record_every} step(s) of "

@@ -5,6 +5,8 @@ DLCC searches that stop when their bracket stops shrinking; `--version`, short r
 import csv
 import os
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import h5py
@@ -188,7 +190,7 @@ def test_runs_too_large_for_the_machine_are_refused_up_front(overrides, field):
 
 def test_a_recording_too_large_names_record_every(monkeypatch):
     scenario = load_scenario(CIRCLE, ["simulation.duration=1000"])  # 1e6 steps
-    grid = scenario.duration / scenario.simulation.time_step * budget.GRID_BYTES_PER_STEP
+    grid = budget.estimate(scenario, "simulate").steps * budget.grid_bytes_per_step(6, 6)
     monkeypatch.setattr(budget, "available_memory_bytes", lambda: 3.0 * grid)  # budget 1.5 grid: the grid fits, not the trace
     with pytest.raises(Exception) as refusal:
         budget.check_fits(scenario, "simulate", "file.yaml")
@@ -202,6 +204,72 @@ def test_the_estimate_counts_steps_runs_memory_and_time():
     assert work.steps == 8000 and work.kernel_runs >= 8 and work.recorded_runs == 2
     assert 1e6 < work.memory_bytes < 1e8 and 0 < work.seconds < 10
     assert "8000 steps" in work.describe()
+
+
+ROBOT_CLASSES = ["icasbot_circle.yaml", "spatial_8cable_move.yaml", "camera_4cable_waypoints.yaml",
+                 "planar_4cable_circle.yaml", "fig9_planar_point.yaml"]
+"""A shipped scenario of each robot class (spatial with m = n and m > n, point mass, planar, planar point)."""
+
+
+@pytest.mark.parametrize("file_name", ROBOT_CLASSES)
+def test_the_memory_estimate_counts_the_arrays_of_the_robots_size(file_name):
+    """What the estimate counts is what the run allocates: the half-step grid that `prepare` keeps (X_d, Ẋ_d, Ẍ_d
+    and the two disturbances, n or m columns each) and the kernel's trace row of n DOFs and m cables."""
+    from cablebot_cli.kernel_arrays import allocate_output
+    from cablebot_cli.simulator import prepare
+
+    scenario = load_scenario(SCENARIOS / file_name)
+    dof_count, cable_count = scenario.robot_class.dof_count, scenario.robot.cable_count
+    excitation = prepare(scenario).excitation
+    kept_grid = sum(array.nbytes for array in excitation if isinstance(array, np.ndarray))
+    steps = budget.estimate(scenario, "simulate").steps
+    assert kept_grid / steps == pytest.approx(2 * 8 * (4 * dof_count + cable_count), rel=1e-3)  # 2N + 1 rows
+    counted_grid = budget.grid_bytes_per_step(dof_count, cable_count) / budget.MEMORY_MARGIN
+    temporaries = 2 * 8 * (1 + 3 * 6)  # the time, and X_d, Ẋ_d, Ẍ_d on all six coordinates before a class keeps its n
+    assert counted_grid == pytest.approx(kept_grid / steps + temporaries, rel=1e-3)
+    trace_row = allocate_output(1, 10, 1, dof_count, cable_count).trace[0, 0].nbytes
+    assert trace_row == 8 * (3 * dof_count + 6 * cable_count + 1)
+    counted_sample = budget.record_bytes_per_sample(dof_count, cable_count) / budget.MEMORY_MARGIN
+    assert counted_sample == pytest.approx(trace_row + 8 * (1 + 4 * dof_count + 2 * cable_count), rel=1e-12)
+
+
+_PEAK_SCRIPT = (
+    "import sys\n"
+    "from cablebot_cli.cli import main\n"
+    "sys.argv = ['cablebot', *sys.argv[1:]]\n"
+    "try:\n    main()\nexcept SystemExit as exit:\n    assert exit.code == 0, exit.code\n"
+    "status = open('/proc/self/status').read()\n"
+    "print(int(status.split('VmHWM:')[1].split()[0]) * 1024)\n"
+)
+"""Prints the peak resident memory of this process image: VmHWM, which starts afresh at exec, where ru_maxrss
+would keep the peak of the process that forked it (here the test runner's)."""
+
+
+def _peak_resident_bytes(scenario_path: Path, duration: float, output: Path) -> int:
+    """Peak resident memory of a fresh `cablebot simulate` of `duration` seconds, recording every step."""
+    command = [sys.executable, "-c", _PEAK_SCRIPT, "simulate", str(scenario_path), "-q", "-o", str(output),
+               "--set", f"simulation.duration={duration}", "--set", "limits.position_error=1e3"]
+    finished = subprocess.run(command, capture_output=True, text=True, timeout=300)
+    assert finished.returncode == 0, finished.stderr
+    return int(finished.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="reads the peak resident memory from /proc")
+@pytest.mark.parametrize("file_name", ROBOT_CLASSES)
+def test_the_memory_estimate_bounds_the_measured_peak_of_each_robot_class(file_name, tmp_path):
+    """The estimate's growth from a 1-step to a 100 000-step recorded run lies between the growth of the peak
+    resident memory and twice it, for every robot class: a refusal is neither lenient nor needlessly strict
+    (measured 1.1–1.6 times; budget.py's docstring has the figures). The 1-step run takes out the interpreter
+    and the loaded libraries."""
+    scenario_path = SCENARIOS / file_name
+    durations = (0.001, 100.0)
+    peaks = [_peak_resident_bytes(scenario_path, duration, tmp_path / f"run{number}.h5")
+             for number, duration in enumerate(durations)]
+    estimates = [budget.estimate(load_scenario(scenario_path, [f"simulation.duration={duration}"]), "simulate").memory_bytes
+                 for duration in durations]
+    measured, estimated = peaks[1] - peaks[0], estimates[1] - estimates[0]
+    assert measured > 30e6  # the long run's arrays dominate what the allocator does around them
+    assert measured <= estimated <= 2.0 * measured, (measured, estimated)
 
 
 # ---- warnings ---------------------------------------------------------------------------------------------
