@@ -103,11 +103,13 @@ def simulate_to_file(
     *,
     force: bool = False,
     plot: bool = False,
+    compress: bool = False,
     source: str | None = None,
     progress: ProgressCallback | None = None,
 ) -> SimulationJob:
     """Run `cablebot simulate`: one closed-loop run with the scenario's payload, written as one output set (the
-    HDF5 file, its summary tables and, with `plot`, its figures; `cablebot_cli.output_set`).
+    HDF5 file, its summary tables and, with `plot`, its figures; `cablebot_cli.output_set`), its time series
+    gzip-compressed with `compress`.
 
     Refuses (InputError) before any computation what `preflight` refuses, and an output that exists when
     `force` is False. `source` names the scenario in messages (default: its name). `progress(steps_done,
@@ -130,6 +132,7 @@ def simulate_to_file(
             summary_rows=summary,
             status=run.monitors.status,
             output_set=files,
+            compress=compress,
             **_provenance(scenario),
         )
         figures = _stage_figures(files, result_path) if plot else []
@@ -159,6 +162,7 @@ def dlcc_to_file(
     force: bool = False,
     progress: ProgressCallback | None = None,
     plot: bool = False,
+    compress: bool = False,
     source: str | None = None,
 ) -> DlccJob:
     """Run `cablebot dlcc`: the DLCC search of the scenario's `dlcc` section, written as one output set like
@@ -177,6 +181,7 @@ def dlcc_to_file(
             dof_names=scenario.robot_class.dof_names,
             cable_count=scenario.robot.cable_count,
             output_set=files,
+            compress=compress,
             **_provenance(scenario),
         )
         figures = _stage_figures(files, result_path) if plot else []

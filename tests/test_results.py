@@ -218,6 +218,29 @@ def test_recording_datasets_round_trip_exactly(tmp_path, run, gains):
         np.testing.assert_array_equal(read_back, written, err_msg=path)
 
 
+def _filters(path: Path) -> dict[str, str | None]:
+    """Dataset path → its compression filter."""
+    filters: dict[str, str | None] = {}
+    with h5py.File(path, "r") as file:
+        file.visititems(lambda name, item: filters.__setitem__(name, item.compression) if isinstance(item, h5py.Dataset) else None)
+    return filters
+
+
+def test_time_series_are_uncompressed_unless_asked_and_read_back_the_same_either_way(tmp_path, run, gains):
+    plain = write(tmp_path / "plain.h5", run, gains)
+    packed = write(tmp_path / "packed.h5", run, gains, compress=True)
+
+    assert set(_filters(plain).values()) == {None}
+    recorded = expected_recording_datasets(run.recording)
+    packed_filters = _filters(packed)
+    assert {path: packed_filters[path] for path in recorded} == {path: "gzip" for path in recorded}
+    assert {path for path, name in packed_filters.items() if name is not None} == set(recorded)
+    first, second = read_result(plain), read_result(packed)
+    assert first.datasets.keys() == second.datasets.keys()
+    for name, values in first.datasets.items():
+        np.testing.assert_array_equal(values, second.datasets[name], err_msg=name)
+
+
 def test_every_dataset_has_units_and_description(tmp_path, run, gains):
     result = read_result(write(tmp_path / "run.h5", run, gains))
 

@@ -43,6 +43,8 @@ from cablebot_cli.results.layout import (
 from cablebot_cli.summary import SummaryRow, event_value_unit, summary_table_paths, write_summary_tables
 
 _COMPRESSION = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
+"""The filters of a compressed time series (`compress=True`): gzip, the filter every HDF5 reader has, after
+the byte shuffle that makes float64 columns compressible."""
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -163,19 +165,19 @@ def _write_monitors(group: h5py.Group, monitors: Monitors) -> None:
                     dof_names=monitors.dof_names, scales=group)
 
 
-def _write_recording(group: h5py.Group, recording: Recording, dof_names: Sequence[str]) -> None:
-    """Write every Recording time series into `group` at its layout path, gzip-compressed."""
+def _write_recording(group: h5py.Group, recording: Recording, dof_names: Sequence[str], *, compress: bool) -> None:
+    """Write every Recording time series into `group` at its layout path (gzip-compressed with `compress`)."""
     for spec in RECORDING_SPECS:
         values = np.asarray(getattr(recording, spec.field))
-        _write_spec(group, spec, values, units=spec.units, compress=True, dof_names=dof_names, scales=group,
+        _write_spec(group, spec, values, units=spec.units, compress=compress, dof_names=dof_names, scales=group,
                     time_axis=True)
         if spec.field == "time":
             group[TIME_SCALE].make_scale(TIME_SCALE)
 
 
-def write_run_group(group: h5py.Group, run: Run) -> None:
+def write_run_group(group: h5py.Group, run: Run, *, compress: bool = False) -> None:
     """Write one run into an (empty) HDF5 group: DOF and cable scales, payload mass, monitors and, when kept,
-    its recording.
+    its recording, whose time series are gzip-compressed with `compress`.
 
     Use the file itself for a simulation file, or a subgroup (e.g. `dlcc/last_feasible`) to store
     several runs in one file with the same layout. Arrays are stored exactly (same dtype and values).
@@ -186,7 +188,7 @@ def write_run_group(group: h5py.Group, run: Run) -> None:
               columns=None)
     _write_monitors(group, run.monitors)
     if run.recording is not None:
-        _write_recording(group, run.recording, run.monitors.dof_names)
+        _write_recording(group, run.recording, run.monitors.dof_names, compress=compress)
 
 
 class GainsLike(Protocol):
@@ -287,6 +289,7 @@ def write_simulation(
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
     output_set: OutputSet | None = None,
+    compress: bool = False,
 ) -> Path:
     """Write the result of `cablebot simulate`: the HDF5 file and its CSV and Markdown summary tables.
 
@@ -304,6 +307,7 @@ def write_simulation(
         the HDF5 file or either summary table exists.
     output_set : stage the files into this `OutputSet` (whose owner commits it, e.g. with figures); by
         default they form an output set of their own, committed before returning.
+    compress : gzip the recorded time series (smaller files, slower writing; README "Result files").
 
     The files appear together or not at all (`cablebot_cli.output_set`); on failure nothing is left.
     Returns the HDF5 path.
@@ -312,7 +316,7 @@ def write_simulation(
         Path(path),
         kind="simulation",
         status=status,
-        write_body=lambda file: write_run_group(file, run),
+        write_body=lambda file: write_run_group(file, run, compress=compress),
         scenario_name=scenario_name,
         scenario_yaml=scenario_yaml,
         scenario_sha256=scenario_sha256,
@@ -394,7 +398,7 @@ _TRIAL_SPECS: tuple[tuple[str, str, str], ...] = (
 )
 
 
-def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
+def _write_dlcc_group(file: h5py.File, result: DlccResult, *, compress: bool) -> None:
     """`dlcc/` with the answer as attributes, `dlcc/history/*` (one row per trial), the runs either side of
     the capacity, and `dlcc/profile/*` when the search computed one."""
     group = file.create_group("dlcc", track_order=True)
@@ -430,7 +434,7 @@ def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
         _describe(dataset, units=units, description=description, columns=None)
     for path, run in ((DLCC_LAST_FEASIBLE, result.last_feasible), (DLCC_FIRST_INFEASIBLE, result.first_infeasible)):
         if run is not None:
-            write_run_group(file.create_group(path, track_order=True), run)
+            write_run_group(file.create_group(path, track_order=True), run, compress=compress)
     if result.profile is not None:
         profile = result.profile
         for name, values, units, description in (
@@ -443,7 +447,7 @@ def _write_dlcc_group(file: h5py.File, result: DlccResult) -> None:
             values = np.asarray(values)
             if values.dtype.kind == "U":
                 values = values.astype(h5py.string_dtype("utf-8"))
-            dataset = _write_array(group, f"profile/{name}", values, compress=True)
+            dataset = _write_array(group, f"profile/{name}", values, compress=compress)
             _describe(dataset, units=units, description=description, columns=None)
 
 
@@ -461,15 +465,16 @@ def write_dlcc(
     extra_root_attrs: Mapping[str, str | float | int] | None = None,
     force: bool = False,
     output_set: OutputSet | None = None,
+    compress: bool = False,
 ) -> Path:
     """Write the result of `cablebot dlcc` (kind "dlcc", root status = the search outcome) and its summary
     tables, atomically, with the same refusal rules as `write_simulation`; `dof_names` and `cable_count` label
-    the root's axes (the gains). Returns the HDF5 path."""
+    the root's axes (the gains); `compress` as there. Returns the HDF5 path."""
     return _write_result_file(
         Path(path),
         kind="dlcc",
         status=result.outcome,
-        write_body=lambda file: _write_dlcc_group(file, result),
+        write_body=lambda file: _write_dlcc_group(file, result, compress=compress),
         scenario_name=scenario_name,
         scenario_yaml=scenario_yaml,
         scenario_sha256=scenario_sha256,
