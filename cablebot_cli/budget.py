@@ -9,9 +9,9 @@ Memory is dominated by two arrays whose size follows from the scenario alone, fo
 
 Both count the float64 columns numpy allocates, times `MEMORY_MARGIN` for what the resident memory adds to them
 (allocator slack, HDF5 buffers). Measured on the shipped scenarios (growth of the peak resident memory between a
-1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 1323 B per step
-for the ICaSbot (estimate 1672), 1658 and 1393 for the 8-cable move and hold (1848), 883 for the 4-cable camera
-(1100), 789 for the 4-cable planar bar (1100), 560 for the Fig. 9 point (880).
+1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 1290 B per step
+for the ICaSbot (estimate 1672), 1640 and 1376 for the 8-cable move and hold (1848), 866 for the 4-cable camera
+(1100), 772 for the 4-cable planar bar (1100), 553 for the Fig. 9 point (880).
 
 Wall time is `SECONDS_PER_STEP` per step and payload on one core (6-cable robot, measured on the 2-core
 development machine: 3.5 µs for one payload, 1.75 µs per payload for a batch of 32 on two cores), whatever the
@@ -35,7 +35,7 @@ from cablebot_cli.kernel_arrays import trace_width
 from cablebot_cli.scenario import Scenario
 
 MEMORY_MARGIN = 1.1
-"""Resident memory per byte numpy allocates for the grid and the recordings (measured 0.8–1.0 before it)."""
+"""Resident memory per byte numpy allocates for the grid and the recordings (measured: 0.7–1.0 before it)."""
 _FLOAT_BYTES = 8
 _FULL_POSE_COORDINATES = 6
 TRIAL_BYTES = 2048.0
