@@ -9,9 +9,9 @@ Memory is dominated by two arrays whose size follows from the scenario alone, fo
 
 Both count the float64 columns numpy allocates, times `MEMORY_MARGIN` for what the resident memory adds to them
 (allocator slack, HDF5 buffers). Measured on the shipped scenarios (growth of the peak resident memory between a
-1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 1290 B per step
-for the ICaSbot (estimate 1672), 1640 and 1376 for the 8-cable move and hold (1848), 866 for the 4-cable camera
-(1100), 772 for the 4-cable planar bar (1100), 553 for the Fig. 9 point (880).
+1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 1098 B per step
+for the ICaSbot (estimate 1672), 1449 and 1232 for the 8-cable move and hold (1848), 866 for the 4-cable camera
+(1100), 772 for the 4-cable planar bar (1100), 552 for the Fig. 9 point (880).
 
 Wall time is `SECONDS_PER_STEP` per step and payload on one core (6-cable robot, measured on the 2-core
 development machine: 3.5 µs for one payload, 1.75 µs per payload for a batch of 32 on two cores), whatever the
@@ -35,7 +35,7 @@ from cablebot_cli.kernel_arrays import trace_width
 from cablebot_cli.scenario import Scenario
 
 MEMORY_MARGIN = 1.1
-"""Resident memory per byte numpy allocates for the grid and the recordings (measured: 0.7–1.0 before it)."""
+"""Resident memory per byte numpy allocates for the grid and the recordings (measured: 0.7–0.9 before it)."""
 _FLOAT_BYTES = 8
 _FULL_POSE_COORDINATES = 6
 TRIAL_BYTES = 2048.0
@@ -57,7 +57,8 @@ MAX_TIME_STEP_S = 0.05
 def grid_bytes_per_step(dof_count: int, cable_count: int) -> float:
     """Peak bytes per integration step of the half-step grid (two rows a step) for n DOFs and m cables: the time,
     the reference X_d, Ẋ_d, Ẍ_d computed on all six coordinates of X and the class's n-column copies of them, and
-    the disturbance torque (m) and acceleration (n)."""
+    the disturbance torque (m) and acceleration (n). (A 6-DOF robot keeps the six columns without copies: for it
+    the count errs high, by 19 % of the ICaSbot's estimate.)"""
     columns = 1 + 3 * _FULL_POSE_COORDINATES + 3 * dof_count + cable_count + dof_count
     return MEMORY_MARGIN * 2 * _FLOAT_BYTES * columns
 
