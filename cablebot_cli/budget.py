@@ -33,11 +33,11 @@ from pathlib import Path
 from cablebot_cli.errors import InputError
 from cablebot_cli.kernel_arrays import trace_width
 from cablebot_cli.scenario import Scenario
+from cablebot_cli.trajectories import POSE_SIZE
 
 MEMORY_MARGIN = 1.1
 """Resident memory per byte numpy allocates for the grid and the recordings (measured: 0.7–0.9 before it)."""
 _FLOAT_BYTES = 8
-_FULL_POSE_COORDINATES = 6
 TRIAL_BYTES = 2048.0
 """Bytes per DLCC trial kept in the search history (a `Trial` and its row in the result file), generous."""
 SECONDS_PER_STEP = 3.6e-6
@@ -59,7 +59,7 @@ def grid_bytes_per_step(dof_count: int, cable_count: int) -> float:
     the reference X_d, Ẋ_d, Ẍ_d computed on all six coordinates of X and the class's n-column copies of them, and
     the disturbance torque (m) and acceleration (n). (A 6-DOF robot keeps the six columns without copies: for it
     the count errs high, by 19 % of the ICaSbot's estimate.)"""
-    columns = 1 + 3 * _FULL_POSE_COORDINATES + 3 * dof_count + cable_count + dof_count
+    columns = 1 + 3 * POSE_SIZE + 3 * dof_count + cable_count + dof_count
     return MEMORY_MARGIN * 2 * _FLOAT_BYTES * columns
 
 

@@ -32,10 +32,13 @@ from cablebot_cli.robot.classes import RobotClass
 from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.scenario import NoDisturbance, Payload, Scenario, broadcast
-from cablebot_cli.trajectories import ReferenceSamples, circle_reference, set_point_reference, waypoint_reference
-
-_FULL_POSE_SIZE = 6
-"""Coordinates of the full X = [x, y, z, roll, pitch, yaw], on which the trajectories are defined."""
+from cablebot_cli.trajectories import (
+    POSE_SIZE,
+    ReferenceSamples,
+    circle_reference,
+    set_point_reference,
+    waypoint_reference,
+)
 
 
 @dataclass(frozen=True)
@@ -227,14 +230,14 @@ def reference_samples(scenario: Scenario, times: np.ndarray) -> ReferenceSamples
         waypoint_times = [waypoint.time for waypoint in trajectory.waypoints]
         waypoint_poses = [_full_pose(waypoint.pose, coordinates) for waypoint in trajectory.waypoints]
         full = waypoint_reference(times, waypoint_times, waypoint_poses)
-    if coordinates == list(range(_FULL_POSE_SIZE)):  # a spatial robot keeps all six: no copies (1 ms a run)
+    if coordinates == list(range(POSE_SIZE)):  # a spatial robot keeps all six: no copies (1 ms a run)
         return ReferenceSamples(*(np.ascontiguousarray(samples) for samples in full))
     return ReferenceSamples(*(np.ascontiguousarray(samples[..., coordinates]) for samples in full))
 
 
 def _full_pose(pose: Sequence[float], coordinates: Sequence[int]) -> np.ndarray:
     """The full X (6,) of a class's pose (n,), the coordinates it lacks at zero."""
-    full = np.zeros(_FULL_POSE_SIZE)
+    full = np.zeros(POSE_SIZE)
     full[list(coordinates)] = pose
     return full
 
