@@ -268,7 +268,9 @@ def test_the_memory_estimate_bounds_the_measured_peak_of_each_robot_class(file_n
     estimates = [budget.estimate(load_scenario(scenario_path, [f"simulation.duration={duration}"]), "simulate").memory_bytes
                  for duration in durations]
     measured, estimated = peaks[1] - peaks[0], estimates[1] - estimates[0]
-    assert measured > 30e6  # the long run's arrays dominate what the allocator does around them
+    # 100 000 steps of at least 552 B (the smallest robot's measured growth per step, budget.py): the long run's
+    # arrays, not what the allocator does around them, set the figure.
+    assert measured > 30e6
     assert measured <= estimated <= 2.0 * measured, (measured, estimated)
 
 

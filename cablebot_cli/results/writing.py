@@ -307,7 +307,7 @@ def write_simulation(
         the HDF5 file or either summary table exists.
     output_set : stage the files into this `OutputSet` (whose owner commits it, e.g. with figures); by
         default they form an output set of their own, committed before returning.
-    compress : gzip the recorded time series (smaller files, slower writing; README "Result files").
+    compress : gzip the recorded time series (smaller files, slower writing; README, "Outputs").
 
     The files appear together or not at all (`cablebot_cli.output_set`); on failure nothing is left.
     Returns the HDF5 path.

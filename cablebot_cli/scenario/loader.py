@@ -64,7 +64,7 @@ def scenario_from_text(
     if on_note is not None and data.get("frame") == "z_up":
         rule = z_up_rule(scenario.robot.frame_height)
         on_note(
-            f"{origins.describe(('frame',))}: frame: z_up: converted to frame F (z down from the base plane): {rule}; "
+            f"{origins.field(('frame',))}: z_up: converted to frame F (z down from the base plane): {rule}; "
             "every value printed or stored from here on is in F"
         )
     return scenario
@@ -85,7 +85,7 @@ def _expand_robot_preset(data: dict, origins: Origins) -> bool:
         return False
     if robot not in ROBOT_PRESETS:
         raise ScenarioError(
-            f"{origins.describe(('robot',))}: robot: unknown robot preset {robot!r}; expected a mapping or one of: "
+            f"{origins.field(('robot',))}: unknown robot preset {robot!r}; expected a mapping or one of: "
             f"{', '.join(sorted(ROBOT_PRESETS))}"
         )
     data["robot"] = copy.deepcopy(ROBOT_PRESETS[robot])

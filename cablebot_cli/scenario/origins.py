@@ -24,6 +24,10 @@ class Origins:
     key_lines: dict[DataPath, int]
     overrides: list[tuple[DataPath, str]] = field(default_factory=list)
 
+    def field(self, path: DataPath) -> str:
+        """`file:line: robot.cables[0]`, how an error about the value at `path` begins."""
+        return f"{self.describe(path)}: {dotted(path)}"
+
     def describe(self, path: DataPath) -> str:
         """`file:line` for `path`, or `file (--set ...)` when an override wrote it."""
         for override_path, override in reversed(self.overrides):

@@ -298,7 +298,7 @@ def read_sweep(path: str | Path) -> Sweep:
         raise InputError(f"{sweep_file.origins.describe(('base',))}: base scenario: {error}") from None
     if description.command == "dlcc" and base.dlcc is None:
         raise InputError(
-            f"{sweep_file.origins.describe(('command',))}: command: dlcc needs a base scenario with a dlcc section "
+            f"{sweep_file.origins.field(('command',))}: dlcc needs a base scenario with a dlcc section "
             "(add one with set: {dlcc.method: grid})"
         )
     base_yaml = base.to_yaml()
@@ -306,7 +306,7 @@ def read_sweep(path: str | Path) -> Sweep:
     keep = description.keep_recordings
     if isinstance(keep, list) and any(index >= len(points) for index in keep):
         raise InputError(
-            f"{sweep_file.origins.describe(('keep_recordings',))}: keep_recordings: point indices must be below "
+            f"{sweep_file.origins.field(('keep_recordings',))}: point indices must be below "
             f"{len(points)} (found {max(keep)})"
         )
     return Sweep(

@@ -195,7 +195,7 @@ def read_map(path: str | Path) -> WorkspaceMap:
     )
     if workspace_map.point_count > MAX_MAP_POINTS:
         raise InputError(
-            f"{origins.describe(('workspace', 'axes'))}: workspace.axes: {workspace_map.point_count} poses; at most "
+            f"{origins.field(('workspace', 'axes'))}: {workspace_map.point_count} poses; at most "
             f"{MAX_MAP_POINTS}"
         )
     return workspace_map
@@ -208,23 +208,22 @@ def _check_axes(origins: Origins, section: WorkspaceSection, scenario: Scenario)
     for name in section.axes:
         if name not in robot_class.dof_names:
             raise InputError(
-                f"{origins.describe(('workspace', 'axes', name))}: workspace.axes.{name}: not a DOF of a {scenario.robot.kind} robot; expected one of "
-                f"{', '.join(robot_class.dof_names)}"
+                f"{origins.field(('workspace', 'axes', name))}: not a DOF of a {scenario.robot.kind} robot; expected "
+                f"one of {', '.join(robot_class.dof_names)}"
             )
     positions = [name for name in section.axes if robot_class.dof_names.index(name) < robot_class.translational_count]
     if positions and len(positions) != len(section.axes):
         raise InputError(
-            f"{origins.describe(('workspace', 'axes'))}: workspace.axes: a map varies positions at a fixed orientation or orientations at a fixed "
-            f"position; found both ({', '.join(section.axes)})"
+            f"{origins.field(('workspace', 'axes'))}: a map varies positions at a fixed orientation or orientations "
+            f"at a fixed position; found both ({', '.join(section.axes)})"
         )
     if "z" in section.axes:
         z_values = section.axes["z"].points()
         height = scenario.robot.frame_height
         if not np.all((z_values > 0.0) & (z_values < height)):
             raise InputError(
-                f"{origins.describe(('workspace', 'axes', 'z'))}: workspace.axes.z: every z must lie inside the "
-                f"frame, 0 < z < {height:g} m (z is down from the base plane); found {z_values.min():g} to "
-                f"{z_values.max():g} m"
+                f"{origins.field(('workspace', 'axes', 'z'))}: every z must lie inside the frame, 0 < z < "
+                f"{height:g} m (z is down from the base plane); found {z_values.min():g} to {z_values.max():g} m"
             )
     return tuple(section.axes)
 
@@ -239,13 +238,13 @@ def _fixed_pose(origins: Origins, section: WorkspaceSection, scenario: Scenario)
         return start_pose(scenario, reference_samples(scenario, np.zeros(1)))
     if len(section.pose) != robot_class.dof_count:
         raise InputError(
-            f"{origins.describe(('workspace', 'pose'))}: workspace.pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) "
-            f"for a {scenario.robot.kind} robot, got {len(section.pose)}"
+            f"{origins.field(('workspace', 'pose'))}: expected {robot_class.dof_count} values "
+            f"({', '.join(robot_class.dof_names)}) for a {scenario.robot.kind} robot, got {len(section.pose)}"
         )
     pose = np.array(section.pose, dtype=float)
     z = pose[robot_class.z_slot]
     if "z" not in section.axes and not 0.0 < z < scenario.robot.frame_height:
-        raise InputError(f"{origins.describe(('workspace', 'pose'))}: workspace.pose: z = {z:g} m is outside the "
+        raise InputError(f"{origins.field(('workspace', 'pose'))}: z = {z:g} m is outside the "
                          f"frame (0 < z < {scenario.robot.frame_height:g} m)")
     return pose
 

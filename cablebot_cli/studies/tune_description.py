@@ -228,7 +228,7 @@ def read_tune(path: str | Path) -> Tuning:
         raise InputError(f"{tune_file.origins.describe(('base',))}: base scenario: {error}") from None
     if base.dlcc is None:
         raise InputError(
-            f"{tune_file.origins.describe(('base',))}: base: the scenario has no dlcc section, which the objective needs "
+            f"{tune_file.origins.field(('base',))}: the scenario has no dlcc section, which the objective needs "
             "(add one with set: {dlcc.method: grid})"
         )
     base_yaml = base.to_yaml()
