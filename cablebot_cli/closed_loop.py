@@ -13,6 +13,7 @@ Batch axis: element b carries payload b (its own plant mass/inertia and controll
 slices of the batch run in parallel on the cores.
 """
 
+import os
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor, wait
 
@@ -380,16 +381,31 @@ def integrate_batch(
     if threads == 1 and on_progress is None:
         run_share(0)
         return
-    with ThreadPoolExecutor(max_workers=threads) as pool:
-        shares = [pool.submit(run_share, first) for first in range(threads)]
-        steps_in_all = batch_size * n_steps
-        while wait(shares, timeout=PROGRESS_INTERVAL_S).not_done:
-            if on_progress is not None:
-                on_progress(int(out.steps_done.sum()), steps_in_all)
-        for finished in shares:
-            finished.result()
+    shares = [_kernel_threads(threads).submit(run_share, first) for first in range(threads)]
+    steps_in_all = batch_size * n_steps
+    while wait(shares, timeout=PROGRESS_INTERVAL_S).not_done:
+        if on_progress is not None:
+            on_progress(int(out.steps_done.sum()), steps_in_all)
+    for finished in shares:
+        finished.result()
     if on_progress is not None:
         on_progress(steps_in_all, steps_in_all)
+
+
+_kernel_pools: dict[int, ThreadPoolExecutor] = {}
+"""The kernel's threads, by count: started once per process (a pool started per batch costs 0.4 ms a call)."""
+os.register_at_fork(after_in_child=_kernel_pools.clear)  # a forked child has none of the parent's threads
+
+
+def _kernel_threads(count: int) -> ThreadPoolExecutor:
+    pool = _kernel_pools.get(count)
+    if pool is None:
+        pool = _kernel_pools.setdefault(count, ThreadPoolExecutor(max_workers=count, thread_name_prefix="kernel"))
+    return pool
+
+
+_kernels: dict[tuple, Callable[..., None]] = {}
+"""The compiled kernel by `_type_key` of its arguments: typing ~50 arrays for numba costs 0.3 ms a batch."""
 
 
 def _specialised_kernel(arguments: tuple) -> Callable[..., None]:
@@ -399,6 +415,25 @@ def _specialised_kernel(arguments: tuple) -> Callable[..., None]:
     The signature is named rather than left to the dispatcher, which types plain ints as int64 and would compile
     a kernel with runtime sizes.
     """
+    key = (_type_key(arguments[:-2]), *arguments[-2:])
+    kernel = _kernels.get(key)
+    if kernel is None:
+        kernel = _kernels.setdefault(key, _compile_kernel(arguments))
+    return kernel
+
+
+def _type_key(value: object) -> object:
+    """What numba's type of `value` depends on: an array's dtype, dimensions, layout and flags, a tuple's class
+    and items, another value's class. Equal keys give equal types, so the key can stand for the signature."""
+    if isinstance(value, np.ndarray):
+        flags = value.flags
+        return value.dtype, value.ndim, flags.c_contiguous, flags.f_contiguous, flags.writeable, flags.aligned
+    if isinstance(value, tuple):
+        return type(value), *map(_type_key, value)
+    return type(value)
+
+
+def _compile_kernel(arguments: tuple) -> Callable[..., None]:
     *leading, dof_count, cable_count = arguments
     signature = tuple(numba.typeof(value) for value in leading) + (types.literal(dof_count), types.literal(cable_count))
     specialisation = kernel_specialisation(dof_count, cable_count)

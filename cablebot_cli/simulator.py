@@ -400,8 +400,12 @@ def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, 
     """The element's time series: views into the kernel's trace (no copies), plus what follows from them."""
     n_samples = int(output.trace_length[element])
     trace = output.trace[element, :n_samples]
-    steps = _recorded_steps(int(output.end_step[element]), record_every, n_samples)
-    grid_rows = 2 * steps
+    end_step = int(output.end_step[element])
+    steps = _recorded_steps(end_step, record_every, n_samples)
+    # Rows of the half-step grid at the recorded steps. Evenly spaced (the run ended on a recorded step), they are
+    # a slice, and the reference columns are views instead of copies (1 ms a run of 8000 steps).
+    evenly_spaced = end_step == (n_samples - 1) * record_every
+    grid_rows = slice(0, 2 * end_step + 1, 2 * record_every) if evenly_spaced else 2 * steps
     excitation = prepared.excitation
 
     def channel(name: str) -> np.ndarray:

@@ -138,6 +138,54 @@ def test_progress_reports_every_step_once_and_changes_nothing():
         np.testing.assert_array_equal(reported.monitors.min_tension, plain.monitors.min_tension)
 
 
+@pytest.mark.parametrize(
+    "overrides",
+    [["simulation.record_every=4"],  # 8000 steps: every sample on the stride, the reference rows a slice
+     ["simulation.record_every=7"],  # the last sample (step 8000) off the stride
+     ["simulation.record_every=4", "payload.mass=8.0", "limits.position_error=0.01"]],  # stops at step 51
+    ids=["evenly_spaced", "last_sample_off_the_stride", "stopped_early"],
+)
+def test_the_recorded_reference_is_the_excitation_at_the_recorded_steps(overrides):
+    """Whether the recording's reference columns are views (samples evenly spaced) or gathered rows, they hold
+    X_d, Ẋ_d, Ẍ_d and the disturbance of the half-step grid at each recorded step, row 2k for step k."""
+    prepared = prepare(load_scenario(CIRCLE, ["controller.model_mass=nominal", *overrides]))
+    (run,) = run_payloads(prepared, [prepared.scenario.payload.mass], record=True, stop_on_violation=True)
+    recording, excitation = run.recording, prepared.excitation
+    rows = 2 * np.rint(recording.time / prepared.time_step).astype(int)
+    assert rows[-1] == 2 * round(run.monitors.end_time / prepared.time_step)
+    np.testing.assert_array_equal(recording.reference_pose, excitation.reference_pose[rows])
+    np.testing.assert_array_equal(recording.reference_velocity, excitation.reference_velocity[rows])
+    np.testing.assert_array_equal(recording.reference_acceleration, excitation.reference_acceleration[rows])
+    np.testing.assert_array_equal(recording.error, recording.pose - excitation.reference_pose[rows])
+    np.testing.assert_array_equal(recording.motor_torque_applied,
+                                  recording.motor_torque + excitation.disturbance_torque[rows])
+
+
+def test_the_kernel_is_looked_up_by_a_key_that_tells_apart_every_type_numba_does():
+    """`closed_loop._type_key` stands for the kernel's signature: arguments with equal keys must have equal numba
+    types, or a batch would call a kernel compiled for other types (layouts, read-only arrays, dtypes, tuples)."""
+    from collections import namedtuple
+
+    import numba
+
+    from cablebot_cli.closed_loop import _type_key
+
+    square = np.arange(12.0).reshape(3, 4)
+    read_only = square.copy()
+    read_only.flags.writeable = False
+    Pair = namedtuple("Pair", "first second")
+    values = [
+        square, square.copy(), np.asfortranarray(square), square[:, ::2], square.T, read_only, square.astype(np.float32),
+        square.astype(np.int64), square[0], square[:, 0], np.zeros((3, 4, 2)), 1.5, np.float64(1.5), 3, True, None,
+        Pair(square, square[0]), Pair(square, square[:, 0]), Pair(square[0], square[0]), (square[0], square[0]),
+        Pair(read_only, square[0]), Pair(1.5, 2.5), Pair(1, 2.5),
+    ]
+    for first in values:
+        for second in values:
+            if _type_key(first) == _type_key(second):
+                assert numba.typeof(first) == numba.typeof(second), (first, second)
+
+
 def test_recording_and_monitors_agree():
     run = simulate(load_scenario(CIRCLE, ["controller.model_mass=nominal", "payload.mass=2.0", "limits.position_error=1.0"]))
     recording, monitors = run.recording, run.monitors
