@@ -43,7 +43,12 @@ from cablebot_cli.kernel_arrays import (
     RobotArrays,
 )
 from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
-from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
+from cablebot_cli.robot.dynamics import (
+    coupled_acceleration_into,
+    restrict_to_class_into,
+    rigid_body_terms_into,
+    set_body_mass_into,
+)
 from cablebot_cli.robot.kinematics import cable_kinematics_into, embed_coordinates_into
 from cablebot_cli.robot.linalg import one_norm_condition
 from cablebot_cli.stage import copy_rigid_body_terms_into, stage_point_into, tracking_errors_into
@@ -108,8 +113,11 @@ def _integrate_one(
     stage_torque = out.stage_torque[element]
     recording_stage_torque = stage_torque.shape[0] > 0
     recording = out.trace.shape[1] > 0
-    known_payload = plant_mass == model_mass and plant_inertia[0] == model_inertia[0] \
-        and plant_inertia[1] == model_inertia[1] and plant_inertia[2] == model_inertia[2]
+    # A plant with the model's inertia differs from the controller's model at most in its mass (a payload at the
+    # CoM without inertia scaling): its rigid-body terms are the model's with the mass entries set.
+    same_inertia = plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
+        and plant_inertia[2] == model_inertia[2]
+    known_payload = same_inertia and plant_mass == model_mass
 
     # The stage's buffers, at the kernel's constant sizes so that their loops unroll. The stage's X and Ẋ have
     # arrays of their own: views of the state vector would cost a reference-count pair each per stage.
@@ -186,10 +194,10 @@ def _integrate_one(
                 switching_gain, stiffness, damping, error, error_rate,
                 reference_acceleration[grid_index], surface, command,
             )
-            # The rigid-body terms of the controller's model (body 0) and, when it does not know the payload, of the
+            # The rigid-body terms of the controller's model (body 0) and, when the plant's inertia differs, of the
             # plant (body 1), from one inlined copy of their code: a second copy made the stage's machine code
             # larger and the ICaSbot run 12% slower (jit.py).
-            for body in range(1 if known_payload else 2):
+            for body in range(1 if same_inertia else 2):
                 body_mass = model_mass if body == 0 else plant_mass
                 body_inertia = model_inertia if body == 0 else plant_inertia
                 body_mass_matrix = model_mass_matrix if body == 0 else plant_mass_matrix
@@ -227,8 +235,10 @@ def _integrate_one(
                     stage_torque[stage_slot, cable] = torque[cable]
             for cable in range(cable_count):
                 applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
-            if known_payload:  # a controller that knows the payload has the plant's own rigid-body terms
+            if same_inertia:
                 copy_rigid_body_terms_into(model_mass_matrix, model_bias, plant_mass_matrix, plant_bias)
+                if not known_payload:
+                    set_body_mass_into(plant_mass, robot.gravity, coordinates, plant_mass_matrix, plant_bias)
             solved = coupled_acceleration_into(
                 plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
                 drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],

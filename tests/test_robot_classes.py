@@ -12,7 +12,12 @@ from typer.testing import CliRunner
 from cablebot_cli.cli import app
 from cablebot_cli.statics import statics_of
 from cablebot_cli.robot.classes import ROBOT_CLASSES
-from cablebot_cli.robot.dynamics import coupled_acceleration_into, restrict_to_class_into, rigid_body_terms_into
+from cablebot_cli.robot.dynamics import (
+    coupled_acceleration_into,
+    restrict_to_class_into,
+    rigid_body_terms_into,
+    set_body_mass_into,
+)
 from cablebot_cli.robot.kinematics import cable_kinematics
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads, simulate
@@ -116,6 +121,34 @@ def test_class_dynamics_equal_the_six_dof_model_with_the_missing_coordinates_at_
     missing = np.setdiff1d(np.arange(6), coordinates)
     np.testing.assert_allclose(full[missing], 0.0, atol=1e-12 * np.abs(full).max())
     np.testing.assert_allclose(full[coordinates], in_class, rtol=1e-12, atol=1e-13)
+
+
+@pytest.mark.parametrize("kind", sorted(ROBOT_CLASSES))
+def test_a_body_that_differs_only_in_mass_has_the_other_bodys_terms_with_the_mass_entries_set(kind):
+    """The kernel's plant with the controller model's inertia: its D and bias are the model's with
+    `set_body_mass_into`, bit for bit the terms `rigid_body_terms_into` computes for its own mass."""
+    coordinates = _coordinates(kind)
+    size = coordinates.size
+    inertia = np.array([0.011, 0.013, 0.017])
+    full_velocity = _embedded(kind, RNG.uniform(-0.5, 0.5, size))
+    pose = _embedded(kind, RNG.uniform(-0.3, 0.3, size))
+    anchors, attachments = RNG.uniform(-1.0, 1.0, (6, 3)), RNG.uniform(-0.1, 0.1, (6, 3))
+    kinematics = cable_kinematics(pose, full_velocity, anchors, attachments, np.arange(6))
+
+    def class_terms(mass):
+        full_matrix, full_bias = np.empty((6, 6)), np.empty(6)
+        rigid_body_terms_into(mass, inertia, GRAVITY, full_velocity, kinematics.rate_matrix, kinematics.rate_matrix_dot,
+                              full_matrix, full_bias)
+        mass_matrix, bias = np.empty((size, size)), np.empty(size)
+        restrict_to_class_into(full_matrix, full_bias, coordinates, mass_matrix, bias)
+        return mass_matrix, bias
+
+    model_matrix, model_bias = class_terms(1.7)
+    plant_matrix, plant_bias = class_terms(1.7 + 2.345)
+    assert not np.array_equal(model_matrix, plant_matrix)  # every class translates: the mass is in its D
+    set_body_mass_into(1.7 + 2.345, GRAVITY, coordinates, model_matrix, model_bias)
+    np.testing.assert_array_equal(model_matrix, plant_matrix)
+    np.testing.assert_array_equal(model_bias, plant_bias)
 
 
 # --- Statics (MODEL.md §15 checks 18, 19, 21) -------------------------------------------------------------------------

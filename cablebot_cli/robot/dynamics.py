@@ -86,6 +86,18 @@ def restrict_to_class_into(
 
 
 @compiled_inline
+def set_body_mass_into(mass: float, gravity: float, coordinates: np.ndarray, mass_matrix: np.ndarray, bias: np.ndarray) -> None:
+    """Set the entries of a class's D (n×n) and bias (n,) that the body's mass [kg] alone sets: m on the diagonal
+    of the translations and −m g₀ along z (`rigid_body_terms_into`, the same products). Applied to a copy of
+    another body's terms, it gives those of a body that differs from it only in mass, bit for bit."""
+    for i in range(bias.shape[0]):
+        if coordinates[i] < 3:
+            mass_matrix[i, i] = mass
+        if coordinates[i] == 2:
+            bias[i] = -mass * gravity
+
+
+@compiled_inline
 def coupled_acceleration_into(
     rigid_mass_matrix: np.ndarray,
     bias: np.ndarray,
