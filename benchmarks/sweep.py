@@ -5,7 +5,7 @@ slopes λ (10–25 1/s), controller model nominal. Prints:
 
 1. the single-process rate: the sweep's own tasks (8 payloads per kernel call) run one after the other in this
    warm process, on one kernel thread — what one core does;
-2. `cablebot sweep` end to end as a fresh process (LocalCluster of one worker per core started and stopped,
+2. `cablebot sweep` end to end as a fresh process (LocalCluster of one thread per core started and stopped,
    study file written), and the same sweep on an already running cluster; each with its parallel efficiency,
    rate / (cores × single-process rate); and, for the strong-scaling reading of efficiency, `cablebot sweep
    --workers 1` end to end, T(1 worker) / (cores × T(cores workers));

@@ -162,8 +162,8 @@ def _dlcc_point(task: Task) -> PointResult:
 
 @contextmanager
 def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Client]:
-    """A Dask `Client`: on a `LocalCluster` of `workers` single-threaded processes (default one per core) that
-    lives as long as the `with` block, or, with `scheduler`, on that existing cluster (an address such as
+    """A Dask `Client`: on a `LocalCluster` of one worker in this process with `workers` threads (default one per
+    core) that lives as long as the `with` block, or, with `scheduler`, on that existing cluster (an address such as
     tcp://10.0.0.5:8786, or the path of a scheduler file)."""
     from distributed import Client, LocalCluster
 
