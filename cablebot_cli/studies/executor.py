@@ -141,7 +141,7 @@ def _dlcc_point(task: Task) -> PointResult:
     from cablebot_cli.summary import dlcc_summary
 
     scenario = task.scenario
-    result = find_dlcc(scenario)
+    result = find_dlcc(scenario, threads=KERNEL_THREADS_PER_TASK)
     runs = {}
     if task.record:
         runs = {name: run for name, run in (("last_feasible", result.last_feasible), ("first_infeasible", result.first_infeasible)) if run is not None}
