@@ -9,9 +9,9 @@ Memory is dominated by two arrays whose size follows from the scenario alone, fo
 
 Both count the float64 columns numpy allocates, times `MEMORY_MARGIN` for what the resident memory adds to them
 (allocator slack, HDF5 buffers). Measured on the shipped scenarios (growth of the peak resident memory between a
-1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 1098 B per step
-for the ICaSbot (estimate 1672), 1449 and 1232 for the 8-cable move and hold (1848), 866 for the 4-cable camera
-(1100), 772 for the 4-cable planar bar (1100), 552 for the Fig. 9 point (880).
+1-step and a 300 000-step simulate, recording every step; `tests/test_hardening.py` checks it): 954 B per step
+for the ICaSbot (estimate 1672), 1257 and 1081 for the 8-cable move and hold (1848), 866 for the 4-cable camera
+(1100), 668 for the 4-cable planar bar (1100), 480 for the Fig. 9 point (880).
 
 Wall time is `SECONDS_PER_STEP` per step and payload on one core (6-cable robot, measured on the 2-core
 development machine: 3.5 µs for one payload, 1.75 µs per payload for a batch of 32 on two cores), whatever the
@@ -66,7 +66,9 @@ def grid_bytes_per_step(dof_count: int, cable_count: int) -> float:
 def record_bytes_per_sample(dof_count: int, cable_count: int) -> float:
     """Peak bytes per recorded sample of one run for n DOFs and m cables: the kernel's trace row, what the
     recording computes from it (its time, X_d, Ẋ_d, Ẍ_d and the error: 1 + 4n; the applied torque: m), and the
-    contiguous copy of a per-cable channel that h5py makes to write it (m)."""
+    contiguous copy of a per-cable channel that h5py makes to write it (m). X_d, Ẋ_d, Ẍ_d are copies only when a
+    run ends off the `record_every` stride (views of the grid otherwise, always with `record_every` 1): the count
+    takes the copies, and errs high by 3n columns for the others."""
     columns = trace_width(dof_count, cable_count) + 1 + 4 * dof_count + 2 * cable_count
     return MEMORY_MARGIN * _FLOAT_BYTES * columns
 

@@ -117,7 +117,6 @@ def _integrate_one(
     # CoM without inertia scaling): its rigid-body terms are the model's with the mass entries set.
     same_inertia = plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
         and plant_inertia[2] == model_inertia[2]
-    known_payload = same_inertia and plant_mass == model_mass
 
     # The stage's buffers, at the kernel's constant sizes so that their loops unroll. The stage's X and Ẋ have
     # arrays of their own: views of the state vector would cost a reference-count pair each per stage.
@@ -237,8 +236,7 @@ def _integrate_one(
                 applied_torque[cable] = torque[cable] + disturbance_torque[grid_index, cable]
             if same_inertia:
                 copy_rigid_body_terms_into(model_mass_matrix, model_bias, plant_mass_matrix, plant_bias)
-                if not known_payload:
-                    set_body_mass_into(plant_mass, robot.gravity, coordinates, plant_mass_matrix, plant_bias)
+                set_body_mass_into(plant_mass, robot.gravity, coordinates, plant_mass_matrix, plant_bias)
             solved = coupled_acceleration_into(
                 plant_mass_matrix, plant_bias, jacobian, jacobian_rate_term, cable_speed, applied_torque,
                 drum_radius, rotor_inertia, viscous_friction, disturbance_acceleration[grid_index],

@@ -403,7 +403,7 @@ def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, 
     end_step = int(output.end_step[element])
     steps = _recorded_steps(end_step, record_every, n_samples)
     # Rows of the half-step grid at the recorded steps. Evenly spaced (the run ended on a recorded step), they are
-    # a slice, and the reference columns are views instead of copies (1 ms a run of 8000 steps).
+    # a slice, and the reference columns are views instead of copies (0.8 ms a recorded run of 8000 steps).
     evenly_spaced = end_step == (n_samples - 1) * record_every
     grid_rows = slice(0, 2 * end_step + 1, 2 * record_every) if evenly_spaced else 2 * steps
     excitation = prepared.excitation

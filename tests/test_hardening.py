@@ -259,7 +259,7 @@ def _peak_resident_bytes(scenario_path: Path, duration: float, output: Path) -> 
 def test_the_memory_estimate_bounds_the_measured_peak_of_each_robot_class(file_name, tmp_path):
     """The estimate's growth from a 1-step to a 100 000-step recorded run lies between the growth of the peak
     resident memory and twice it, for every robot class: a refusal is neither lenient nor needlessly strict
-    (measured 1.3–1.6 times; budget.py's docstring has the figures). The 1-step run takes out the interpreter
+    (measured 1.3–1.8 times; budget.py's docstring has the figures). The 1-step run takes out the interpreter
     and the loaded libraries."""
     scenario_path = SCENARIOS / file_name
     durations = (0.001, 100.0)
@@ -268,7 +268,7 @@ def test_the_memory_estimate_bounds_the_measured_peak_of_each_robot_class(file_n
     estimates = [budget.estimate(load_scenario(scenario_path, [f"simulation.duration={duration}"]), "simulate").memory_bytes
                  for duration in durations]
     measured, estimated = peaks[1] - peaks[0], estimates[1] - estimates[0]
-    # 100 000 steps of at least 552 B (the smallest robot's measured growth per step, budget.py): the long run's
+    # 100 000 steps of at least 480 B (the smallest robot's measured growth per step, budget.py): the long run's
     # arrays, not what the allocator does around them, set the figure.
     assert measured > 30e6
     assert measured <= estimated <= 2.0 * measured, (measured, estimated)

@@ -200,8 +200,13 @@ def test_a_signal_wrapped_in_a_library_error_is_still_the_interruption():
 
 
 def test_an_error_without_a_signal_leaves_the_handlers_unchanged():
-    with pytest.raises(ValueError, match="a plain error"), handling_interrupts():
+    """Without a signal an error passes through as itself, and the handlers the block found are back after it."""
+    before = {number: signal.getsignal(number) for number in (signal.SIGINT, signal.SIGTERM)}
+    with pytest.raises(ValueError, match="a plain error") as raised, handling_interrupts():
+        assert signal.getsignal(signal.SIGTERM) is not before[signal.SIGTERM]
         raise ValueError("a plain error")
+    assert raised.type is ValueError and raised.value.__cause__ is None
+    assert {number: signal.getsignal(number) for number in before} == before
 
 
 def test_sigkill_leaves_a_staging_directory_that_the_next_run_removes(tmp_path, old_set):
