@@ -424,6 +424,22 @@ def test_resume_after_a_kill_recomputes_only_the_missing_points(write_sweep, tmp
     assert_same_tables(output, uninterrupted.study_path)
 
 
+def test_parts_of_another_layout_are_refused_and_named(write_sweep, tmp_path):
+    sweep_path = write_sweep(GRID_SWEEP)
+    output = tmp_path / "resumed.h5"
+    parts = parts_directory(output)
+    parts.mkdir()
+    with h5py.File(parts / "part-00001.h5", "w") as part:  # the layout before the rows were one attribute
+        part.attrs["sweep_sha256"] = read_sweep(sweep_path).fingerprint()
+        part.create_group("points/0").attrs["status"] = "completed"
+
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "-q", "--resume"])
+
+    assert result.exit_code == 2 and "Traceback" not in result.output
+    assert "part-00001.h5" in result.output and "another version" in result.output and "--force" in result.output
+    assert not output.exists()
+
+
 def test_ctrl_c_keeps_the_finished_points_and_exits_130(write_sweep, tmp_path):
     sweep_path = write_sweep(LONG_SWEEP)
     output = tmp_path / "interrupted.h5"

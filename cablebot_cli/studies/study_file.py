@@ -57,6 +57,9 @@ STUDY_LAYOUT_VERSION = 1
 POINT_COLUMNS = ("status", "message", "point wall time")
 """The columns every row has besides its index and parameters."""
 _PART_GLOB = "part-*.h5"
+_PART_ROWS = "rows_json"
+"""The part file's attribute holding its points: [[index, status, message, wall time, [[quantity, value, unit],
+…]], …]."""
 
 
 def csv_path(study_path: StrPath) -> Path:
@@ -116,21 +119,24 @@ class PartWriter:
         target = self.directory / f"part-{self._serial:05d}.h5"
         with atomic_h5_file(target, force=False) as file:
             file.attrs["sweep_sha256"] = self.fingerprint
-            points = file.create_group("points", track_order=True)
+            # The rows as one JSON attribute, not attributes per point: an HDF5 attribute costs ~0.1 ms, and with
+            # one per figure (or four per point) the writes held the interpreter for a tenth of a sweep's time on
+            # a running cluster. JSON keeps floats exact (repr), booleans and NaN.
+            file.attrs[_PART_ROWS] = json.dumps(
+                [
+                    [result.index, result.status, result.message, result.wall_time,
+                     [[row.quantity, row.value, row.unit] for row in result.summary]]
+                    for result in results
+                ]
+            )
             for result in results:
-                group = points.create_group(str(result.index), track_order=True)
-                group.attrs["status"] = result.status
-                group.attrs["message"] = result.message
-                group.attrs["wall_time"] = result.wall_time
-                # One JSON attribute rather than one per figure: HDF5 attributes cost ~0.5 ms each. JSON keeps
-                # floats exact (repr), booleans and NaN.
-                group.attrs["summary"] = json.dumps([[row.quantity, row.value, row.unit] for row in result.summary])
                 for name, run in result.runs.items():
-                    write_run_group(group.create_group(f"runs/{name}", track_order=True), run)
+                    write_run_group(file.create_group(f"points/{result.index}/runs/{name}", track_order=True), run)
 
 
 def read_parts(directory: Path, fingerprint: str) -> dict[int, FinishedPoint]:
-    """Every finished point in the part files of `directory`; InputError when they belong to another sweep."""
+    """Every finished point in the part files of `directory`; InputError when they belong to another sweep or
+    were written by another version of cablebot."""
     finished: dict[int, FinishedPoint] = {}
     for part in sorted(directory.glob(_PART_GLOB)):
         with h5py.File(part, "r") as file:
@@ -139,16 +145,20 @@ def read_parts(directory: Path, fingerprint: str) -> dict[int, FinishedPoint]:
                     f"{directory}: these partial results come from a different sweep (its file or base scenario "
                     "changed); pass --force to start again"
                 )
-            for name, group in file["points"].items():
-                summary = [tuple(row) for row in json.loads(group.attrs["summary"])]
-                finished[int(name)] = FinishedPoint(
-                    index=int(name),
-                    status=str(group.attrs["status"]),
-                    message=str(group.attrs["message"]),
-                    wall_time=float(group.attrs["wall_time"]),
-                    summary=summary,
+            if _PART_ROWS not in file.attrs:
+                raise InputError(
+                    f"{part}: partial results in a layout this version of cablebot does not read (written by "
+                    "another version); pass --force to start again"
+                )
+            for index, status, message, wall_time, summary in json.loads(file.attrs[_PART_ROWS]):
+                finished[index] = FinishedPoint(
+                    index=index,
+                    status=status,
+                    message=message,
+                    wall_time=wall_time,
+                    summary=[tuple(row) for row in summary],
                     part=part,
-                    has_runs="runs" in group,
+                    has_runs=f"points/{index}/runs" in file,
                 )
     return finished
 
