@@ -64,6 +64,7 @@ from cablebot_cli.step_monitors import (
     store_extremes,
     track_cable_extremes,
 )
+from cablebot_cli.unowned import keep_alive, unowned
 
 PROGRESS_STRIDE = 1024
 """Steps between the kernel's updates of `BatchOutput.steps_done`, which a waiting thread reads for progress."""
@@ -94,8 +95,13 @@ def _integrate_one(
 
     The RK4 stages are evaluated here rather than in a function of their own, and every array is a local of
     this function: a call, or a read of an array out of a tuple, costs an atomic reference-count pair per array
-    (jit.py), and the stage runs 4·n_steps times with about 70 of them.
+    (jit.py), and the stage runs 4·n_steps times with about 70 of them. The arrays the stage uses are unowned
+    views (unowned.py), so the inlined helpers' array arguments are not counted either.
     """
+    robot, controller, limits, excitation, out = (
+        unowned(robot), unowned(controller), unowned(limits), unowned(excitation), unowned(out)
+    )
+    plant_inertia, model_inertia = unowned(plant_inertia), unowned(model_inertia)
     state_size = 2 * dof_count
     translational_count = robot.translational_count
     dt = excitation.time_step
@@ -147,11 +153,30 @@ def _integrate_one(
         distribution_work = new_distribution_workspace(dof_count)
     tension, speed = np.empty(cable_count), np.empty(cable_count)
     lower, upper = np.empty(cable_count), np.empty(cable_count)
+    # The buffers stay owned by `stage_buffers` until the run ends (keep_alive below); the stage uses their views.
+    stage_buffers = (
+        state, pose, velocity, slopes, full_pose, full_velocity, rotation, rate_matrix, rate_matrix_dot, lengths,
+        jacobian, jacobian_rate_term, cable_speed, error, error_rate, surface, command, full_mass_matrix, full_bias,
+        model_mass_matrix, model_bias, plant_mass_matrix, plant_bias, transposed_factors, pivots, gram, scratch,
+        model_tension, torque, applied_torque, coupled_mass_matrix, acceleration, reflected_mass, drum_load,
+        generalised_force, commanded_cable_acceleration, tension_lower, tension_upper, distribution_outcome,
+        distribution_work, tension, speed, lower, upper,
+    )
+    (
+        state, pose, velocity, slopes, full_pose, full_velocity, rotation, rate_matrix, rate_matrix_dot, lengths,
+        jacobian, jacobian_rate_term, cable_speed, error, error_rate, surface, command, full_mass_matrix, full_bias,
+        model_mass_matrix, model_bias, plant_mass_matrix, plant_bias, transposed_factors, pivots, gram, scratch,
+        model_tension, torque, applied_torque, coupled_mass_matrix, acceleration, reflected_mass, drum_load,
+        generalised_force, commanded_cable_acceleration, tension_lower, tension_upper, distribution_outcome,
+        distribution_work, tension, speed, lower, upper,
+    ) = unowned(stage_buffers)
 
     # Running reductions, in this thread's own buffers: rows of `out` share cache lines between threads.
     max_ratio, max_ratio_step = np.empty(cable_count), np.empty(cable_count, dtype=np.int64)
     min_margin, min_tension = np.empty(cable_count), np.empty(cable_count)
     max_tension, max_dof_error = np.empty(cable_count), np.zeros(dof_count)
+    reductions = (max_ratio, max_ratio_step, min_margin, min_tension, max_tension, max_dof_error)
+    max_ratio, max_ratio_step, min_margin, min_tension, max_tension, max_dof_error = unowned(reductions)
     reset_cable_extremes(max_ratio, max_ratio_step, min_margin, min_tension, max_tension)
     max_position_error, max_position_error_step = 0.0, -1
     max_orientation_error = sum_squared_error = max_condition = position_error = 0.0
@@ -314,6 +339,7 @@ def _integrate_one(
             out.steps_done[element] = step
 
     store_extremes(out, element, max_ratio, max_ratio_step, min_margin, min_tension, max_tension, max_dof_error)
+    keep_alive((stage_buffers, reductions))
     out.status[element] = status
     out.event_step[element] = event_step
     out.event_index[element] = event_index

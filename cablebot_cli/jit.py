@@ -29,7 +29,11 @@ machine code larger (ICaSbot run 0.0284 s -> 0.0249 s, measured back to back).
 A view is an array too: the stage's X and Ẋ live in arrays of their own rather than as slices of one state
 vector, and the finiteness check is inlined (ICaSbot run CPU 0.0238 s -> 0.0206 s, planar point 0.021 s ->
 0.017 s). Under perf, before this, numba's NRT_incref/NRT_decref took about a third of the kernel's time (half for
-the 8-cable robot).
+the 8-cable robot). What was left came from the inlined helpers themselves: each array argument of an inlined call
+is an assignment numba counts, some 70 atomic operations per stage of the 8-cable robot, still a third of its
+compiled time. The kernel now runs on unowned views of its arrays (unowned.py), which numba does not count
+(CPU per run, benchmarks/kernel.py back to back, the same fingerprints: ICaSbot 19.9 -> 16.1 ms, 8-cable 33.9 ->
+24.3 ms, planar point 14.1 -> 6.8 ms).
 
 What inlining costs at the first compile: numba inlines a function by deep-copying its IR, block by block
 with the whole scope each time, and then re-analyses the caller, so a large inlined callee costs far more than
@@ -80,6 +84,7 @@ COMPILED_MODULES = (
     "robot/kinematics.py",
     "robot/linalg.py",
     "robot/motors.py",
+    "unowned.py",
 )
 """The package's modules that hold compiled code, or the tuples it takes (whose field order its signature does
 not capture), relative to the package root."""
