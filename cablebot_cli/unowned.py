@@ -18,8 +18,6 @@ from typing import Any
 from numba.core import cgutils, types
 from numba.extending import intrinsic
 
-from cablebot_cli.jit import compiled
-
 
 def _is_unownable(value_type: types.Type) -> bool:
     """Arrays, and tuples whose items are arrays, numbers, booleans, None or such tuples (nothing else that numba
@@ -55,7 +53,13 @@ def unowned(typing_context: Any, value: types.Type) -> Any:
     return value(value), codegen
 
 
-@compiled
-def keep_alive(owners: tuple) -> None:
-    """Hold `owners` (a tuple of arrays) until this call: a variable lives until its last use, and an unowned view
-    of its memory does not keep it (this is a call so that no pass can remove it)."""
+@intrinsic
+def keep_alive(typing_context: Any, owners: types.Type) -> Any:
+    """Hold `owners` (anything, e.g. a tuple of arrays) until this call and compile to nothing: a variable lives
+    until its last use, and an unowned view of its memory does not keep it. (A call to an intrinsic is not
+    removed as dead code, and an intrinsic needs no compile of its own.)"""
+
+    def codegen(context: Any, builder: Any, signature: Any, arguments: Any) -> Any:
+        return context.get_dummy_value()
+
+    return types.none(owners), codegen
