@@ -125,7 +125,8 @@ def _integrate_one(
         and plant_inertia[2] == model_inertia[2]
 
     # The stage's buffers, at the kernel's constant sizes so that their loops unroll. The stage's X and Ẋ have
-    # arrays of their own: views of the state vector would cost a reference-count pair each per stage.
+    # arrays of their own: views of the state vector cost a reference-count pair each per stage while the buffers
+    # were counted (before the unowned views below).
     state = initial_state.copy()
     pose, velocity = np.empty(dof_count), np.empty(dof_count)
     slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4, rows [Ẋ, Ẍ]
@@ -200,7 +201,7 @@ def _integrate_one(
             grid_index, row = stage_point_into(stage, step, dt, state, slopes, pose, velocity)
             # The kinematics and the applied torques stay written out here: through an inlined helper, each array
             # passed on to the compiled kinematics call cost a reference-count pair per stage (ICaSbot run +40 %),
-            # and the torque block cost 8 % (measured with benchmarks/kernel.py).
+            # and the torque block cost 8 % (measured with benchmarks/kernel.py, before the unowned views).
             embed_coordinates_into(pose, coordinates, full_pose)
             embed_coordinates_into(velocity, coordinates, full_velocity)
             cable_kinematics_into(

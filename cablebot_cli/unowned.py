@@ -19,6 +19,10 @@ from numba.core import cgutils, types
 from numba.extending import intrinsic
 
 
+_MEMINFO, _PARENT = 0, 1
+"""Positions of the memory record and the parent object in numba's array struct (numba.core.datamodel)."""
+
+
 def _is_unownable(value_type: types.Type) -> bool:
     """Arrays, and tuples whose items are arrays, numbers, booleans, None or such tuples (nothing else that numba
     counts: those would be handed on uncounted)."""
@@ -29,10 +33,10 @@ def _is_unownable(value_type: types.Type) -> bool:
 
 def _unowned_value(context: Any, builder: Any, value_type: types.Type, value: Any) -> Any:
     if isinstance(value_type, types.Array):
-        view = context.make_array(value_type)(context, builder, value=value)  # a copy of the array's struct
-        view.meminfo = cgutils.get_null_value(view.meminfo.type)
-        view.parent = cgutils.get_null_value(view.parent.type)
-        return view._getvalue()
+        # The array's struct with its first two members, the memory record and the Python parent, set to null.
+        for member in (_MEMINFO, _PARENT):
+            value = builder.insert_value(value, cgutils.get_null_value(value.type.elements[member]), member)
+        return value
     if isinstance(value_type, types.BaseTuple):
         for index, item_type in enumerate(value_type):
             item = _unowned_value(context, builder, item_type, builder.extract_value(value, index))

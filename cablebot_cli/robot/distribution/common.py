@@ -27,7 +27,8 @@ class DistributionWorkspace(NamedTuple):
     """The arrays of the distribution's every-stage path, for n DOFs: create with `new_distribution_workspace`.
 
     Only these five: a tuple that enters inlined code costs a reference-count pair per array at every RK4 stage
-    (jit.py), and the later stages, which run only when some bound is active, allocate the rest of their scratch
+    (jit.py; the kernel's are unowned views, which cost none, but the statics and the tests pass owned arrays),
+    and the later stages, which run only when some bound is active, allocate the rest of their scratch
     (`SolverWorkspace`) when they run.
     """
 
