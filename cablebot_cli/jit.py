@@ -32,8 +32,8 @@ vector, and the finiteness check is inlined (ICaSbot run CPU 0.0238 s -> 0.0206 
 the 8-cable robot). What was left came from the inlined helpers themselves: each array argument of an inlined call
 is an assignment numba counts, some 70 atomic operations per stage of the 8-cable robot, still a third of its
 compiled time. The kernel now runs on unowned views of its arrays (unowned.py), which numba does not count
-(CPU per run, benchmarks/kernel.py back to back, the same fingerprints: ICaSbot 19.9 -> 16.1 ms, 8-cable 33.9 ->
-24.3 ms, planar point 14.1 -> 6.8 ms).
+(CPU per run, benchmarks/kernel.py back to back, the same fingerprints: ICaSbot 20.0 -> 16.4 ms, 8-cable 33.8 ->
+24.5 ms, planar point 13.7 -> 6.7 ms), at some cost to the first compile (README, Kernel speed).
 
 What inlining costs at the first compile: numba inlines a function by deep-copying its IR, block by block
 with the whole scope each time, and then re-analyses the caller, so a large inlined callee costs far more than
