@@ -53,15 +53,51 @@ def compile_ahead(scenario: Scenario) -> bool:
     _started.append(compiler)
     if stages_ready is not None:
         _stages_ready.append(stages_ready)
-    compiling_elsewhere(specialisation, lambda: _join(compiler))
+    sizes = (scenario.robot_class.dof_count, scenario.robot.cable_count)
+    compiling_elsewhere(specialisation, lambda: _join(compiler, *sizes))
     return True
 
 
-def _join(compiler: BaseProcess) -> None:
+def _join(compiler: BaseProcess, dof_count: int, cable_count: int) -> None:
     """Wait for the fork's compile, first releasing it from any wait for stages this process has not compiled
-    (its checks did not get that far): it then compiles them itself rather than waiting for nothing."""
+    (its checks did not get that far): it then compiles them itself rather than waiting for nothing. Meanwhile
+    this process compiles what the fork's typing of the kernel reaches last (`compile_the_kernels_last_callees`)."""
     _release_the_forks()
+    if compiler.is_alive():
+        compile_the_kernels_last_callees(dof_count, cable_count)
     compiler.join()
+
+
+def compile_the_kernels_last_callees(dof_count: int, cable_count: int) -> None:
+    """Compile (or load) the small compiled functions that the kernel's typing reaches last — the motor
+    equations and envelope, the divergence check, the trace writer — with the argument types the kernel gives them (floats,
+    int64 slots, C-contiguous float64 vectors). The fork compiling the kernel then finds them in the cache, where
+    it would compile them one after another on its critical path: this process is idle once its checks are done,
+    which for the ICaSbot is before the fork gets there (its first run about 0.4 s shorter). Where the fork got
+    there first, they load here from the cache instead."""
+    import numpy as np
+
+    from cablebot_cli.kernel_arrays import trace_width
+    from cablebot_cli.robot.motors import (
+        cable_tension,
+        envelope_usage,
+        torque_envelope,
+        torque_for_tension,
+        winding_speed,
+    )
+    from cablebot_cli.step_monitors import divergence_event, record_sample
+
+    cable_tension(0.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+    torque_for_tension(0.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+    winding_speed(0.0, 1.0)
+    torque_envelope(0.0, 1.0, 1.0, True)
+    envelope_usage(0.0, -1.0, 1.0)
+    divergence_event(True, 0, 0.5, 1.0, -1, 0.0, 1.0, 1.0, 2.0)
+    dof_vector, cable_vector = np.zeros(dof_count), np.zeros(cable_count)
+    record_sample(
+        np.zeros(trace_width(dof_count, cable_count)), np.zeros(2 * dof_count), dof_vector, cable_vector,
+        cable_vector, cable_vector, cable_vector, cable_vector, cable_vector, 0.0,
+    )
 
 
 def _release_the_forks() -> None:

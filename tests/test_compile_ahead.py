@@ -2,6 +2,7 @@
 the run it serves gives the numbers a warm-cache run gives, and no process of it outlives the command, even one
 ended by a signal. The end-to-end tests use a cache directory of their own, so they pay a real first compile."""
 
+import json
 import multiprocessing
 import os
 import signal
@@ -182,7 +183,8 @@ def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compile
 
 def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatch):
     """Where this process's checks never compiled the stages, its wait for the fork's kernel first releases the
-    fork, which then compiles them itself instead of waiting out its limit."""
+    fork, which then compiles them itself instead of waiting out its limit; while the fork still runs, this
+    process compiles the kernel's last callees before it waits."""
     events = []
 
     class Word:
@@ -190,10 +192,59 @@ def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatc
             events.append("set")
 
     class Compiler:
+        def __init__(self, running: bool) -> None:
+            self.running = running
+
+        def is_alive(self) -> bool:
+            return self.running
+
         def join(self) -> None:
             events.append("join")
 
+    monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(sizes))
     monkeypatch.setattr(ahead, "_stages_ready", [Word()])
-    ahead._join(Compiler())
-    assert events == ["set", "join"]
+    ahead._join(Compiler(running=True), 6, 8)
+    assert events == ["set", (6, 8), "join"]
+    events.clear()
+    ahead._join(Compiler(running=False), 6, 8)
+    assert events == ["join"]
     assert ahead._stages_ready == []
+
+
+_KERNEL_AFTER_ITS_CALLEES = """
+import dataclasses, json, sys
+from numba.core import event
+from cablebot_cli.compile_ahead import compile_the_kernels_last_callees
+from cablebot_cli.scenario import load_scenario
+from cablebot_cli.simulator import prepare, run_payloads
+
+scenario = load_scenario(sys.argv[1])
+compile_the_kernels_last_callees(scenario.robot_class.dof_count, scenario.robot.cable_count)
+compiled = []
+
+class Compiles(event.Listener):
+    def on_start(self, data):
+        dispatcher = (data.data or {}).get("dispatcher")
+        compiled.append(getattr(getattr(dispatcher, "py_func", None), "__name__", ""))
+
+    def on_end(self, data):
+        pass
+
+with event.install_listener("numba:compile", Compiles()):
+    prepared = dataclasses.replace(prepare(scenario, check_start=False), n_steps=0)
+    run_payloads(prepared, [0.0], record=False, threads=1)
+print(json.dumps(compiled))
+"""
+
+
+def test_the_callees_compiled_beside_the_fork_are_the_ones_the_kernel_calls(tmp_path):
+    """`compile_the_kernels_last_callees` helps only if it compiles the very signatures the kernel's typing asks
+    for: in a fresh cache, with them compiled first, the kernel's compile compiles none of them again (it loads
+    them). The planar point, the smallest kernel, with its own sizes."""
+    environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(tmp_path)}
+    result = subprocess.run([sys.executable, "-c", _KERNEL_AFTER_ITS_CALLEES, str(PLANAR_POINT)], env=environment,
+                            capture_output=True, text=True, check=True)
+    compiled = json.loads(result.stdout.splitlines()[-1])
+    callees = {"cable_tension", "torque_for_tension", "winding_speed", "torque_envelope", "envelope_usage",
+               "divergence_event", "record_sample"}
+    assert "_integrate_one" in compiled and not callees & set(compiled), compiled
