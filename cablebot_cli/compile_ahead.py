@@ -10,7 +10,9 @@ kernel compiles here as before. Either way the numbers are the same: the cache h
 
 The two processes meet in the tension distribution (more cables than DOFs), which both compile: its
 bound-active stages are this process's to compile first (`compile_what_the_fork_waits_for`), and the fork waits
-for them rather than compiling them a second time.
+for them rather than compiling them a second time. And once its checks are done, while it waits, this process
+compiles the small functions that the fork's typing of the kernel reaches last, which the fork then loads
+(`compile_the_kernels_last_callees`).
 """
 
 from __future__ import annotations
