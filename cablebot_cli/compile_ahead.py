@@ -72,11 +72,11 @@ def _join(compiler: BaseProcess, dof_count: int, cable_count: int) -> None:
 
 def compile_the_kernels_last_callees(dof_count: int, cable_count: int) -> None:
     """Compile (or load) the small compiled functions that the kernel's typing reaches last — the motor
-    equations and envelope, the divergence check, the trace writer — with the argument types the kernel gives them (floats,
-    int64 slots, C-contiguous float64 vectors). The fork compiling the kernel then finds them in the cache, where
-    it would compile them one after another on its critical path: this process is idle once its checks are done,
-    which for the ICaSbot is before the fork gets there (its first run about 0.4 s shorter). Where the fork got
-    there first, they load here from the cache instead."""
+    equations and envelope, the divergence check, the trace writer — with the argument types the kernel gives
+    them (floats, int64 slots, C-contiguous float64 vectors). The fork compiling the kernel then finds them in the
+    cache, where it would compile them one after another on its critical path: this process is idle once its
+    checks are done, which for the ICaSbot is before the fork gets there (0.5 s of the fork's compile timeline).
+    Where the fork got there first, they load here from the cache instead."""
     import numpy as np
 
     from cablebot_cli.kernel_arrays import trace_width
