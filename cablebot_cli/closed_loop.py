@@ -13,6 +13,7 @@ Batch axis: element b carries payload b (its own plant mass/inertia and controll
 slices of the batch run in parallel on the cores.
 """
 
+import itertools
 import os
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor, wait
@@ -378,8 +379,9 @@ def integrate_batch(
     """Integrate B closed loops, filling `out` (allocate it with `allocate_output`), on `threads` threads
     (default: one per core), each running its share of the batch in compiled code without the GIL.
 
-    Thread k takes elements k, k + threads, …: in a DLCC grid the light (feasible, full-length) and heavy
-    (infeasible, stopped early) payloads sit at opposite ends of the batch, and interleaving balances them.
+    Each thread claims the next element not yet claimed, in batch order, until none is left: runs that stop
+    early (a DLCC grid's heavy, infeasible payloads, at the end of the batch) leave a thread free for the next
+    run rather than idle behind a fixed share.
     `on_progress(steps_done, steps_in_all)` is called from the calling thread about every PROGRESS_INTERVAL_S
     while the batch runs, and once at its end.
 
@@ -404,19 +406,21 @@ def integrate_batch(
          distribution, *sizes)
     )
 
-    def run_share(first: int) -> None:
+    claims = itertools.count()  # next() on it is one C call, atomic under the GIL: no element is run twice
+
+    def run_share() -> None:
         # One kernel call per element, from Python: the kernel is then the only compiled entry point (a compiled
         # loop over the share would be a second one, re-optimising and re-emitting all of the kernel's code at
         # its first compile), and a call costs microseconds beside a run's milliseconds. The threads share the
         # read-only inputs: private copies cost 3.5 ms a batch and gained nothing measurable (best of 15: batch
         # of 32, 326 ms copied and 323 ms shared; 8-cable batch of 8, 148 and 139 ms).
-        for element in range(first, batch_size, threads):
+        while (element := next(claims)) < batch_size:
             kernel(element, initial_state[element], n_steps, *inputs,
                    *(values[element] for values in masses), record_every, out, distribution, *sizes)
     if threads == 1 and on_progress is None:
-        run_share(0)
+        run_share()
         return
-    shares = [_kernel_threads(threads).submit(run_share, first) for first in range(threads)]
+    shares = [_kernel_threads(threads).submit(run_share) for _ in range(threads)]
     steps_in_all = batch_size * n_steps
     while wait(shares, timeout=PROGRESS_INTERVAL_S).not_done:
         if on_progress is not None:

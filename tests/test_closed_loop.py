@@ -119,6 +119,36 @@ def test_a_batch_of_payloads_gives_the_same_numbers_as_separate_runs():
         np.testing.assert_array_equal(batched.monitors.max_torque_ratio, single.monitors.max_torque_ratio)
 
 
+def test_threads_claim_every_element_once_however_long_its_run(monkeypatch):
+    """Two threads claiming elements as they finish: with runs that stop early (heavy payloads against a tight
+    error bound) mixed with full ones, every element is run exactly once and gets its one-payload numbers."""
+    from cablebot_cli import closed_loop
+
+    prepared = prepare(load_scenario(CIRCLE, ["controller.model_mass=nominal", "limits.position_error=0.1"]))
+    payloads = [0.0, 12.0, 1.0, 15.0, 18.0, 2.0, 20.0]
+    claimed: list[int] = []
+    compiled = closed_loop._specialised_kernel
+
+    def counting_kernel(arguments: tuple):
+        kernel = compiled(arguments)
+
+        def run(element: int, *rest) -> None:
+            claimed.append(element)
+            kernel(element, *rest)
+        return run
+    monkeypatch.setattr(closed_loop, "_specialised_kernel", counting_kernel)
+    batch = run_payloads(prepared, payloads, record=False, stop_on_violation=True, threads=2)
+    assert sorted(claimed) == list(range(len(payloads)))
+    monkeypatch.undo()
+    end_times = set()
+    for payload, batched in zip(payloads, batch):
+        (single,) = run_payloads(prepared, [payload], record=False, stop_on_violation=True)
+        assert (batched.monitors.status, batched.monitors.end_time) == (single.monitors.status, single.monitors.end_time)
+        assert batched.monitors.max_position_error == single.monitors.max_position_error
+        end_times.add(single.monitors.end_time)
+    assert len(end_times) >= 3  # the runs do end at different times: the claims were uneven
+
+
 def test_progress_reports_every_step_once_and_changes_nothing():
     """`on_progress` sees the steps of the whole batch, never decreasing, ending at B·N; the runs are bitwise those
     without it (the kernel only publishes its step count)."""
