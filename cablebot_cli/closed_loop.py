@@ -65,7 +65,7 @@ from cablebot_cli.step_monitors import (
     store_extremes,
     track_cable_extremes,
 )
-from cablebot_cli.unowned import keep_alive, unowned
+from cablebot_cli.unowned import keep_alive, stack_empty, stack_zeros, unowned
 
 PROGRESS_STRIDE = 1024
 """Steps between the kernel's updates of `BatchOutput.steps_done`, which a waiting thread reads for progress."""
@@ -96,8 +96,9 @@ def _integrate_one(
 
     The RK4 stages are evaluated here rather than in a function of their own, and every array is a local of
     this function: a call, or a read of an array out of a tuple, costs an atomic reference-count pair per array
-    (jit.py), and the stage runs 4·n_steps times with about 70 of them. The arrays the stage uses are unowned
-    views (unowned.py), so the inlined helpers' array arguments are not counted either.
+    (jit.py), and the stage runs 4·n_steps times with about 70 of them. The arrays the stage uses are on the
+    kernel's stack or unowned views of heap arrays (unowned.py), so the inlined helpers' array arguments are not
+    counted either.
     """
     robot, controller, limits, excitation, out = (
         unowned(robot), unowned(controller), unowned(limits), unowned(excitation), unowned(out)
@@ -125,60 +126,52 @@ def _integrate_one(
     same_inertia = plant_inertia[0] == model_inertia[0] and plant_inertia[1] == model_inertia[1] \
         and plant_inertia[2] == model_inertia[2]
 
-    # The stage's buffers, at the kernel's constant sizes so that their loops unroll. The stage's X and Ẋ have
-    # arrays of their own: views of the state vector cost a reference-count pair each per stage while the buffers
-    # were counted (before the unowned views below).
-    state = initial_state.copy()
-    pose, velocity = np.empty(dof_count), np.empty(dof_count)
-    slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4, rows [Ẋ, Ẍ]
-    full_pose, full_velocity = np.zeros(6), np.zeros(6)  # X, Ẋ with the coordinates the class lacks at zero
-    rotation, rate_matrix, rate_matrix_dot = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3))
-    lengths, jacobian = np.empty(cable_count), np.empty((cable_count, dof_count))  # q (m,), S_j (m, n)
-    jacobian_rate_term, cable_speed = np.empty(cable_count), np.empty(cable_count)  # Ṡ_jẊ, q̇ = S_jẊ
-    error, error_rate = np.empty(dof_count), np.empty(dof_count)  # e = X − X_d, ė
-    surface, command = np.empty(dof_count), np.empty(dof_count)  # s, the commanded Ẍ
-    full_mass_matrix, full_bias = np.empty((6, 6)), np.empty(6)  # D, the bias of the 6-DOF body
-    model_mass_matrix, model_bias = np.empty((dof_count, dof_count)), np.empty(dof_count)  # the controller's
-    plant_mass_matrix, plant_bias = np.empty((dof_count, dof_count)), np.empty(dof_count)  # the plant's
+    # The stage's buffers, at the kernel's constant sizes so that their loops unroll, on the kernel's stack
+    # (unowned.py): no allocation, no reference count, and the optimiser keeps what it can in registers. The
+    # stage's X and Ẋ have arrays of their own rather than being views of the state vector.
+    float64, int64 = np.float64, np.int64
+    pose, velocity = stack_empty(dof_count, float64), stack_empty(dof_count, float64)
+    # X, Ẋ with the coordinates the class lacks at zero
+    full_pose, full_velocity = stack_zeros(6, float64), stack_zeros(6, float64)
+    rotation, rate_matrix = stack_empty((3, 3), float64), stack_empty((3, 3), float64)
+    rate_matrix_dot = stack_empty((3, 3), float64)
+    lengths, jacobian = stack_empty(cable_count, float64), stack_empty((cable_count, dof_count), float64)  # q, S_j
+    # Ṡ_jẊ and q̇ = S_jẊ (m,)
+    jacobian_rate_term, cable_speed = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    error, error_rate = stack_empty(dof_count, float64), stack_empty(dof_count, float64)  # e = X − X_d, ė
+    surface, command = stack_empty(dof_count, float64), stack_empty(dof_count, float64)  # s, the commanded Ẍ
+    full_mass_matrix, full_bias = stack_empty((6, 6), float64), stack_empty(6, float64)  # D, the 6-DOF body's bias
+    # The controller's model's and the plant's mass matrices and biases
+    model_mass_matrix, model_bias = stack_empty((dof_count, dof_count), float64), stack_empty(dof_count, float64)
+    plant_mass_matrix, plant_bias = stack_empty((dof_count, dof_count), float64), stack_empty(dof_count, float64)
     # LU of S_jᵀ (m = n) or of S_jᵀS_j (m > n, for the condition number), and S_jᵀS_j.
-    transposed_factors, pivots = np.empty((dof_count, dof_count)), np.empty(dof_count, dtype=np.int64)
-    gram, scratch = np.empty((dof_count, dof_count)), np.empty(dof_count)
-    model_tension, torque, applied_torque = np.empty(cable_count), np.empty(cable_count), np.empty(cable_count)
-    coupled_mass_matrix, acceleration = np.empty((dof_count, dof_count)), np.empty(dof_count)
-    reflected_mass, drum_load = np.empty(cable_count), np.empty(cable_count)
-    generalised_force, commanded_cable_acceleration = np.empty(dof_count), np.empty(cable_count)
-    tension_lower, tension_upper = np.empty(cable_count), np.empty(cable_count)
-    distribution_outcome = np.zeros(3, dtype=np.int64)  # feasible (1/0), binding cable, smc.BOUND_FROM_*
+    transposed_factors, pivots = stack_empty((dof_count, dof_count), float64), stack_empty(dof_count, int64)
+    gram, scratch = stack_empty((dof_count, dof_count), float64), stack_empty(dof_count, float64)
+    model_tension, torque = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    applied_torque = stack_empty(cable_count, float64)
+    coupled_mass_matrix, acceleration = stack_empty((dof_count, dof_count), float64), stack_empty(dof_count, float64)
+    reflected_mass, drum_load = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    generalised_force = stack_empty(dof_count, float64)
+    commanded_cable_acceleration = stack_empty(cable_count, float64)
+    tension_lower, tension_upper = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    distribution_outcome = stack_zeros(3, int64)  # feasible (1/0), binding cable, smc.BOUND_FROM_*
+    tension, speed = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    lower, upper = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    # Sized at run time (2n is not a literal to the compiler) or by a helper, these stay on the heap, owned by
+    # `heap_buffers` until the run ends (keep_alive below); the stage uses their unowned views.
+    state = initial_state.copy()
+    slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4, rows [Ẋ, Ẍ]
     distribution_work = distribution
     if distribution is not None:
         # This run's own buffers at the kernel's constant sizes (the argument only selects the compiled variant).
         distribution_work = new_distribution_workspace(dof_count)
-    tension, speed = np.empty(cable_count), np.empty(cable_count)
-    lower, upper = np.empty(cable_count), np.empty(cable_count)
-    # The buffers stay owned by `stage_buffers` until the run ends (keep_alive below); the stage uses their views.
-    stage_buffers = (
-        state, pose, velocity, slopes, full_pose, full_velocity, rotation, rate_matrix, rate_matrix_dot, lengths,
-        jacobian, jacobian_rate_term, cable_speed, error, error_rate, surface, command, full_mass_matrix, full_bias,
-        model_mass_matrix, model_bias, plant_mass_matrix, plant_bias, transposed_factors, pivots, gram, scratch,
-        model_tension, torque, applied_torque, coupled_mass_matrix, acceleration, reflected_mass, drum_load,
-        generalised_force, commanded_cable_acceleration, tension_lower, tension_upper, distribution_outcome,
-        distribution_work, tension, speed, lower, upper,
-    )
-    (
-        state, pose, velocity, slopes, full_pose, full_velocity, rotation, rate_matrix, rate_matrix_dot, lengths,
-        jacobian, jacobian_rate_term, cable_speed, error, error_rate, surface, command, full_mass_matrix, full_bias,
-        model_mass_matrix, model_bias, plant_mass_matrix, plant_bias, transposed_factors, pivots, gram, scratch,
-        model_tension, torque, applied_torque, coupled_mass_matrix, acceleration, reflected_mass, drum_load,
-        generalised_force, commanded_cable_acceleration, tension_lower, tension_upper, distribution_outcome,
-        distribution_work, tension, speed, lower, upper,
-    ) = unowned(stage_buffers)
+    heap_buffers = (state, slopes, distribution_work)
+    state, slopes, distribution_work = unowned(heap_buffers)
 
     # Running reductions, in this thread's own buffers: rows of `out` share cache lines between threads.
-    max_ratio, max_ratio_step = np.empty(cable_count), np.empty(cable_count, dtype=np.int64)
-    min_margin, min_tension = np.empty(cable_count), np.empty(cable_count)
-    max_tension, max_dof_error = np.empty(cable_count), np.zeros(dof_count)
-    reductions = (max_ratio, max_ratio_step, min_margin, min_tension, max_tension, max_dof_error)
-    max_ratio, max_ratio_step, min_margin, min_tension, max_tension, max_dof_error = unowned(reductions)
+    max_ratio, max_ratio_step = stack_empty(cable_count, float64), stack_empty(cable_count, int64)
+    min_margin, min_tension = stack_empty(cable_count, float64), stack_empty(cable_count, float64)
+    max_tension, max_dof_error = stack_empty(cable_count, float64), stack_zeros(dof_count, float64)
     reset_cable_extremes(max_ratio, max_ratio_step, min_margin, min_tension, max_tension)
     max_position_error, max_position_error_step = 0.0, -1
     max_orientation_error = sum_squared_error = max_condition = position_error = 0.0
@@ -341,7 +334,7 @@ def _integrate_one(
             out.steps_done[element] = step
 
     store_extremes(out, element, max_ratio, max_ratio_step, min_margin, min_tension, max_tension, max_dof_error)
-    keep_alive((stage_buffers, reductions))
+    keep_alive(heap_buffers)
     out.status[element] = status
     out.event_step[element] = event_step
     out.event_index[element] = event_index

@@ -1,4 +1,5 @@
-"""Array views that carry no reference count, for the closed loop's hot path.
+"""Arrays that carry no reference count, for the closed loop's hot path: views of arrays owned elsewhere, and
+arrays on the stack of the compiled function that makes them.
 
 numba counts the references to every array with atomic operations on the array's memory record (its meminfo):
 each time an array is assigned to a variable, it is counted up, and down when the variable dies. Inlined helpers
@@ -10,13 +11,24 @@ NRT_decref took 35 % of the compiled code's time (25 % for the ICaSbot).
 `unowned(value)` returns the same arrays with no memory record: numba's counting functions return at once for
 a null record, so the stage keeps its helpers and pays for no atomic operation. A view owns nothing: whatever
 owns the memory must outlive it. The kernel's inputs are owned by its caller for the whole call; the buffers the
-kernel allocates are kept alive by passing them to `keep_alive` after its last use of their views.
+kernel allocates on the heap are kept alive by passing them to `keep_alive` after its last use of their views.
+
+`stack_empty(shape, dtype)` and `stack_zeros(shape, dtype)` make an array of a compile-time shape in the stack
+frame of the compiled function that calls them, also with no memory record: no allocation, nothing to free, and
+the optimiser sees every access to memory nothing else can reach, so that it keeps small buffers in registers.
+Such an array lives until that function returns: it must not be returned or kept beyond the call (an inlined
+helper's call is its caller's, so a helper with `inline="always"` may make one for its caller). Each call site
+has one piece of stack, made once on entry to the function: a call inside a loop gives the same memory each
+time round, and the stack does not grow.
 """
 
 from typing import Any
 
+from llvmlite import ir
 from numba.core import cgutils, types
+from numba.core.errors import TypingError
 from numba.extending import intrinsic
+from numba.np.arrayobj import populate_array
 
 
 _MEMINFO, _PARENT = 0, 1
@@ -67,3 +79,62 @@ def keep_alive(typing_context: Any, owners: types.Type) -> Any:
         return context.get_dummy_value()
 
     return types.none(owners), codegen
+
+
+def _literal_shape(function: str, shape: types.Type) -> tuple[int, ...]:
+    """The dimensions of a stack array's shape: an integer or a tuple of integers known when compiling (literal
+    ints, or sizes the kernel has as literal types); anything else cannot size a stack frame."""
+    items = shape.types if isinstance(shape, types.BaseTuple) else (shape,)
+    if not items or not all(isinstance(item, types.IntegerLiteral) and item.literal_value >= 0 for item in items):
+        raise TypingError(
+            f"{function}: the shape must be a non-negative integer or a tuple of them known when compiling "
+            f"(a literal, or a size the function has as a literal type); got {shape}"
+        )
+    return tuple(item.literal_value for item in items)
+
+
+def _stack_array(function: str, shape: types.Type, dtype: types.Type, zero_fill: bool) -> Any:
+    """The typing and code of `stack_empty` / `stack_zeros`: a C-contiguous array of `dtype` (a NumPy scalar
+    type such as np.float64) on the caller's stack, filled with zeros at the call if `zero_fill`."""
+    dimensions = _literal_shape(function, shape)
+    if not isinstance(dtype, types.NumberClass):
+        raise TypingError(f"{function}: the dtype must be a NumPy number type such as np.float64; got {dtype}")
+    array_type = types.Array(dtype.dtype, len(dimensions), "C")
+
+    def codegen(context: Any, builder: Any, signature: Any, arguments: Any) -> Any:
+        element = context.get_data_type(array_type.dtype)
+        count = 1
+        for size in dimensions:
+            count *= size
+        # One LLVM array, so that the fill (once on entry, and at the call for `stack_zeros`) covers all of it.
+        storage = cgutils.alloca_once(builder, ir.ArrayType(element, count), zfill=zero_fill)
+        itemsize = context.get_abi_sizeof(element)
+        strides, stride = [], itemsize
+        for size in reversed(dimensions):
+            strides.insert(0, stride)
+            stride *= size
+        array = context.make_array(array_type)(context, builder)
+        populate_array(
+            array,
+            data=builder.bitcast(storage, element.as_pointer()),
+            shape=[context.get_constant(types.intp, size) for size in dimensions],
+            strides=[context.get_constant(types.intp, size) for size in strides],
+            itemsize=context.get_constant(types.intp, itemsize),
+            meminfo=None,
+        )
+        return array._getvalue()
+
+    return array_type(shape, dtype), codegen
+
+
+@intrinsic
+def stack_empty(typing_context: Any, shape: types.Type, dtype: types.Type) -> Any:
+    """A C-contiguous array of `shape` (known when compiling) and `dtype` on the calling function's stack, its
+    contents unspecified at the call (module docstring: how long it lives)."""
+    return _stack_array("stack_empty", shape, dtype, zero_fill=False)
+
+
+@intrinsic
+def stack_zeros(typing_context: Any, shape: types.Type, dtype: types.Type) -> Any:
+    """As `stack_empty`, filled with zeros at each call."""
+    return _stack_array("stack_zeros", shape, dtype, zero_fill=True)

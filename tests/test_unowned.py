@@ -1,5 +1,5 @@
-"""Unowned array views (unowned.py): the same memory without a reference count, and a kernel that frees what it
-allocates exactly once."""
+"""Arrays without a reference count (unowned.py): unowned views (the same memory as their owner's), arrays on the
+calling function's stack, and a kernel that frees what it allocates exactly once."""
 
 import json
 import os
@@ -12,7 +12,7 @@ import pytest
 from numba.core.errors import TypingError
 
 from cablebot_cli.jit import compiled
-from cablebot_cli.unowned import keep_alive, unowned
+from cablebot_cli.unowned import keep_alive, stack_empty, stack_zeros, unowned
 
 
 class _Pair(NamedTuple):
@@ -69,11 +69,80 @@ def test_values_numba_would_count_other_than_arrays_are_refused():
         _unowned_list([1.0, 2.0])
 
 
+@compiled
+def _stack_matrix_and_zeros() -> tuple:
+    matrix = stack_empty((2, 3), np.float64)
+    for row in range(2):
+        for column in range(3):
+            matrix[row, column] = 10.0 * row + column
+    zeros_each_time = True
+    for round_number in range(3):
+        counts = stack_zeros(4, np.int64)  # the same memory each round, filled with zeros at each call
+        for index in range(4):
+            zeros_each_time = zeros_each_time and counts[index] == 0
+            counts[index] = round_number + 1
+    return matrix.copy(), matrix.strides, matrix.flags.c_contiguous, counts.copy(), zeros_each_time
+
+
+@compiled
+def _stack_array_of_runtime_size(size: int) -> float:
+    return stack_empty(size, np.float64).sum()
+
+
+def test_a_stack_array_has_its_shape_strides_and_dtype_and_zeros_are_zeros_at_each_call():
+    matrix, strides, c_contiguous, counts, zeros_each_time = _stack_matrix_and_zeros()
+    np.testing.assert_array_equal(matrix, 10.0 * np.arange(2)[:, None] + np.arange(3))
+    assert matrix.dtype == np.float64 and strides == (24, 8) and c_contiguous
+    assert counts.dtype == np.int64
+    np.testing.assert_array_equal(counts, [3, 3, 3, 3])
+    assert zeros_each_time
+
+
+def test_a_stack_array_needs_a_shape_known_when_compiling():
+    with pytest.raises(TypingError, match="stack_empty: the shape must be"):
+        _stack_array_of_runtime_size(3)
+
+
+_STACK_IN_A_LOOP = """
+import numpy as np
+from numba import njit  # not the package's `compiled`: code from -c has no file to cache against
+from cablebot_cli.unowned import stack_empty
+
+@njit
+def total(rounds):
+    # 8 KiB a round: 8 GiB of stack if each call took new stack, where the stack is 8 MiB.
+    total = 0.0
+    for round_number in range(rounds):
+        values = stack_empty(1024, np.float64)
+        for index in range(1024):
+            values[index] = round_number + index
+        total += values[round_number % 1024]
+    return total
+
+rounds = 1_000_000
+print(total(rounds) == sum(float(r + r % 1024) for r in range(rounds)))
+"""
+
+
+def test_a_stack_array_made_in_a_loop_takes_its_stack_once():
+    """The piece of stack is made on entry to the function, not at each call: a million calls in a loop run in
+    the 8 MiB a thread has (a crash otherwise, hence the separate process)."""
+    result = subprocess.run([sys.executable, "-c", _STACK_IN_A_LOOP], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "True"
+
+
 _ALLOCATIONS = """
 import json
+import numpy as np
 from numba.core.runtime import rtsys
+from cablebot_cli.kernel_arrays import allocate_output
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
+
+def arrays_in(value):
+    if isinstance(value, np.ndarray):
+        return 1
+    return sum(map(arrays_in, value)) if isinstance(value, tuple) else 0
 
 counts = {}
 for name in ("icasbot_circle", "spatial_8cable_move"):
@@ -83,22 +152,30 @@ for name in ("icasbot_circle", "spatial_8cable_move"):
     before = rtsys.get_allocation_stats()
     run_payloads(prepared, [0.0, 0.5, 1.0], record=True, threads=2)
     after = rtsys.get_allocation_stats()
+    # A kernel call's array arguments: X(0), the input tuples, the plant's and the model's inertia, the output.
+    output = allocate_output(1, prepared.n_steps, 1, prepared.dof_count, prepared.cable_count)
+    arguments = (prepared.initial_state, prepared.robot, prepared.controller, prepared.limits, prepared.excitation,
+                 np.zeros(3), np.zeros(3), output)
     counts[name] = [after.alloc - before.alloc, after.free - before.free, after.mi_alloc - before.mi_alloc,
-                    after.mi_free - before.mi_free]
+                    after.mi_free - before.mi_free, arrays_in(arguments)]
 print(json.dumps(counts))
 """
 
 
-def test_the_kernel_frees_every_buffer_it_allocates_once():
-    """With NRT statistics on, a batch of runs allocates and frees the same number of blocks: the stage's
-    buffers outlive their unowned views (a buffer freed early would still be freed once, but a view used after
-    it would read freed memory: the fingerprints of benchmarks/kernel.py and the check baselines catch that) and
-    none is freed twice or leaked."""
+def test_the_kernel_frees_every_buffer_it_allocates_once_and_keeps_its_stage_buffers_on_its_stack():
+    """With NRT statistics on, a batch of runs allocates and frees the same number of blocks: the heap buffers
+    outlive their unowned views (a buffer freed early would still be freed once, but a view used after it would
+    read freed memory: the fingerprints of benchmarks/kernel.py and the check baselines catch that) and none is
+    freed twice or leaked. An ICaSbot run allocates a block for each array argument (numba gives each one a
+    memory record) and two buffers, the state and the RK4 slopes: the stage's other 47 are on the stack (with
+    them on the heap, 96 blocks a run)."""
     environment = dict(os.environ, NUMBA_NRT_STATS="1")
     result = subprocess.run(
         [sys.executable, "-c", _ALLOCATIONS], capture_output=True, text=True, env=environment, check=True
     )
     counts = json.loads(result.stdout)
-    for name, (allocated, freed, records_allocated, records_freed) in counts.items():
-        assert allocated > 3 * 40 and allocated == freed, (name, counts)  # ≥ 40 buffers a run
+    for name, (allocated, freed, records_allocated, records_freed, _) in counts.items():
+        assert allocated > 0 and allocated == freed, (name, counts)
         assert records_allocated == records_freed, (name, counts)
+    allocated, *_, array_arguments = counts["icasbot_circle"]
+    assert allocated == 3 * (array_arguments + 2), counts
