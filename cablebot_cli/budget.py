@@ -64,12 +64,12 @@ def grid_bytes_per_step(dof_count: int, cable_count: int) -> float:
 
 
 def record_bytes_per_sample(dof_count: int, cable_count: int) -> float:
-    """Peak bytes per recorded sample of one run for n DOFs and m cables: the kernel's trace row, what the
-    recording computes from it (its time, X_d, Ẋ_d, Ẍ_d and the error: 1 + 4n; the applied torque: m), and the
-    contiguous copy of a per-cable channel that h5py makes to write it (m). X_d, Ẋ_d, Ẍ_d are copies only when a
-    run ends off the `record_every` stride (views of the grid otherwise, always with `record_every` 1): the count
-    takes the copies, and errs high by 3n columns for the others."""
-    columns = trace_width(dof_count, cable_count) + 1 + 4 * dof_count + 2 * cable_count
+    """Peak bytes per recorded sample of one run for n DOFs and m cables: the kernel's trace row (the error and
+    the applied torque among its channels), what the recording computes from it (its time, X_d, Ẋ_d, Ẍ_d: 1 + 3n),
+    and the contiguous copy of a per-cable channel that h5py makes to write it (m). X_d, Ẋ_d, Ẍ_d are copies only
+    when a run ends off the `record_every` stride (views of the grid otherwise, always with `record_every` 1): the
+    count takes the copies, and errs high by 3n columns for the others."""
+    columns = trace_width(dof_count, cable_count) + 1 + 3 * dof_count + cable_count
     return MEMORY_MARGIN * _FLOAT_BYTES * columns
 
 

@@ -290,8 +290,8 @@ def _integrate_one(
                 diverged, step, divergence_index, divergence_value, 0
             )
             if recording:
-                record_sample(out.trace[element, n_recorded], state, surface, torque, tension, speed, lengths,
-                              upper, lower, condition)
+                record_sample(out.trace[element, n_recorded], state, surface, error, torque, applied_torque, tension,
+                              speed, lengths, upper, lower, condition)
                 n_recorded += 1
             break
 
@@ -325,8 +325,8 @@ def _integrate_one(
         stop_now = violation != STATUS_COMPLETED and limits.stop_on_violation
         # The sample where the run ends is always kept, so a recording ends where the run did.
         if recording and (step % record_every == 0 or stop_now or step == n_steps):
-            record_sample(out.trace[element, n_recorded], state, surface, torque, tension, speed, lengths,
-                          upper, lower, condition)
+            record_sample(out.trace[element, n_recorded], state, surface, error, torque, applied_torque, tension,
+                          speed, lengths, upper, lower, condition)
             n_recorded += 1
         if stop_now or step == n_steps:
             break

@@ -97,8 +97,8 @@ def compile_the_kernels_last_callees(dof_count: int, cable_count: int) -> None:
     divergence_event(True, 0, 0.5, 1.0, -1, 0.0, 1.0, 1.0, 2.0)
     dof_vector, cable_vector = np.zeros(dof_count), np.zeros(cable_count)
     record_sample(
-        np.zeros(trace_width(dof_count, cable_count)), np.zeros(2 * dof_count), dof_vector, cable_vector,
-        cable_vector, cable_vector, cable_vector, cable_vector, cable_vector, 0.0,
+        np.zeros(trace_width(dof_count, cable_count)), np.zeros(2 * dof_count), dof_vector, dof_vector,
+        cable_vector, cable_vector, cable_vector, cable_vector, cable_vector, cable_vector, cable_vector, 0.0,
     )
 
 

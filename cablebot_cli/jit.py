@@ -33,7 +33,12 @@ the 8-cable robot). What was left came from the inlined helpers themselves: each
 is an assignment numba counts, some 70 atomic operations per stage of the 8-cable robot, still a third of its
 compiled time. The kernel now runs on unowned views of its arrays (unowned.py), which numba does not count
 (CPU per run, benchmarks/kernel.py back to back, the same fingerprints: ICaSbot 20.0 -> 16.4 ms, 8-cable 33.8 ->
-24.5 ms, planar point 13.7 -> 6.7 ms), at some cost to the first compile (README, Kernel speed).
+24.5 ms, planar point 13.7 -> 6.7 ms), at some cost to the first compile (README, Kernel speed). Its
+fixed-size buffers are arrays on its own stack (unowned.stack_empty): no allocation, and LLVM keeps what it can
+of them in registers (CPU per run, best of two back to back: ICaSbot 16.0 -> 14.7 ms, 8-cable 24.4 -> 20.8 ms,
+planar point 6.6 -> 5.5 ms). A product that went through one of them to a sum may then fuse with it into one
+multiply-add, which `contract` allows: the ICaSbot's numbers changed in their last bits (with contraction off,
+the kernels before and after agree bit for bit).
 
 What inlining costs at the first compile: numba inlines a function by deep-copying its IR, block by block
 with the whole scope each time, and then re-analyses the caller, so a large inlined callee costs far more than

@@ -397,7 +397,9 @@ def _recorded_steps(end_step: int, record_every: int, n_samples: int) -> np.ndar
 
 
 def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, record_every: int) -> Recording:
-    """The element's time series: views into the kernel's trace (no copies), plus what follows from them."""
+    """The element's time series: views into the kernel's trace (the error and the applied torque among its
+    channels, written by the kernel from the values its stage used) and into the sampled reference; only the
+    times are computed here."""
     n_samples = int(output.trace_length[element])
     trace = output.trace[element, :n_samples]
     end_step = int(output.end_step[element])
@@ -411,19 +413,17 @@ def _recording(output: BatchOutput, element: int, prepared: PreparedSimulation, 
     def channel(name: str) -> np.ndarray:
         return trace_channel(trace, name, prepared.dof_count, prepared.cable_count)
 
-    pose = channel("pose")
-    torque = channel("torque")
     return Recording(
         time=steps * prepared.time_step,
-        pose=pose,
+        pose=channel("pose"),
         velocity=channel("velocity"),
         reference_pose=excitation.reference_pose[grid_rows],
         reference_velocity=excitation.reference_velocity[grid_rows],
         reference_acceleration=excitation.reference_acceleration[grid_rows],
-        error=pose - excitation.reference_pose[grid_rows],
+        error=channel("error"),
         sliding_surface=channel("surface"),
-        motor_torque=torque,
-        motor_torque_applied=torque + excitation.disturbance_torque[grid_rows],
+        motor_torque=channel("torque"),
+        motor_torque_applied=channel("applied_torque"),
         motor_speed=channel("speed"),
         torque_upper=channel("upper"),
         torque_lower=channel("lower"),

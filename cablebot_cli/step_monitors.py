@@ -48,9 +48,9 @@ def redundant_jacobian_condition(
 
 
 @compiled
-def record_sample(trace_row: np.ndarray, state: np.ndarray, surface: np.ndarray, torque: np.ndarray,
-                  tension: np.ndarray, speed: np.ndarray, lengths: np.ndarray, upper: np.ndarray, lower: np.ndarray,
-                  condition: float) -> None:
+def record_sample(trace_row: np.ndarray, state: np.ndarray, surface: np.ndarray, error: np.ndarray,
+                  torque: np.ndarray, applied_torque: np.ndarray, tension: np.ndarray, speed: np.ndarray,
+                  lengths: np.ndarray, upper: np.ndarray, lower: np.ndarray, condition: float) -> None:
     """Write one sample in the column order of TRACE_CHANNELS."""
     dof_count = surface.shape[0]
     cable_count = torque.shape[0]
@@ -58,15 +58,17 @@ def record_sample(trace_row: np.ndarray, state: np.ndarray, surface: np.ndarray,
         trace_row[i] = state[i]
         trace_row[dof_count + i] = state[dof_count + i]
         trace_row[2 * dof_count + i] = surface[i]
-    column = 3 * dof_count
+        trace_row[3 * dof_count + i] = error[i]
+    column = 4 * dof_count
     for i in range(cable_count):
         trace_row[column + i] = torque[i]
-        trace_row[column + cable_count + i] = tension[i]
-        trace_row[column + 2 * cable_count + i] = speed[i]
-        trace_row[column + 3 * cable_count + i] = lengths[i]
-        trace_row[column + 4 * cable_count + i] = upper[i]
-        trace_row[column + 5 * cable_count + i] = lower[i]
-    trace_row[column + 6 * cable_count] = condition
+        trace_row[column + cable_count + i] = applied_torque[i]
+        trace_row[column + 2 * cable_count + i] = tension[i]
+        trace_row[column + 3 * cable_count + i] = speed[i]
+        trace_row[column + 4 * cable_count + i] = lengths[i]
+        trace_row[column + 5 * cable_count + i] = upper[i]
+        trace_row[column + 6 * cable_count + i] = lower[i]
+    trace_row[column + 7 * cable_count] = condition
 
 
 @compiled_inline

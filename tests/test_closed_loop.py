@@ -172,12 +172,15 @@ def test_progress_reports_every_step_once_and_changes_nothing():
     "overrides",
     [["simulation.record_every=4"],  # 8000 steps: every sample on the stride, the reference rows a slice
      ["simulation.record_every=7"],  # the last sample (step 8000) off the stride
-     ["simulation.record_every=4", "payload.mass=8.0", "limits.position_error=0.01"]],  # stops at step 51
-    ids=["evenly_spaced", "last_sample_off_the_stride", "stopped_early"],
+     ["simulation.record_every=4", "payload.mass=8.0", "limits.position_error=0.01"],  # stops at step 51
+     ["simulation.record_every=7", "disturbance.kind=motor_torque", "disturbance.amplitude=0.5",
+      "disturbance.frequency=5.0"]],  # a torque disturbance (Eq. 23) on top of the commanded torque
+    ids=["evenly_spaced", "last_sample_off_the_stride", "stopped_early", "disturbed"],
 )
 def test_the_recorded_reference_is_the_excitation_at_the_recorded_steps(overrides):
     """Whether the recording's reference columns are views (samples evenly spaced) or gathered rows, they hold
-    X_d, Ẋ_d, Ẍ_d and the disturbance of the half-step grid at each recorded step, row 2k for step k."""
+    X_d, Ẋ_d, Ẍ_d and the disturbance of the half-step grid at each recorded step, row 2k for step k; and the
+    error and the applied torque the kernel records are bit for bit X − X_d and τ_c + d at those rows."""
     prepared = prepare(load_scenario(CIRCLE, ["controller.model_mass=nominal", *overrides]))
     (run,) = run_payloads(prepared, [prepared.scenario.payload.mass], record=True, stop_on_violation=True)
     recording, excitation = run.recording, prepared.excitation

@@ -214,7 +214,8 @@ ROBOT_CLASSES = ["icasbot_circle.yaml", "spatial_8cable_move.yaml", "camera_4cab
 @pytest.mark.parametrize("file_name", ROBOT_CLASSES)
 def test_the_memory_estimate_counts_the_arrays_of_the_robots_size(file_name):
     """What the estimate counts is what the run allocates: the half-step grid that `prepare` keeps (X_d, Ẋ_d, Ẍ_d
-    and the two disturbances, n or m columns each) and the kernel's trace row of n DOFs and m cables."""
+    and the two disturbances, n or m columns each), the kernel's trace row of n DOFs and m cables and what the
+    recording makes of it."""
     from cablebot_cli.kernel_arrays import allocate_output
     from cablebot_cli.simulator import prepare
 
@@ -228,9 +229,11 @@ def test_the_memory_estimate_counts_the_arrays_of_the_robots_size(file_name):
     temporaries = 2 * 8 * (1 + 3 * 6)  # the time, and X_d, Ẋ_d, Ẍ_d on all six coordinates before a class keeps its n
     assert counted_grid == pytest.approx(kept_grid / steps + temporaries, rel=1e-3)
     trace_row = allocate_output(1, 10, 1, dof_count, cable_count).trace[0, 0].nbytes
-    assert trace_row == 8 * (3 * dof_count + 6 * cable_count + 1)
+    # X, Ẋ, s and e (n each); τ_c, τ_c + d, T, q̇, q and the envelope's two bounds (m each); the condition number
+    assert trace_row == 8 * (4 * dof_count + 7 * cable_count + 1)
     counted_sample = budget.record_bytes_per_sample(dof_count, cable_count) / budget.MEMORY_MARGIN
-    assert counted_sample == pytest.approx(trace_row + 8 * (1 + 4 * dof_count + 2 * cable_count), rel=1e-12)
+    # and what the recording adds: the times, X_d, Ẋ_d, Ẍ_d (n each), h5py's contiguous copy of a cable channel
+    assert counted_sample == pytest.approx(trace_row + 8 * (1 + 3 * dof_count + cable_count), rel=1e-12)
 
 
 _PEAK_SCRIPT = (
