@@ -10,9 +10,9 @@ kernel compiles here as before. Either way the numbers are the same: the cache h
 
 The two processes meet in the tension distribution (more cables than DOFs), which both compile: its
 bound-active stages are this process's to compile first (`compile_what_the_fork_waits_for`), and the fork waits
-for them rather than compiling them a second time. And once its checks are done, while it waits, this process
-compiles the small functions that the fork's typing of the kernel reaches last, which the fork then loads
-(`compile_the_kernels_last_callees`).
+for them rather than compiling them a second time. This process also compiles the small functions that the fork's
+typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`): right after
+those stages when there are any, else once its checks are done, while it waits for the fork.
 """
 
 from __future__ import annotations
@@ -108,12 +108,14 @@ def _release_the_forks() -> None:
     _stages_ready.clear()
 
 
-def compile_what_the_fork_waits_for() -> None:
+def compile_what_the_fork_waits_for(dof_count: int, cable_count: int) -> None:
     """Called just before this process's checks compile the start pose's statics, and with it the tension
     distribution of a robot with more cables than DOFs: compile first the distribution's bound-active stages
     (the least-squares fallback and the dual Newton iteration), which the fork compiling the kernel waits for and
-    then loads from the cache instead of compiling them too. The statics would compile them anyway; only the
-    order changes. Does nothing unless a fork waits."""
+    then loads from the cache instead of compiling them too, and then the kernel's last callees
+    (`compile_the_kernels_last_callees`): the fork reaches them about a second after the stages, well before
+    this process's statics end. The statics would compile all of it anyway; only the order changes. Does nothing
+    unless a fork waits."""
     if not _stages_ready:
         return
     from cablebot_cli.robot.distribution.quadratic import compile_bound_active_stages
@@ -122,6 +124,7 @@ def compile_what_the_fork_waits_for() -> None:
         compile_bound_active_stages()
     finally:
         _release_the_forks()
+    compile_the_kernels_last_callees(dof_count, cable_count)
 
 
 def can_fork_here() -> bool:

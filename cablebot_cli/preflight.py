@@ -94,7 +94,7 @@ def _start_statics_warnings(scenario: Scenario) -> list[str]:
     from cablebot_cli.statics import statics_of
     from cablebot_cli.summary import statics_verdict
 
-    compile_what_the_fork_waits_for()
+    compile_what_the_fork_waits_for(scenario.robot_class.dof_count, scenario.robot.cable_count)
     equilibrium = statics_of(scenario)
     if equilibrium.feasible:
         return []

@@ -147,7 +147,8 @@ def test_a_signal_during_the_first_compile_ends_the_background_compile_too(tmp_p
 
 def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compiled_them(monkeypatch):
     """In the fork, the bound-active stages' dispatchers wait for the parent's word before each compile (which
-    then loads what the parent cached); the parent compiles them in the order it says, then gives the word."""
+    then loads what the parent cached); the parent compiles them in the order it says, gives the word, and then
+    compiles the kernel's last callees, which the fork reaches next."""
     from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
     from cablebot_cli.robot.distribution.quadratic import _dual_newton_into, compile_bound_active_stages
 
@@ -173,12 +174,14 @@ def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compile
 
     events.clear()
     record_compiles()  # what the parent does
+    monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(("callees", *sizes)))
     monkeypatch.setattr(ahead, "_stages_ready", [Word()])
-    ahead.compile_what_the_fork_waits_for()
-    assert events == [("compile", "least_squares_fallback"), ("compile", "_dual_newton_into"), ("set",)]
+    ahead.compile_what_the_fork_waits_for(6, 8)
+    assert events == [("compile", "least_squares_fallback"), ("compile", "_dual_newton_into"), ("set",),
+                      ("callees", 6, 8)]
     assert ahead._stages_ready == []
-    ahead.compile_what_the_fork_waits_for()  # no fork waits: nothing to do
-    assert events[-1] == ("set",) and len(events) == 3
+    ahead.compile_what_the_fork_waits_for(6, 8)  # no fork waits: nothing to do
+    assert len(events) == 4
 
 
 def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatch):
