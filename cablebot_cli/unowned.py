@@ -22,6 +22,7 @@ has one piece of stack, made once on entry to the function: a call inside a loop
 time round, and the stack does not grow.
 """
 
+import math
 from typing import Any
 
 from llvmlite import ir
@@ -103,16 +104,10 @@ def _stack_array(function: str, shape: types.Type, dtype: types.Type, zero_fill:
 
     def codegen(context: Any, builder: Any, signature: Any, arguments: Any) -> Any:
         element = context.get_data_type(array_type.dtype)
-        count = 1
-        for size in dimensions:
-            count *= size
         # One LLVM array, so that the fill (once on entry, and at the call for `stack_zeros`) covers all of it.
-        storage = cgutils.alloca_once(builder, ir.ArrayType(element, count), zfill=zero_fill)
+        storage = cgutils.alloca_once(builder, ir.ArrayType(element, math.prod(dimensions)), zfill=zero_fill)
         itemsize = context.get_abi_sizeof(element)
-        strides, stride = [], itemsize
-        for size in reversed(dimensions):
-            strides.insert(0, stride)
-            stride *= size
+        strides = [itemsize * math.prod(dimensions[axis + 1 :]) for axis in range(len(dimensions))]  # C order
         array = context.make_array(array_type)(context, builder)
         populate_array(
             array,

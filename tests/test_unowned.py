@@ -98,9 +98,16 @@ def test_a_stack_array_has_its_shape_strides_and_dtype_and_zeros_are_zeros_at_ea
     assert zeros_each_time
 
 
-def test_a_stack_array_needs_a_shape_known_when_compiling():
+@compiled
+def _stack_array_of_a_value_for_a_dtype() -> float:
+    return stack_zeros(3, 1.0).sum()
+
+
+def test_a_stack_array_needs_a_shape_known_when_compiling_and_a_number_type():
     with pytest.raises(TypingError, match="stack_empty: the shape must be"):
         _stack_array_of_runtime_size(3)
+    with pytest.raises(TypingError, match="stack_zeros: the dtype must be a NumPy number type"):
+        _stack_array_of_a_value_for_a_dtype()
 
 
 _STACK_IN_A_LOOP = """
