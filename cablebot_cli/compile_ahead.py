@@ -12,7 +12,7 @@ The two processes meet in the tension distribution (more cables than DOFs), whic
 bound-active stages are this process's to compile first (`compile_what_the_fork_waits_for`), and the fork waits
 for them rather than compiling them a second time. This process also compiles the small functions that the fork's
 typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`): right after
-those stages when there are any, else once its checks are done, while it waits for the fork.
+those stages, or, with as many cables as DOFs, right before its statics.
 """
 
 from __future__ import annotations
@@ -114,16 +114,19 @@ def compile_what_the_fork_waits_for(dof_count: int, cable_count: int) -> None:
     (the least-squares fallback and the dual Newton iteration), which the fork compiling the kernel waits for and
     then loads from the cache instead of compiling them too, and then the kernel's last callees
     (`compile_the_kernels_last_callees`): the fork reaches them about a second after the stages, well before
-    this process's statics end. The statics would compile all of it anyway; only the order changes. Does nothing
-    unless a fork waits."""
-    if not _stages_ready:
+    this process's statics end. With as many cables as DOFs there are no stages, and the callees come first: the
+    fork reaches them while this process's statics compile (the ICaSbot's timeline: the statics ended 0.15 s
+    after the fork had started compiling the callees itself). The statics would compile all of it anyway; only
+    the order changes. Does nothing unless a fork compiles the kernel."""
+    if not any(compiler.is_alive() for compiler in _started):
         return
-    from cablebot_cli.robot.distribution.quadratic import compile_bound_active_stages
+    if _stages_ready:
+        from cablebot_cli.robot.distribution.quadratic import compile_bound_active_stages
 
-    try:
-        compile_bound_active_stages()
-    finally:
-        _release_the_forks()
+        try:
+            compile_bound_active_stages()
+        finally:
+            _release_the_forks()
     compile_the_kernels_last_callees(dof_count, cable_count)
 
 

@@ -176,12 +176,43 @@ def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compile
     record_compiles()  # what the parent does
     monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(("callees", *sizes)))
     monkeypatch.setattr(ahead, "_stages_ready", [Word()])
+    monkeypatch.setattr(ahead, "_started", [_Compiler(running=True)])
     ahead.compile_what_the_fork_waits_for(6, 8)
     assert events == [("compile", "least_squares_fallback"), ("compile", "_dual_newton_into"), ("set",),
                       ("callees", 6, 8)]
     assert ahead._stages_ready == []
-    ahead.compile_what_the_fork_waits_for(6, 8)  # no fork waits: nothing to do
-    assert len(events) == 4
+
+
+def test_with_as_many_cables_as_dofs_the_parent_compiles_only_the_kernels_last_callees_before_its_statics(
+    monkeypatch,
+):
+    """No fork waits for stages when m = n, but one still compiles the kernel: the parent compiles the kernel's
+    last callees before its statics, and nothing of the distribution. Without a running fork it compiles nothing
+    (the kernel is cached, or compiles in this process later)."""
+    events = []
+    monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(sizes))
+    monkeypatch.setattr(ahead, "_stages_ready", [])
+    monkeypatch.setattr(ahead, "_started", [_Compiler(running=True)])
+    ahead.compile_what_the_fork_waits_for(6, 6)
+    assert events == [(6, 6)]
+    for compilers in ([_Compiler(running=False)], []):
+        monkeypatch.setattr(ahead, "_started", compilers)
+        ahead.compile_what_the_fork_waits_for(6, 6)
+    assert events == [(6, 6)]
+
+
+class _Compiler:
+    """A stand-in for the fork's process: alive or not, and a join that records itself in `events`."""
+
+    def __init__(self, running: bool, events: list | None = None) -> None:
+        self.running = running
+        self.events = events
+
+    def is_alive(self) -> bool:
+        return self.running
+
+    def join(self) -> None:
+        self.events.append("join")
 
 
 def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatch):
@@ -194,22 +225,12 @@ def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatc
         def set(self) -> None:
             events.append("set")
 
-    class Compiler:
-        def __init__(self, running: bool) -> None:
-            self.running = running
-
-        def is_alive(self) -> bool:
-            return self.running
-
-        def join(self) -> None:
-            events.append("join")
-
     monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(sizes))
     monkeypatch.setattr(ahead, "_stages_ready", [Word()])
-    ahead._join(Compiler(running=True), 6, 8)
+    ahead._join(_Compiler(running=True, events=events), 6, 8)
     assert events == ["set", (6, 8), "join"]
     events.clear()
-    ahead._join(Compiler(running=False), 6, 8)
+    ahead._join(_Compiler(running=False, events=events), 6, 8)
     assert events == ["join"]
     assert ahead._stages_ready == []
 
