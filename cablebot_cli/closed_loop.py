@@ -94,11 +94,13 @@ def _integrate_one(
 ) -> None:
     """Integrate one batch element from t = 0 to n_steps·dt, with the monitors of docs/model.md §6 at every step.
 
-    The RK4 stages are evaluated here rather than in a function of their own, and every array is a local of
-    this function: a call, or a read of an array out of a tuple, costs an atomic reference-count pair per array
-    (jit.py), and the stage runs 4·n_steps times with about 70 of them. The arrays the stage uses are on the
-    kernel's stack or unowned views of heap arrays (unowned.py), so the inlined helpers' array arguments are not
-    counted either.
+    The RK4 stages are evaluated here rather than in a function of their own, for the first compile: numba
+    inlines a function by deep-copying its IR with everything it has inlined itself, and a stage helper
+    (inlined, taking the kernel's tuples and a tuple of its buffers) cost 10.5 s of the ICaSbot's first compile
+    (11.5 -> 22.8 s), also because it inlined both torque commands, m = n and the distribution, before numba
+    pruned the one this robot's size does not run. The arrays the stage uses are on the kernel's stack or
+    unowned views of heap arrays (unowned.py), whose reference counts the optimiser removes: the ICaSbot
+    kernel's optimised code keeps one call that counts up and three that count down, for its heap buffers.
     """
     robot, controller, limits, excitation, out = (
         unowned(robot), unowned(controller), unowned(limits), unowned(excitation), unowned(out)

@@ -2,8 +2,7 @@
 evaluates, the tracking errors there, and the copy of one body's rigid-body terms into another's buffers. The
 kinematics, the control law, the rigid-body terms and the plant live with their physics (`robot`, `controllers`).
 
-Every array is passed alone rather than in a tuple: inlined code counts a reference to every array of a tuple it
-is given, at every stage (jit.py). Not every piece of the stage can be a helper: see the kernel's comments.
+The stage itself is not a helper, for its first compile (the kernel's docstring), and its arrays are passed alone.
 """
 
 import numpy as np
