@@ -19,6 +19,7 @@ from cablebot_cli.results import (
     DLCC_FIRST_INFEASIBLE,
     DLCC_LAST_FEASIBLE,
     atomic_h5_file,
+    file_kind,
     read_result,
     write_run_group,
     write_simulation,
@@ -672,6 +673,26 @@ def test_reader_names_what_reads_a_study_tune_or_map_file(tmp_path, kind, reader
     assert message.startswith(f"{path} is a cablebot {kind} file (kind '{kind}'), not a simulation or DLCC result")
     assert reader in message and table in message and "`cablebot plot`" in message
     assert "layout_version" not in message
+
+
+def test_file_kind_is_the_root_kind_of_a_cablebot_file_and_none_for_anything_else(tmp_path, run, gains):
+    """What `cablebot plot` dispatches on: a result's kind, a study's (written by hand here), and None for a file
+    that is not HDF5, an HDF5 file without a kind, a truncated file and a path that is no file."""
+    result = write(tmp_path / "run.h5", run, gains)
+    study = tmp_path / "grid.h5"
+    with h5py.File(study, "w") as file:
+        file.attrs["kind"] = STUDY_KIND
+    no_kind = tmp_path / "plain.h5"
+    with h5py.File(no_kind, "w") as file:
+        file.create_dataset("x", data=np.zeros(3))
+    text = tmp_path / "notes.txt"
+    text.write_text("not a result\n")
+    truncated = tmp_path / "truncated.h5"
+    truncated.write_bytes(result.read_bytes()[:4096])
+
+    assert file_kind(result) == "simulation"
+    assert file_kind(str(study)) == STUDY_KIND
+    assert [file_kind(path) for path in (no_kind, text, truncated, tmp_path, tmp_path / "missing.h5")] == [None] * 5
 
 
 def test_dof_and_cable_axes_are_dimension_scales_that_xarray_labels(tmp_path, run, gains):

@@ -45,7 +45,7 @@ from cablebot_cli.results.layout import (
     LAYOUT_VERSION,
     RESULT_KINDS,
 )
-from cablebot_cli.results.reading import ResultFile, read_result
+from cablebot_cli.results.reading import ResultFile, file_kind, read_result
 from cablebot_cli.results.writing import (
     GainsLike,
     atomic_h5_file,
@@ -67,6 +67,7 @@ __all__ = [
     "RESULT_KINDS",
     "ResultFile",
     "atomic_h5_file",
+    "file_kind",
     "read_result",
     "write_dlcc",
     "write_gains_group",

@@ -31,6 +31,21 @@ from cablebot_cli.results.layout import (
 from cablebot_cli.summary import SummaryRow, summary_table_paths
 
 
+def file_kind(path: StrPath) -> str | None:
+    """The `kind` attribute at the root of the HDF5 file `path` ("simulation" or "dlcc" for a result, "study",
+    "tune", "map"), or None when `path` is no file, not HDF5 or too damaged to open: its reader then says what
+    is wrong with it."""
+    source = Path(path)
+    if not source.is_file() or not h5py.is_hdf5(source):
+        return None
+    try:
+        with h5py.File(source, "r") as file:
+            kind = file.attrs.get("kind")
+    except OSError:
+        return None
+    return kind if isinstance(kind, str) else None
+
+
 def _python_scalar(value: Any) -> Any:
     """numpy scalars (from attributes) as the matching Python scalar; other values unchanged."""
     return value.item() if isinstance(value, np.generic) else value

@@ -33,7 +33,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.output_set import OutputSet
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import FRAME_DESCRIPTION, write_summary_group
+from cablebot_cli.results import FRAME_DESCRIPTION, file_kind, write_summary_group
 from cablebot_cli.results.layout import CABLE_SCALE, UNIT_SUFFIX
 from cablebot_cli.studies.maps import MAP_SUFFIX, MapResult, WorkspaceMap
 from cablebot_cli.summary import SummaryRow, summary_table_paths, write_summary_tables
@@ -137,14 +137,7 @@ class MapFile:
 
 def is_map_file(path: StrPath) -> bool:
     """Whether `path` is an HDF5 file of kind "map"."""
-    source = Path(path)
-    if not source.is_file() or not h5py.is_hdf5(source):
-        return False
-    try:
-        with h5py.File(source, "r") as file:
-            return file.attrs.get("kind") == MAP_KIND
-    except OSError:  # truncated or damaged: not this kind; the result reader says what is wrong with it
-        return False
+    return file_kind(path) == MAP_KIND
 
 
 def read_map_file(path: StrPath) -> MapFile:

@@ -44,7 +44,7 @@ from cablebot_cli import __version__
 from cablebot_cli.errors import InputError, missing_extra
 from cablebot_cli.files import StrPath, atomic_write_text
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import atomic_h5_file, write_run_group
+from cablebot_cli.results import atomic_h5_file, file_kind, write_run_group
 from cablebot_cli.studies.description import Sweep, SweepDescription
 from cablebot_cli.studies.executor import PointResult
 
@@ -76,14 +76,7 @@ def parts_directory(study_path: StrPath) -> Path:
 
 def is_study_file(path: StrPath) -> bool:
     """Whether `path` is an HDF5 file of kind "study"."""
-    source = Path(path)
-    if not source.is_file() or not h5py.is_hdf5(source):
-        return False
-    try:
-        with h5py.File(source, "r") as file:
-            return file.attrs.get("kind") == STUDY_KIND
-    except OSError:  # a truncated or damaged file is not a study; its reader says what is wrong with it
-        return False
+    return file_kind(path) == STUDY_KIND
 
 
 # ---------------------------------------------------------------------------------------------------

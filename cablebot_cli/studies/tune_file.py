@@ -36,6 +36,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.output_set import OutputSet
 from cablebot_cli.provenance import software_versions
+from cablebot_cli.results import file_kind
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.studies.tune_description import Tuning
 
@@ -64,14 +65,8 @@ def record_path(tune_path: StrPath) -> Path:
 
 
 def is_tune_file(path: StrPath) -> bool:
-    source = Path(path)
-    if not source.is_file() or not h5py.is_hdf5(source):
-        return False
-    try:
-        with h5py.File(source, "r") as file:
-            return file.attrs.get("kind") == TUNE_KIND
-    except OSError:  # truncated or damaged: not this kind; the result reader reports the damage
-        return False
+    """Whether `path` is an HDF5 file of kind "tune"."""
+    return file_kind(path) == TUNE_KIND
 
 
 class EvaluationRecord:
