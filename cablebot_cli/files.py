@@ -1,11 +1,11 @@
-"""Small file helpers shared by the scenario, result and baseline modules: YAML reading, refusing to overwrite,
-and atomic text writes."""
+"""Small file helpers shared by the scenario, result, baseline and study modules: YAML reading, refusing to
+overwrite (also where an interrupted study may resume), and atomic text writes."""
 
 from __future__ import annotations
 
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import yaml
@@ -52,3 +52,32 @@ def refuse_overwrite(paths: Sequence[Path], *, force: bool) -> None:
             f"refusing to overwrite existing output: {', '.join(existing)}. "
             "Choose another output path or pass --force to replace it."
         )
+
+
+def refuse_unless_resumable(
+    outputs: Sequence[Path], progress: Path, *, resume: bool, force: bool, discard_progress: Callable[[], None],
+    file_noun: str, run_noun: str, progress_holds: str, resuming_does: str,
+) -> None:
+    """Before a study computes anything: refuse, or discard what an interrupted run left, by what --resume and
+    --force say. `outputs` are what the study writes, its file (a `file_noun` file, .h5) first; `progress` is
+    the record an interrupted run leaves beside it, which holds `progress_holds` and from which resuming does
+    `resuming_does`; `run_noun` names the whole run.
+
+    * A record and --force without --resume: the record is discarded (`discard_progress`) and the run starts again.
+    * A record without --resume: refused, naming both ways on.
+    * No record, --resume, the study's file complete and no --force: refused, there is nothing to resume.
+    * No record: existing outputs are refused unless --force.
+    """
+    target = outputs[0]
+    if target.is_dir():
+        raise InputError(f"{target}: is a directory; expected a {file_noun} file name (.h5)")
+    if progress.exists() and force and not resume:
+        discard_progress()
+    if progress.exists() and not resume:
+        raise InputError(
+            f"{progress}: {progress_holds} to {target} exist; pass --resume to {resuming_does}, or --force to start again"
+        )
+    if not progress.exists():
+        if resume and target.exists() and not force:
+            raise InputError(f"{target}: the {run_noun} is complete, there is nothing to resume; pass --force to run it again")
+        refuse_overwrite(outputs, force=force)

@@ -278,3 +278,49 @@ def test_a_directory_the_file_system_refuses_to_write_is_an_input_error_that_lea
         with OutputSet(target.parent, expected=[target]):
             raise AssertionError("the set must not open")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_resume_and_force_rules_of_a_study_output(tmp_path):
+    """`refuse_unless_resumable`, which `cablebot sweep` and `cablebot tune` share: with an interrupted run's
+    record, --force alone discards it, no flag refuses naming both, --resume goes on; without one, --resume
+    refuses a complete study, and outputs are refused unless --force; a directory is no study file."""
+    from cablebot_cli.files import refuse_unless_resumable
+
+    target, table, record = tmp_path / "study.h5", tmp_path / "study.csv", tmp_path / ".study.h5.parts"
+    discarded = []
+
+    def discard() -> None:
+        discarded.append(True)
+        record.rmdir()
+
+    def check(resume: bool, force: bool, outputs=(target, table)) -> None:
+        refuse_unless_resumable(
+            list(outputs), record, resume=resume, force=force, discard_progress=discard,
+            file_noun="study", run_noun="study", progress_holds="partial results", resuming_does="go on",
+        )
+
+    record.mkdir()
+    with pytest.raises(InputError) as refused:
+        check(resume=False, force=False)
+    assert str(refused.value) == (f"{record}: partial results to {target} exist; pass --resume to go on, or --force "
+                                  "to start again")
+    check(resume=True, force=False)
+    check(resume=True, force=True)
+    assert discarded == []
+    check(resume=False, force=True)
+    assert discarded == [True] and not record.exists()
+
+    check(resume=True, force=False)  # nothing written yet: a resume starts the study
+    target.write_bytes(b"done")
+    with pytest.raises(InputError, match=f"^{target}: the study is complete, there is nothing to resume; pass --force"):
+        check(resume=True, force=False)
+    with pytest.raises(InputError, match="refusing to overwrite existing output: .*study.h5"):
+        check(resume=False, force=False)
+    target.unlink()
+    table.write_text("quantity\n")
+    with pytest.raises(InputError, match="refusing to overwrite existing output: .*study.csv"):
+        check(resume=False, force=False)
+    check(resume=False, force=True)
+    with pytest.raises(InputError, match="is a directory; expected a study file name"):
+        check(resume=False, force=True, outputs=(tmp_path, table))
+    assert discarded == [True]

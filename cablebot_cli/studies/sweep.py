@@ -14,8 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from cablebot_cli.errors import InputError
-from cablebot_cli.files import refuse_overwrite
+from cablebot_cli.files import refuse_unless_resumable
 from cablebot_cli.studies.description import Sweep
 from cablebot_cli.studies.executor import PointResult, dask_client, plan_tasks, run_tasks
 from cablebot_cli.studies.study_file import (
@@ -72,21 +71,13 @@ def run_sweep(
     """
     started = time.perf_counter()
     target = Path(output) if output is not None else default_study_path(sweep)
-    if target.is_dir():
-        raise InputError(f"{target}: is a directory; expected a study file name (.h5)")
     parts = parts_directory(target)
     fingerprint = sweep.fingerprint()
-    if parts.exists() and force and not resume:
-        remove_parts(parts)
-    if parts.exists() and not resume:
-        raise InputError(
-            f"{parts}: partial results of an interrupted sweep to {target} exist; pass --resume to compute only the "
-            "missing points, or --force to start again"
-        )
-    if not parts.exists():
-        if resume and target.exists() and not force:
-            raise InputError(f"{target}: the study is complete, there is nothing to resume; pass --force to run it again")
-        refuse_overwrite([target, csv_path(target)], force=force)
+    refuse_unless_resumable(
+        [target, csv_path(target)], parts, resume=resume, force=force, discard_progress=lambda: remove_parts(parts),
+        file_noun="study", run_noun="study", progress_holds="partial results of an interrupted sweep",
+        resuming_does="compute only the missing points",
+    )
     finished = read_parts(parts, fingerprint) if parts.exists() else {}
     reused = len(finished)
     pending = [point for point in sweep.points if point.index not in finished]

@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import refuse_overwrite
+from cablebot_cli.files import refuse_unless_resumable
 from cablebot_cli.studies.tune_description import Secondary, Tuning
 
 if TYPE_CHECKING:
@@ -227,23 +227,12 @@ def run_tune(
     from cablebot_cli.studies.tune_file import EvaluationRecord, best_scenario_path, csv_path, record_path, write_tune
 
     target = Path(output) if output is not None else default_tune_path(tuning)
-    if target.is_dir():
-        raise InputError(f"{target}: is a directory; expected a tune file name (.h5)")
-    outputs = [target, csv_path(target), best_scenario_path(target)]
     record_file = record_path(target)
-    if record_file.exists() and force and not resume:
-        record_file.unlink()
-    if record_file.exists() and not resume:
-        raise InputError(
-            f"{record_file}: the evaluations of an interrupted search to {target} exist; pass --resume to continue it, "
-            "or --force to start again"
-        )
-    if not record_file.exists():
-        if resume and target.exists() and not force:
-            raise InputError(
-                f"{target}: the search is complete, there is nothing to resume; pass --force to run it again"
-            )
-        refuse_overwrite(outputs, force=force)
+    refuse_unless_resumable(
+        [target, csv_path(target), best_scenario_path(target)], record_file, resume=resume, force=force,
+        discard_progress=record_file.unlink, file_noun="tune", run_noun="search",
+        progress_holds="the evaluations of an interrupted search", resuming_does="continue it",
+    )
     record = EvaluationRecord(record_file, tuning.fingerprint())
     known = record.read() if resume else {}
     result = search(tuning, known, record.append, scheduler=scheduler, workers=workers, progress=progress)
