@@ -115,8 +115,8 @@ def compile_what_the_fork_waits_for(dof_count: int, cable_count: int) -> None:
     then loads from the cache instead of compiling them too, and then the kernel's last callees
     (`compile_the_kernels_last_callees`): the fork reaches them about a second after the stages, well before
     this process's statics end. With as many cables as DOFs there are no stages, and the callees come first: the
-    fork reaches them while this process's statics compile (the ICaSbot's timeline: the statics ended 0.15 s
-    after the fork had started compiling the callees itself). The statics would compile all of it anyway; only
+    fork reaches them while this process's statics compile (in the ICaSbot's timeline it had started compiling
+    them itself 0.3 s before those statics ended). The statics would compile all of it anyway; only
     the order changes. Does nothing unless a fork compiles the kernel."""
     if not any(compiler.is_alive() for compiler in _started):
         return
