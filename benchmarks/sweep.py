@@ -6,9 +6,10 @@ slopes λ (10–25 1/s), controller model nominal. Prints:
 1. the single-process rate: the sweep's own tasks (8 payloads per kernel call) run one after the other in this
    warm process, on one kernel thread — what one core does;
 2. `cablebot sweep` end to end as a fresh process (LocalCluster of one thread per core started and stopped,
-   study file written), and the same sweep on an already running cluster; each with its parallel efficiency,
-   rate / (cores × single-process rate); and, for the strong-scaling reading of efficiency, `cablebot sweep
-   --workers 1` end to end, T(1 worker) / (cores × T(cores workers));
+   study file written), the same `run_sweep` in this warm process (its own local cluster, as the command starts
+   it: the command without its start-up), and the same sweep on an already running cluster of worker processes;
+   each with its parallel efficiency, rate / (cores × single-process rate); and, for the strong-scaling reading
+   of efficiency, `cablebot sweep --workers 1` end to end, T(1 worker) / (cores × T(cores workers));
 3. a shell loop of `cablebot simulate --set ... -q -o ...` (what users did before), timed over the first
    `--shell-points` points (default 8) and scaled to 256, and the speed-up of `cablebot sweep` over it;
 4. the machine's own ceiling: the same tasks on a plain `multiprocessing` pool of one process per core (warm, no
@@ -69,6 +70,13 @@ def cli_sweep_seconds(sweep_path: Path, output: Path, workers: int) -> float:
     return time.perf_counter() - started
 
 
+def warm_process_seconds(sweep, output: Path) -> float:
+    run_sweep(sweep, output.with_name("warm-process-up.h5"))  # the cluster's first start imports and sets up more
+    started = time.perf_counter()
+    run_sweep(sweep, output)
+    return time.perf_counter() - started
+
+
 def warm_cluster_seconds(sweep, output: Path) -> float:
     from distributed import Client, LocalCluster
 
@@ -123,6 +131,7 @@ def main() -> None:
         single = single_process_seconds(sweep)
         end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5", cores)
         one_worker = cli_sweep_seconds(sweep_path, work / "one.h5", 1)
+        in_process = warm_process_seconds(sweep, work / "in-process.h5")
         warm = warm_cluster_seconds(sweep, work / "warm.h5")
         pool = pool_seconds(sweep, cores)
         start_up = min(cli_sweep_seconds(small_path, work / f"small{attempt}.h5", cores) for attempt in range(3))
@@ -137,6 +146,8 @@ def main() -> None:
           f"  parallel efficiency {efficiency(end_to_end):.0%}")
     print(f"   the same with --workers 1:                   {one_worker:7.2f} s  ({points / one_worker:6.1f} points/s)"
           f"  strong-scaling efficiency {one_worker / (cores * end_to_end):.0%}")
+    print(f"   the same in this warm process:               {in_process:7.2f} s  ({points / in_process:6.1f} points/s)"
+          f"  parallel efficiency {efficiency(in_process):.0%} (the command without its start-up)")
     print(f"   the same on a running cluster:               {warm:7.2f} s  ({points / warm:6.1f} points/s)"
           f"  parallel efficiency {efficiency(warm):.0%}")
     print(f"3. shell loop of cablebot simulate (timed over {arguments.shell_points}, scaled to {points}): "
