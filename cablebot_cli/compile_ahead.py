@@ -9,10 +9,9 @@ threads in this process (a forked copy of a thread's lock can never be released)
 kernel compiles here as before. Either way the numbers are the same: the cache holds the same machine code.
 
 The two processes meet in the tension distribution (more cables than DOFs), which both compile: its
-bound-active stages are this process's to compile first (`compile_what_the_fork_waits_for`), and the fork waits
-for them rather than compiling them a second time. This process also compiles the small functions that the fork's
-typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`): right after
-those stages, or, with as many cables as DOFs, right before its statics.
+bound-active stages are this process's to compile first (`compile_for_the_fork`), and the fork waits for them
+rather than compiling them a second time. This process also compiles, before its statics, the small functions
+that the fork's typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`).
 """
 
 from __future__ import annotations
@@ -55,18 +54,14 @@ def compile_ahead(scenario: Scenario) -> bool:
     _started.append(compiler)
     if stages_ready is not None:
         _stages_ready.append(stages_ready)
-    sizes = (scenario.robot_class.dof_count, scenario.robot.cable_count)
-    compiling_elsewhere(specialisation, lambda: _join(compiler, *sizes))
+    compiling_elsewhere(specialisation, lambda: _join(compiler))
     return True
 
 
-def _join(compiler: BaseProcess, dof_count: int, cable_count: int) -> None:
+def _join(compiler: BaseProcess) -> None:
     """Wait for the fork's compile, first releasing it from any wait for stages this process has not compiled
-    (its checks did not get that far): it then compiles them itself rather than waiting for nothing. Meanwhile
-    this process compiles what the fork's typing of the kernel reaches last (`compile_the_kernels_last_callees`)."""
+    (its checks did not get that far): it then compiles them itself rather than waiting for nothing."""
     _release_the_forks()
-    if compiler.is_alive():
-        compile_the_kernels_last_callees(dof_count, cable_count)
     compiler.join()
 
 
@@ -74,9 +69,8 @@ def compile_the_kernels_last_callees(dof_count: int, cable_count: int) -> None:
     """Compile (or load) the small compiled functions that the kernel's typing reaches last — the motor
     equations and envelope, the divergence check, the trace writer — with the argument types the kernel gives
     them (floats, int64 slots, C-contiguous float64 vectors). The fork compiling the kernel then finds them in the
-    cache, where it would compile them one after another on its critical path: this process is idle once its
-    checks are done, which for the ICaSbot is before the fork gets there (0.5 s of the fork's compile timeline).
-    Where the fork got there first, they load here from the cache instead."""
+    cache, where it would compile them one after another on its critical path (0.5 s of the ICaSbot's fork
+    timeline). Where the fork got there first, they load here from the cache instead."""
     import numpy as np
 
     from cablebot_cli.kernel_arrays import trace_width
@@ -108,7 +102,7 @@ def _release_the_forks() -> None:
     _stages_ready.clear()
 
 
-def compile_what_the_fork_waits_for(dof_count: int, cable_count: int) -> None:
+def compile_for_the_fork(dof_count: int, cable_count: int) -> None:
     """Called just before this process's checks compile the start pose's statics, and with it the tension
     distribution of a robot with more cables than DOFs: compile first the distribution's bound-active stages
     (the least-squares fallback and the dual Newton iteration), which the fork compiling the kernel waits for and
@@ -116,8 +110,9 @@ def compile_what_the_fork_waits_for(dof_count: int, cable_count: int) -> None:
     (`compile_the_kernels_last_callees`): the fork reaches them about a second after the stages, well before
     this process's statics end. With as many cables as DOFs there are no stages, and the callees come first: the
     fork reaches them while this process's statics compile (in the ICaSbot's timeline it had started compiling
-    them itself 0.3 s before those statics ended). The statics would compile all of it anyway; only
-    the order changes. Does nothing unless a fork compiles the kernel."""
+    them itself 0.3 s before those statics ended). The statics would compile the stages and the motor
+    equations anyway, in another order; the divergence check and the trace writer, which they do not use, this
+    process compiles in place of the fork. Does nothing unless a fork compiles the kernel."""
     if not any(compiler.is_alive() for compiler in _started):
         return
     if _stages_ready:

@@ -90,11 +90,11 @@ def _model_checks(scenario: Scenario) -> None:
 
 def _start_statics_warnings(scenario: Scenario) -> list[str]:
     """A warning when the robot cannot be held at rest at its start pose (docs/model.md §10, statics)."""
-    from cablebot_cli.compile_ahead import compile_what_the_fork_waits_for
+    from cablebot_cli.compile_ahead import compile_for_the_fork
     from cablebot_cli.statics import statics_of
     from cablebot_cli.summary import statics_verdict
 
-    compile_what_the_fork_waits_for(scenario.robot_class.dof_count, scenario.robot.cable_count)
+    compile_for_the_fork(scenario.robot_class.dof_count, scenario.robot.cable_count)
     equilibrium = statics_of(scenario)
     if equilibrium.feasible:
         return []

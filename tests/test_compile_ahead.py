@@ -177,7 +177,7 @@ def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compile
     monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(("callees", *sizes)))
     monkeypatch.setattr(ahead, "_stages_ready", [Word()])
     monkeypatch.setattr(ahead, "_started", [_Compiler(running=True)])
-    ahead.compile_what_the_fork_waits_for(6, 8)
+    ahead.compile_for_the_fork(6, 8)
     assert events == [("compile", "least_squares_fallback"), ("compile", "_dual_newton_into"), ("set",),
                       ("callees", 6, 8)]
     assert ahead._stages_ready == []
@@ -193,11 +193,11 @@ def test_with_as_many_cables_as_dofs_the_parent_compiles_only_the_kernels_last_c
     monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(sizes))
     monkeypatch.setattr(ahead, "_stages_ready", [])
     monkeypatch.setattr(ahead, "_started", [_Compiler(running=True)])
-    ahead.compile_what_the_fork_waits_for(6, 6)
+    ahead.compile_for_the_fork(6, 6)
     assert events == [(6, 6)]
     for compilers in ([_Compiler(running=False)], []):
         monkeypatch.setattr(ahead, "_started", compilers)
-        ahead.compile_what_the_fork_waits_for(6, 6)
+        ahead.compile_for_the_fork(6, 6)
     assert events == [(6, 6)]
 
 
@@ -217,21 +217,16 @@ class _Compiler:
 
 def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatch):
     """Where this process's checks never compiled the stages, its wait for the fork's kernel first releases the
-    fork, which then compiles them itself instead of waiting out its limit; while the fork still runs, this
-    process compiles the kernel's last callees before it waits."""
+    fork, which then compiles them itself instead of waiting out its limit."""
     events = []
 
     class Word:
         def set(self) -> None:
             events.append("set")
 
-    monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(sizes))
     monkeypatch.setattr(ahead, "_stages_ready", [Word()])
-    ahead._join(_Compiler(running=True, events=events), 6, 8)
-    assert events == ["set", (6, 8), "join"]
-    events.clear()
-    ahead._join(_Compiler(running=False, events=events), 6, 8)
-    assert events == ["join"]
+    ahead._join(_Compiler(running=True, events=events))
+    assert events == ["set", "join"]
     assert ahead._stages_ready == []
 
 
