@@ -48,7 +48,9 @@ def test_gains_prints_the_eq24_design_and_refuses_a_complex_mapping():
     complex_roots = CliRunner().invoke(
         app, ["gains", "scenarios/icasbot_p2p_table3_dlcc.yaml", "--set", "controller.law=smc"]
     )
-    assert complex_roots.exit_code == 2 and "x" in complex_roots.output
+    assert complex_roots.exit_code == 2
+    assert "No real sliding-mode gains (λ, k) for DOF x (k_p = 1 1/s², k_d = 1.73205 1/s)" in complex_roots.output
+    assert "needs real roots of x² − k_d x + k_p = 0, i.e. k_d² ≥ 4 k_p" in complex_roots.output
 
 
 def test_the_gains_header_and_notes_name_only_what_the_law_and_the_class_have():

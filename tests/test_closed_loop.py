@@ -1,4 +1,4 @@
-"""The closed loop against MODEL.md §7 checks 9, 14 (errors), 15 and 16, and the simulator's contracts.
+"""The closed loop against docs/model.md §7 checks 9, 14 (errors), 15 and 16, and the simulator's contracts.
 
 All runs go through `simulator.simulate`/`run_payloads`, the functions `cablebot simulate` uses.
 """
@@ -102,7 +102,7 @@ def test_torque_disturbance_with_a_thin_boundary_layer_is_rejected():
 def test_acceleration_disturbance_gives_the_linear_steady_state_amplitude():
     """Check 16, acceleration reading: in the band each DOF is ë + k_d ė + k_p e = d(t), so the steady error
     amplitude is A/|k_p − ω² + j k_d ω| = 0.5/|375 + 200j| = 1.18 mm per DOF, √3× that for the three in-phase
-    translations: 2.04 mm (MODEL.md rounds to "≤ 2 mm"). The start transient may add a little: 5%."""
+    translations: 2.04 mm (docs/model.md §7 check 16: "≤ 2.04 mm"). The start transient may add a little: 5%."""
     monitors = simulate(load_scenario(DISTURBED, ["disturbance.kind=acceleration", "controller.boundary_layer=10.0"])).monitors
     steady_amplitude = np.sqrt(3) * 0.5 / abs(400 - 25 + 1j * 40 * 5)
     assert monitors.max_position_error == pytest.approx(steady_amplitude, rel=0.05)
@@ -220,16 +220,24 @@ def test_the_kernel_is_looked_up_by_a_key_that_tells_apart_every_type_numba_does
 
 
 def test_recording_and_monitors_agree():
-    run = simulate(load_scenario(CIRCLE, ["controller.model_mass=nominal", "payload.mass=2.0", "limits.position_error=1.0"]))
+    scenario = load_scenario(CIRCLE, ["controller.model_mass=nominal", "payload.mass=2.0", "limits.position_error=1.0"])
+    run = simulate(scenario)
     recording, monitors = run.recording, run.monitors
     error_norm = np.linalg.norm(recording.error[:, :3], axis=1)
     assert monitors.max_position_error == pytest.approx(error_norm.max(), rel=1e-12)
     usage = np.where(recording.motor_torque >= 0, recording.motor_torque / recording.torque_upper,
                      recording.motor_torque / recording.torque_lower)
     np.testing.assert_allclose(monitors.max_torque_ratio, usage.max(axis=0), rtol=1e-12)
-    # β̇ = −q̇/r [R3]: central differences of the recorded cable lengths (O(dt²) ≈ 1e-6 relative).
-    speed_from_lengths = -(recording.cable_length[2:] - recording.cable_length[:-2]) / (2e-3 * 0.015)
-    np.testing.assert_allclose(recording.motor_speed[1:-1], speed_from_lengths, atol=2e-3)
+    # β̇ = −q̇/r [R3], against central differences of the recorded cable lengths (every step recorded), whose
+    # truncation error is at most dt²/6·max|q⃛|/r, q⃛ from third differences of the same lengths; 10% margin for the
+    # third differences' own error (the round-off of the differences, ~1e-11 rad/s, is far below).
+    time_step, drum_radius = scenario.simulation.time_step, prepare(scenario).robot.drum_radius
+    lengths = recording.cable_length
+    assert np.allclose(np.diff(recording.time), time_step)
+    speed_from_lengths = -(lengths[2:] - lengths[:-2]) / (2 * time_step * drum_radius)
+    jerk = np.abs(lengths[3:] - 3 * lengths[2:-1] + 3 * lengths[1:-2] - lengths[:-3]).max(axis=0) / time_step**3
+    truncation_bound = 1.1 * time_step**2 / 6 * jerk / drum_radius
+    assert np.all(np.abs(recording.motor_speed[1:-1] - speed_from_lengths) <= truncation_bound)
 
 
 def test_a_torque_violation_is_reported_without_stopping_a_simulation():

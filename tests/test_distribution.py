@@ -1,7 +1,8 @@
-"""Tension distribution (the robot.distribution package, MODEL.md §10): against closed forms and independent solvers.
+"""Tension distribution (the robot.distribution package, docs/model.md §10): against closed forms and independent
+solvers; "check N" is the row of the reference checks in docs/model.md §7.
 
 The cable Jacobians are built here from anchors and attachment points with their own small numpy formula
-(MODEL.md §1.3, §9), not with the package's kinematics: S_j row i = ∂q_i/∂X, u_i the unit vector from the
+(docs/model.md §1.3, §9), not with the package's kinematics: S_j row i = ∂q_i/∂X, u_i the unit vector from the
 platform toward anchor i.
 """
 
@@ -136,7 +137,7 @@ def random_problem(rng: np.random.Generator):
 
 
 def test_quadratic_matches_quadprog_and_bounded_least_squares_on_random_robots():
-    """MODEL check 20: the quadratic method equals quadprog's QP answer to 1e-7 (relative to ‖T‖∞) whenever quadprog
+    """Check 20: the quadratic method equals quadprog's QP answer to 1e-7 (relative to ‖T‖∞) whenever quadprog
     finds one; where it finds none, the residual ‖S_jᵀT + F‖ equals scipy's BVLS minimum (lsq_linear) to 1e-9 of
     the force scale, T is in the box, and the binding cable sits at the bound named."""
     rng = np.random.default_rng(20)
@@ -166,7 +167,7 @@ def test_quadratic_matches_quadprog_and_bounded_least_squares_on_random_robots()
 
 
 def test_quadratic_matches_quadprog_with_narrow_boxes_and_uneven_weights():
-    """MODEL check 20 where the dual Newton iteration crawls and the primal active-set method finishes: boxes
+    """Check 20 where the dual Newton iteration crawls and the primal active-set method finishes: boxes
     1e-4 N to 10 N wide around a feasible T_ref, so that many cables sit at bounds and the free ones may not span,
     and weights over six decades. Same T as quadprog to 1e-7 relative."""
     rng = np.random.default_rng(16)
@@ -197,7 +198,7 @@ def spatial_eight_cable_jacobian() -> np.ndarray:
 
 
 def test_inactive_bounds_give_the_minimum_norm_solution_on_an_eight_cable_spatial_robot():
-    """MODEL check 21: with no active bound, T = −S_j(S_jᵀS_j)⁻¹F (pseudo-inverse) to 1e-9 relative; with weights,
+    """Check 21: with no active bound, T = −S_j(S_jᵀS_j)⁻¹F (pseudo-inverse) to 1e-9 relative; with weights,
     T = −W⁻¹S_j(S_jᵀW⁻¹S_j)⁻¹F (closed forms)."""
     jacobian = spatial_eight_cable_jacobian()
     force = np.array([1.5, -2.0, -3.0 * GRAVITY, 0.1, -0.2, 0.05])
@@ -244,7 +245,7 @@ def part_one_tensions(jacobian, force):
 
 
 def test_six_cables_reproduce_the_part_one_solve_bit_for_bit():
-    """MODEL check 17 for the distribution: with m = n = 6 inside the box, the same bits as Part I's LU solve."""
+    """Check 17 for the distribution: with m = n = 6 inside the box, the same bits as Part I's LU solve."""
     rng = np.random.default_rng(17)
     for _ in range(50):
         jacobian = random_jacobian(rng, "spatial", 6)
@@ -254,7 +255,7 @@ def test_six_cables_reproduce_the_part_one_solve_bit_for_bit():
 
 
 def test_symmetric_four_cable_point_mass_at_rest():
-    """MODEL check 18: anchors (±a, ±a, 0), mass m at (0, 0, z), at rest F = g = (0, 0, −m g₀): every
+    """Check 18: anchors (±a, ±a, 0), mass m at (0, 0, z), at rest F = g = (0, 0, −m g₀): every
     T_i = m g₀ √(2a² + z²)/(4z) = 7.58118 N for a = 0.5, z = 0.6, m = 2 (1e-9 relative, closed form)."""
     a, z, mass = 0.5, 0.6, 2.0
     anchors = np.array([[a, a, 0.0], [-a, a, 0.0], [-a, -a, 0.0], [a, -a, 0.0]])
@@ -268,8 +269,8 @@ def test_symmetric_four_cable_point_mass_at_rest():
 
 
 def test_fig9_planar_point_statics():
-    """MODEL check 19: the Fig. 9 robot (anchors x = −0.59, 0, 0.59 on z = 0, 1.1 kg), static minimum-norm
-    tensions of MODEL.md §12 to 1e-5 N."""
+    """Check 19: the Fig. 9 robot (anchors x = −0.59, 0, 0.59 on z = 0, 1.1 kg), static minimum-norm
+    tensions of docs/model.md §12 to 1e-5 N."""
     anchors = np.array([[-0.59, 0.0, 0.0], [0.0, 0.0, 0.0], [0.59, 0.0, 0.0]])
     expected = {(0.0, 0.45): (3.77065, 6.21759, 3.77065), (0.05, 0.45): (3.24713, 6.17895, 4.34589),
                 (0.0, 0.1): (1.70788, 10.2202, 1.70788)}

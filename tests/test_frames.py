@@ -249,7 +249,7 @@ def test_a_preset_robot_is_not_converted_but_an_override_of_it_is(tmp_path):
 
 def test_a_z_up_robot_with_anchors_above_the_platform_holds_with_positive_tensions(tmp_path):
     """Gravity sanity, `cablebot statics`: four anchors at (±0.5, ±0.5, 3)_U, 3 m above the floor, a 2 kg point
-    mass at (0, 0, 2.4)_U, 0.6 m below them. Closed form (docs/model.md §10, as check 18): every
+    mass at (0, 0, 2.4)_U, 0.6 m below them. Closed form (docs/model.md §13, as check 18): every
     T = m g₀ √(2a² + h²)/(4h) = 7.58118 N with a = 0.5, h = 0.6. A mirror that left z pointing up would put the
     anchors below the platform, and no positive tension could hold it."""
     data = z_up_copy(read_raw("camera_4cable_waypoints.yaml"))

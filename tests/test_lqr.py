@@ -1,8 +1,8 @@
-"""LQR gain design and the Eq. 20 mapping: MODEL.md §4.2 and §7 checks 1–5.
+"""LQR gain design and the Eq. 20 mapping: docs/model.md §4.2 and §7 checks 1–5.
 
-Expected values come from the closed forms of MODEL.md §4.2 (k_p = √(q1/r), k_d = √(q2/r + 2√(q1/r)),
+Expected values come from the closed forms of docs/model.md §4.2 (k_p = √(q1/r), k_d = √(q2/r + 2√(q1/r)),
 poles = roots of s² + k_d s + k_p), from independent solvers (scipy's CARE, per-DOF control.lqr), or from the
-printed values of MODEL.md §7, as stated in each test.
+printed values of docs/model.md §7, as stated in each test.
 """
 
 import control
@@ -28,7 +28,7 @@ from cablebot_cli.outcome import DOF_NAMES
 DOUBLE_INTEGRATOR_A = np.array([[0.0, 1.0], [0.0, 0.0]])
 DOUBLE_INTEGRATOR_B = np.array([[0.0], [1.0]])
 
-# MODEL.md [R10]: the weights that reproduce the paper's Eq. 24.
+# docs/model.md [R10]: the weights that reproduce the paper's Eq. 24.
 EQ24_POSITION_WEIGHT = np.array([10.0, 10.0, 700.0, 10.0, 10.0, 10.0])
 EQ24_VELOCITY_WEIGHT = np.array([10.0, 50.0, 500.0, 10.0, 10.0, 10.0])
 EQ24_INPUT_WEIGHT = np.full(6, 0.1)
@@ -79,7 +79,7 @@ def test_check1_riccati_solution_matches_care():
 
 
 def test_check1_closed_loop_poles():
-    """Check 1: poles −1.00509, −9.94936 (MODEL.md §7, 6 significant digits → atol 5e-6).
+    """Check 1: poles −1.00509, −9.94936 (docs/model.md §7, 6 significant digits → atol 5e-6).
 
     Also against the closed-form roots (−√120 ± √80)/2 and the eigenvalues control.lqr reports, rtol 1e-9.
     """
@@ -155,7 +155,7 @@ def test_check5_table2_sliding_gains_give_critically_damped_linear_gains():
 def test_check5_inverse_from_equivalent_lqr_weights():
     """Check 5: Q = diag(1.6e5, 800), R = 1 → λ = 0.1k = 20.
 
-    The root is repeated, so a rounding-level discriminant δ moves it by √δ: tolerance 1e-3 (MODEL.md §7).
+    The root is repeated, so a rounding-level discriminant δ moves it by √δ: tolerance 1e-3.
     """
     stiffness, damping = design_linear_gains(*same_weights(1.6e5, 800.0, 1.0))
     sliding_slope, switching_gain = sliding_gains_from_linear(stiffness, damping, PAPER_SWITCHING_SLOPE)

@@ -1,4 +1,5 @@
-"""The open-loop law (docs/model.md §11): the nominal closed loop's torques replayed without feedback."""
+"""The open-loop law (docs/model.md §11): the nominal closed loop's torques replayed without feedback ("check 22": the
+row of the reference checks in docs/model.md §7)."""
 
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ def _run(name: str, *overrides: str):
 
 @pytest.mark.parametrize("name, source", [("fig19_open_loop.yaml", "lqr"), ("fig9_planar_point.yaml", "smc")])
 def test_on_the_nominal_plant_the_open_loop_retraces_the_closed_loop(name, source):
-    """MODEL check 22: with nothing unknown the replayed torques reproduce the closed-loop path to 1e-9 m (here to
+    """Check 22: with nothing unknown the replayed torques reproduce the closed-loop path to 1e-9 m (here to
     the last bit: the plant sees the very torques, stage by stage). Covers a 6×6 robot and a 2-DOF one on three
     cables (through its tension distribution)."""
     overrides = ["payload.mass=0", "controller.model_mass=nominal"]

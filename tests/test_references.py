@@ -57,8 +57,9 @@ ITEMS = {int(number) for number in re.findall(r"^(\d+)\. ", MODEL_TEXT.split("##
 
 def test_the_model_notes_define_what_they_are_cited_for():
     assert {"1.1", "1.2", "1.3", "1.4", "1.5", "2", "3", "4.1", "4.2", "5", "6", "7", "8"} <= SECTIONS
+    assert {"9", "10", "11", "12", "13"} <= SECTIONS
     assert {f"R{number}" for number in range(1, 11)} | {"A1", "A2"} <= TAGS
-    assert CHECKS == set(range(1, 17)) and ITEMS == set(range(1, 10))
+    assert CHECKS == set(range(1, 24)) and ITEMS == set(range(1, 10))
 
 
 @pytest.mark.parametrize("name", sorted(TEXTS))

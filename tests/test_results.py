@@ -1,4 +1,4 @@
-"""Tests of the result files: HDF5 layout, summary tables (§3.4), safety and the reader."""
+"""Tests of the result files: HDF5 layout, summary tables (README "Outputs"), safety and the reader."""
 
 from __future__ import annotations
 
@@ -696,7 +696,7 @@ def test_file_kind_is_the_root_kind_of_a_cablebot_file_and_none_for_anything_els
 
 
 def test_dof_and_cable_axes_are_dimension_scales_that_xarray_labels(tmp_path, run, gains):
-    """DESIGN §7: the time, DOF and cable axes are HDF5 dimension scales, so a netCDF reader labels them."""
+    """README "Outputs": the time, DOF and cable axes are HDF5 dimension scales, so a netCDF reader labels them."""
     xarray = pytest.importorskip("xarray")
     pytest.importorskip("h5netcdf")
     path = write(tmp_path / "run.h5", run, gains)

@@ -1,5 +1,6 @@
 """Robot classes (point mass, planar, planar point, spatial with m ≥ n cables): their kinematics, dynamics, statics
-and closed loop against closed forms, finite differences and the 6-DOF model (MODEL.md §9–10, §12, §15)."""
+and closed loop against closed forms, finite differences and the 6-DOF model (docs/model.md §9–10, §12, and §7
+checks 17–19, 21)."""
 
 from __future__ import annotations
 
@@ -88,7 +89,7 @@ def test_class_rate_term_is_the_second_derivative_of_the_cable_lengths(kind):
 
 @pytest.mark.parametrize("kind", sorted(CLASS_GEOMETRIES))
 def test_class_dynamics_equal_the_six_dof_model_with_the_missing_coordinates_at_zero(kind):
-    """MODEL.md §9: drive the class's robot and the full 6-DOF model of the same geometry with the same torques
+    """docs/model.md §9: drive the class's robot and the full 6-DOF model of the same geometry with the same torques
     from the same in-class state; the 6-DOF model must not accelerate along the coordinates the class lacks, and
     must accelerate along the others exactly as the class's model does (round-off, 1e-12 relative)."""
     anchors, attachments, pose = CLASS_GEOMETRIES[kind]
@@ -151,7 +152,7 @@ def test_a_body_that_differs_only_in_mass_has_the_other_bodys_terms_with_the_mas
     np.testing.assert_array_equal(model_bias, plant_bias)
 
 
-# --- Statics (MODEL.md §15 checks 18, 19, 21) -------------------------------------------------------------------------
+# --- Statics (docs/model.md §7, checks 18, 19, 21) --------------------------------------------------------------------
 
 
 def _scenario(name: str, *overrides: str):
@@ -181,7 +182,7 @@ def test_symmetric_four_cable_point_mass_holds_with_equal_closed_form_tensions()
     ],
 )
 def test_fig9_robot_statics_are_the_minimum_norm_tensions(pose, expected):
-    """Check 19 (MODEL.md §12 values, given to 6 digits): the quadratic distribution with no active bound is the
+    """Check 19 (docs/model.md §12 values, given to 6 digits): the quadratic distribution with no active bound is the
     minimum-norm solution. Tolerance 1e-5 N, and 1e-9 relative against the pseudo-inverse computed here."""
     scenario = _scenario("fig9_planar_point.yaml")
     equilibrium = statics_of(scenario, pose=pose)
@@ -208,7 +209,7 @@ def test_eight_cable_robot_with_inactive_bounds_gets_the_pseudo_inverse_tensions
 
 
 def test_icasbot_statics_through_the_class_code_are_part_one_check_7():
-    """m = n through the general code: the home-pose tensions of MODEL.md §7 check 7 (3.1200 N at z = 0.45)."""
+    """m = n through the general code: the home-pose tensions of docs/model.md §7 check 7 (3.1200 N at z = 0.45)."""
     equilibrium = statics_of(_scenario("icasbot_circle.yaml"), pose=(0, 0, 0.45, 0, 0, 0))
     np.testing.assert_allclose(equilibrium.tension, 3.1200, rtol=1e-4)
     np.testing.assert_allclose(equilibrium.torque, 0.046799, rtol=1e-4)

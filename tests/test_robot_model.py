@@ -1,4 +1,5 @@
-"""The robot model against finite differences, closed forms, symmetry and conservation (MODEL.md §1–3, §7 checks 6–8).
+"""The robot model against finite differences, closed forms, symmetry and conservation (docs/model.md §1–3, and
+§7 checks 6–8).
 
 Every function tested here is the one the compiled closed loop runs (numba functions are callable from Python).
 """
@@ -30,7 +31,8 @@ ROTOR_INERTIA = np.full(6, PRESET["motors"]["rotor_inertia"])
 VISCOUS_FRICTION = np.full(6, PRESET["motors"]["viscous_friction"])
 
 RNG = np.random.default_rng(20261213)
-# Poses inside the workspace: around the Table 1 circle, tilted by up to 0.3 rad (MODEL.md §2 keeps T > 0 there).
+# Seeded poses inside the workspace: within 0.1 m of the axis, z from 0.2 to 0.9 m, tilted by up to 0.3 rad (the
+# platform hangs on positive static tensions at all five).
 TEST_POSES = [
     np.array([0.0, 0.0, 0.45, 0.0, 0.0, 0.0]),
     *(np.concatenate([RNG.uniform(-0.1, 0.1, 2), RNG.uniform(0.2, 0.9, 1), RNG.uniform(-0.3, 0.3, 3)]) for _ in range(5)),
@@ -60,7 +62,7 @@ def _rest_torque_command(pose: np.ndarray, mass: float) -> tuple[np.ndarray, np.
     return tension, torque
 
 
-# --- Check 6: S_j, Ṡ_jẊ and P against finite differences (tolerance 1e-8, MODEL.md §7) -------------------------
+# --- Check 6 (docs/model.md §7): S_j, Ṡ_jẊ and P against finite differences, tolerance 1e-8 -------------------
 
 
 @pytest.mark.parametrize("pose", TEST_POSES)
@@ -88,7 +90,7 @@ def test_jacobian_rate_term_is_the_time_derivative_of_the_jacobian_along_the_vel
 
 @pytest.mark.parametrize("pose, velocity", list(zip(TEST_POSES, TEST_VELOCITIES)))
 def test_euler_rate_matrix_gives_the_body_angular_velocity_of_the_rotation(pose, velocity):
-    """P Θ̇ = ω_b with [ω_b]× = Rᵀ Ṙ (MODEL.md §1.1); Ṗ = dP/dt along Θ̇."""
+    """P Θ̇ = ω_b with [ω_b]× = Rᵀ Ṙ (docs/model.md §1.1); Ṗ = dP/dt along Θ̇."""
     step = 1e-6
     kinematics = cable_kinematics(pose, velocity, BASE_POINTS, PLATFORM_POINTS)
     after = cable_kinematics(pose + step * velocity, velocity, BASE_POINTS, PLATFORM_POINTS)
@@ -103,7 +105,7 @@ def test_euler_rate_matrix_gives_the_body_angular_velocity_of_the_rotation(pose,
 
 
 def test_jacobian_condition_at_the_home_pose_matches_the_reference_prototype():
-    """MODEL.md §2: cond₂(S_j) = 15.6 at (0, 0, 0.45) and 70 at (0, 0, 0.1) (reference prototype, 3 digits)."""
+    """docs/model.md §2: cond₂(S_j) = 15.6 at (0, 0, 0.45) and 70 at (0, 0, 0.1) (reference prototype, 3 digits)."""
     for height, expected in [(0.45, 15.6), (0.1, 70.0)]:
         jacobian = cable_kinematics(np.array([0, 0, height, 0, 0, 0.0]), np.zeros(6), BASE_POINTS, PLATFORM_POINTS).jacobian
         assert np.linalg.cond(jacobian) == pytest.approx(expected, rel=0.01)
@@ -114,7 +116,7 @@ def test_jacobian_condition_at_the_home_pose_matches_the_reference_prototype():
 
 @pytest.mark.parametrize("height, tension, torque", [(0.45, 3.1200, 0.046799), (0.1, 11.6125, 0.17419)])
 def test_home_pose_statics_match_the_closed_form(height, tension, torque):
-    """MODEL.md §2/§7 check 7: T_i = m g₀ √(z² + d_h²)/(6z), d_h² = R_a² + R_b² − R_a R_b, all six equal.
+    """docs/model.md §2/§7 check 7: T_i = m g₀ √(z² + d_h²)/(6z), d_h² = R_a² + R_b² − R_a R_b, all six equal.
 
     The closed form is exact (rel 1e-9 here); the printed values are rounded to 5 digits (rel 1e-4 there).
     """
@@ -129,13 +131,13 @@ def test_home_pose_statics_match_the_closed_form(height, tension, torque):
 
 
 def test_statics_off_centre_match_the_reference_prototype():
-    """MODEL.md §7 check 8 at (0.05, 0, 0.45), rel 1e-4 (values printed to 5 digits)."""
+    """docs/model.md §7 check 8 at (0.05, 0, 0.45), rel 1e-4 (values printed to 5 digits)."""
     expected = [2.8812, 3.3677, 2.9771, 2.7188, 3.4755, 3.2483]
     np.testing.assert_allclose(static_tensions(np.array([0.05, 0, 0.45, 0, 0, 0])), expected, rtol=1e-4)
 
 
 def test_mirror_symmetry_swaps_odd_and_even_cables():
-    """MODEL.md §2: odd and even cables mirror under x → −x (V2 ↔ V3, P2 ↔ P3): 1↔2, 3↔6, 4↔5."""
+    """docs/model.md §2: odd and even cables mirror under x → −x (V2 ↔ V3, P2 ↔ P3): 1↔2, 3↔6, 4↔5."""
     pose = np.array([0.07, 0.03, 0.6, 0.0, 0.0, 0.0])
     mirrored = pose * np.array([-1, 1, 1, 1, 1, 1])
     np.testing.assert_allclose(static_tensions(mirrored), static_tensions(pose)[[1, 0, 5, 4, 3, 2]], rtol=1e-12)

@@ -22,6 +22,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+import scipy.stats as scipy_stats
 from typer.testing import CliRunner
 
 from cablebot_cli.cli import app
@@ -557,7 +558,7 @@ def test_every_shipped_study_is_valid_and_says_what_it_reproduces(study):
 
 
 def test_the_error_bound_study_passes_through_the_four_checked_capacities(tmp_path, cluster_address):
-    """MODEL.md §7 check 14: DLCC(E) = 0.456 / 2.098 / 3.905 / 4.593 kg at E = 0.01 / 0.05 / 0.10 / 0.12 m. The
+    """docs/model.md §7 check 14: DLCC(E) = 0.456 / 2.098 / 3.905 / 4.593 kg at E = 0.01 / 0.05 / 0.10 / 0.12 m. The
     shipped axis holds those four values exactly; the study restricted to them gives the capacities."""
     shipped = STUDIES / "circle_dlcc_vs_error_bound.yaml"
     checked = {0.01: 0.456, 0.05: 2.098, 0.1: 3.905, 0.12: 4.593}
@@ -617,7 +618,10 @@ def test_monte_carlo_pictures_and_violation_probabilities(write_sweep, tmp_path,
     probabilities = violation_probabilities(read_columns(study)[0])
     exceeded = float(np.mean(frame["max position error"] > 0.05))
     share, low, high = probabilities["‖e‖ > E (or diverged)"]
-    assert share == exceeded and 0.0 < share < 1.0 and low < share < high
+    assert share == exceeded and 0.0 < share < 1.0
+    # The 95 % Wilson score interval, against scipy's (the same closed form: agreement to round-off).
+    wilson = scipy_stats.binomtest(round(share * len(frame)), len(frame)).proportion_ci(0.95, method="wilson")
+    assert (low, high) == pytest.approx((wilson.low, wilson.high), rel=1e-12)
     assert probabilities["status completed"][0] == float(np.mean(frame["status"] == "completed"))
     assert runner.invoke(app, ["plot", str(study), "-q"]).exit_code == 0
     assert sorted(path.name for path in (tmp_path / "mc_plots").iterdir()) == ["histograms.png", "violations.png"]

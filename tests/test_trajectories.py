@@ -1,6 +1,6 @@
-"""Reference trajectories: MODEL.md §5 (Table 1 circle, set point) and rest-to-rest quintic waypoints.
+"""Reference trajectories: docs/model.md §5 (Table 1 circle, set point) and rest-to-rest quintic waypoints.
 
-Expected values come from the closed forms of MODEL.md §5 (phase ϑ = πt²/16, 2π − π(8 − t)²/16 for T = 8 s,
+Expected values come from the closed forms of docs/model.md §5 (phase ϑ = πt²/16, 2π − π(8 − t)²/16 for T = 8 s,
 peak speed ρπ/2) and of the quintic s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (peak s′ = 1.875 at τ = 1/2), or from central
 finite differences, as stated in each test.
 """
@@ -11,7 +11,7 @@ import pytest
 from cablebot_cli.errors import InputError
 from cablebot_cli.trajectories import circle_reference, set_point_reference, waypoint_reference
 
-TABLE1_CENTER = np.array([0.0, 0.0, 0.45])  # m, frame F (MODEL.md §5)
+TABLE1_CENTER = np.array([0.0, 0.0, 0.45])  # m, frame F (docs/model.md §5)
 TABLE1_RADIUS = 0.05  # m
 TABLE1_DURATION = 8.0  # s
 TABLE1_REST_POSE = np.array([0.05, 0.0, 0.45, 0.0, 0.0, 0.0])
@@ -30,7 +30,7 @@ def central_difference(function, times):
 
 
 def test_table1_phase_matches_model_closed_form():
-    """MODEL.md §5 for T = 8 s: x = ρ cos ϑ, y = ρ sin ϑ with ϑ = πt²/16 (t ≤ 4), 2π − π(8 − t)²/16 (t > 4).
+    """docs/model.md §5 for T = 8 s: x = ρ cos ϑ, y = ρ sin ϑ with ϑ = πt²/16 (t ≤ 4), 2π − π(8 − t)²/16 (t > 4).
 
     Same formula in another algebraic form, so only rounding differs: atol 1e-14 m.
     """
@@ -44,7 +44,7 @@ def test_table1_phase_matches_model_closed_form():
 
 
 def test_table1_speed_and_tangential_acceleration_match_closed_form():
-    """MODEL.md §5: speed ρϑ̇ with ϑ̇ = πt/8 then π(8 − t)/8; |a|² = (ρϑ̈)² + (ρϑ̇²)² with ϑ̈ = ±π/8.
+    """docs/model.md §5: speed ρϑ̇ with ϑ̇ = πt/8 then π(8 − t)/8; |a|² = (ρϑ̈)² + (ρϑ̇²)² with ϑ̈ = ±π/8.
 
     Closed forms evaluated differently: rtol 1e-12.
     """
@@ -59,7 +59,7 @@ def test_table1_speed_and_tangential_acceleration_match_closed_form():
 
 
 def test_table1_starts_and_ends_at_rest_and_holds_outside():
-    """MODEL.md §5: rest at (0.05, 0, 0.45) at t = 0 and t = 8 (closed form, cos 2π = 1: atol 1e-15 m).
+    """docs/model.md §5: rest at (0.05, 0, 0.45) at t = 0 and t = 8 (closed form, cos 2π = 1: atol 1e-15 m).
 
     Outside [0, 8] s the end pose is held with zero velocity and acceleration (exact zeros).
     """
@@ -70,12 +70,12 @@ def test_table1_starts_and_ends_at_rest_and_holds_outside():
 
 
 def test_table1_peak_speed_at_half_time():
-    """MODEL.md §5: peak speed 0.0785 m/s = ρπ/2 (closed form) at t = 4 s, rtol 1e-12; no sample faster."""
+    """docs/model.md §5: peak speed 0.0785 m/s = ρπ/2 (closed form) at t = 4 s, rtol 1e-12; no sample faster."""
     times = np.linspace(0.0, 8.0, 801)
     speed = np.linalg.norm(table1_circle(times).velocity, axis=1)
     np.testing.assert_allclose(speed[400], 0.05 * np.pi / 2.0, rtol=1e-12)
     assert times[np.argmax(speed)] == 4.0
-    assert abs(speed[400] - 0.0785) < 5e-5  # the 3-significant-digit value printed in MODEL.md §5
+    assert abs(speed[400] - 0.0785) < 5e-5  # the 3-significant-digit value printed in docs/model.md §5
 
 
 def test_circle_phase_scales_with_duration():
@@ -106,7 +106,7 @@ def test_table1_derivatives_match_finite_differences(segment):
 
 
 def test_set_point_reference_is_constant_at_rest():
-    """MODEL.md §5 point-to-point: X_d constant, Ẋ_d = Ẍ_d = 0 (exact)."""
+    """docs/model.md §5 point-to-point: X_d constant, Ẋ_d = Ẍ_d = 0 (exact)."""
     target = np.array([0.0, 0.0, 0.1, 0.0, 0.0, 0.0])
     samples = set_point_reference(np.linspace(0.0, 15.0, 7), target)
     np.testing.assert_array_equal(samples.pose, np.tile(target, (7, 1)))

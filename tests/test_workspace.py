@@ -1,6 +1,6 @@
 """Workspace maps and the static capacity (`cablebot workspace`, capacity.py, studies/maps.py): closed forms of the
 capacity, a map against the same poses computed one by one, the statics row and a DLCC of a hold, the map file
-(xarray-readable, one output set) and the refusal of bad map files (docs/model.md §9–10, README "Workspace maps")."""
+(xarray-readable, one output set) and the refusal of bad map files (docs/model.md §13, README "Workspace maps")."""
 
 from __future__ import annotations
 
@@ -27,7 +27,8 @@ from conftest import REPOSITORY, assert_alias_bomb_refused
 SCENARIOS = REPOSITORY / "scenarios"
 GRAVITY = 9.81
 ICASBOT_HORIZONTAL_REACH_M = 0.637887
-"""d_h: the horizontal distance from the CoM at the home pose to each cable's exit point (docs/model.md §2)."""
+"""d_h: the horizontal length of each cable at the home pose, from its attachment point to its exit point
+(docs/model.md §2)."""
 ICASBOT_MAX_TENSION_N = 0.75 / 0.015
 """Stall torque 0.75 N·m on a 0.015 m drum: 50 N."""
 runner = CliRunner()
@@ -47,12 +48,12 @@ def _write_map(tmp_path: Path, base: str, workspace: str, name: str = "map.yaml"
 # --- Check 23: the ICaSbot's static capacity at the home pose ------------------------------------------------------
 
 
-@pytest.mark.parametrize("z, rounded", [(0.45, 16.5), (0.1, 3.636)])
+@pytest.mark.parametrize("z, rounded", [(0.45, 16.528), (0.1, 3.636)])
 def test_icasbot_static_capacity_is_the_closed_form(z, rounded):
     """At (0, 0, z) every tension is M g₀ √(z² + d_h²)/(6z) ≤ 50 N, so M_max = 50·6z/(g₀√(z² + d_h²)) and the
     capacity is M_max − 1.1 kg: 16.528 kg at z = 0.45, 3.636 kg at z = 0.1. Tolerance 1e-3 kg (d_h to 6 digits)."""
     closed_form = ICASBOT_MAX_TENSION_N * 6 * z / (GRAVITY * math.hypot(z, ICASBOT_HORIZONTAL_REACH_M)) - 1.1
-    assert closed_form == pytest.approx(rounded, abs=0.03)
+    assert closed_form == pytest.approx(rounded, abs=5e-4)
     capacity = static_capacity_of(_scenario("icasbot_p2p.yaml"), np.array([0.0, 0.0, z, 0.0, 0.0, 0.0]))
     assert capacity == pytest.approx(closed_form, abs=1e-3)
 

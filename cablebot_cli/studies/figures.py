@@ -37,7 +37,7 @@ _PANEL_SIZE_IN = (3.3, 2.6)
 _PANELS_PER_ROW = 4
 _MAX_ERROR = "max position error"
 _ERROR_BOUND = "position error bound"
-_WILSON_Z = 1.96  # 95 % two-sided
+_WILSON_Z = 1.959963984540054  # the standard normal's 97.5 % quantile: 95 % two-sided
 
 
 def plot_study(
