@@ -22,8 +22,9 @@ from __future__ import annotations
 import gc
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from typer.core import TyperGroup
@@ -31,6 +32,12 @@ from typer.core import TyperGroup
 from cablebot_cli import __version__, console
 from cablebot_cli.errors import InputError
 from cablebot_cli.interrupts import Interrupted, abandoned_work, handling_interrupts
+
+if TYPE_CHECKING:
+    from cablebot_cli.jobs import DlccJob, SimulationJob
+    from cablebot_cli.scenario import Scenario
+
+    ProgressCallback = Callable[[int, int, str], None] | None
 
 EXIT_INTERNAL_ERROR = 1
 EXIT_INPUT_ERROR = 2
@@ -209,16 +216,12 @@ def simulate(
     """Run the closed loop of a scenario and write the HDF5 result and its summary tables."""
     from cablebot_cli.jobs import simulate_to_file
 
-    scenario = console.read_scenario(scenario_file, overrides, quiet)
-    console.compile_kernel_ahead(scenario, quiet)
-    console.run_preflight(scenario, "simulate", scenario_file, quiet)
-    if plot:
-        _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
-    with console.progress_bar(quiet, "simulate (steps)") as progress:
-        job = simulate_to_file(
+    def run(scenario: Scenario, progress: ProgressCallback) -> SimulationJob:
+        return simulate_to_file(
             scenario, output, force=force, plot=plot, compress=compress, source=str(scenario_file), progress=progress
         )
-    console.report_job(job, quiet)
+
+    _run_scenario_job("simulate", scenario_file, overrides, quiet, plot, run, progress_label="simulate (steps)")
 
 
 @app.command()
@@ -252,16 +255,12 @@ def dlcc(
     """Search the Dynamic Load Carrying Capacity of a scenario (its `dlcc` section) and write the result."""
     from cablebot_cli.jobs import dlcc_to_file
 
-    scenario = console.read_scenario(scenario_file, overrides, quiet)
-    console.compile_kernel_ahead(scenario, quiet)
-    console.run_preflight(scenario, "dlcc", scenario_file, quiet)
-    if plot:
-        _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
-    with console.progress_bar(quiet) as progress:
-        job = dlcc_to_file(
+    def run(scenario: Scenario, progress: ProgressCallback) -> DlccJob:
+        return dlcc_to_file(
             scenario, output, force=force, progress=progress, plot=plot, compress=compress, source=str(scenario_file)
         )
-    console.report_job(job, quiet)
+
+    _run_scenario_job("dlcc", scenario_file, overrides, quiet, plot, run, progress_label="DLCC search")
 
 
 @app.command()
@@ -537,6 +536,27 @@ def main() -> None:
     finally:
         gc.freeze()
         gc.enable()
+
+
+def _run_scenario_job(
+    command: str,
+    scenario_file: Path,
+    overrides: list[str] | None,
+    quiet: bool,
+    plot: bool,
+    run: Callable[[Scenario, ProgressCallback], SimulationJob | DlccJob],
+    progress_label: str,
+) -> None:
+    """`simulate` and `dlcc`: read the scenario, start the kernel's compile where it helps, run the command's
+    checks, then `run(scenario, progress)` under a progress bar, and print what it did."""
+    scenario = console.read_scenario(scenario_file, overrides, quiet)
+    console.compile_kernel_ahead(scenario, quiet)
+    console.run_preflight(scenario, command, scenario_file, quiet)
+    if plot:
+        _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
+    with console.progress_bar(quiet, progress_label) as progress:
+        job = run(scenario, progress)
+    console.report_job(job, quiet)
 
 
 def _collect_garbage_from_here() -> None:
