@@ -82,11 +82,21 @@ def test_point_to_point_settles_like_the_decoupled_error_system(overrides, stiff
 def test_torque_disturbance_with_the_default_boundary_layer_diverges_and_says_when_and_why():
     """Check 16: Eq. 23 with Φ = 10 diverges (the platform tumbles out of the workspace the coordinates cover);
     the run stops, and records the reason, the time and the offending value."""
-    run = simulate(load_scenario(DISTURBED, ["controller.boundary_layer=10.0"]))
+    scenario = load_scenario(DISTURBED, ["controller.boundary_layer=10.0"])
+    run = simulate(scenario)
     monitors = run.monitors
     assert monitors.stopped
     assert monitors.status in {"left_workspace", "orientation_singular", "ill_conditioned", "non_finite"}
     assert 0.0 < monitors.event_time < 8.0
+    # The offending value is past the bound the status names (the pitch is DOF 4, 0-based).
+    limits = scenario.limits
+    beyond = {
+        "left_workspace": not 0.0 < monitors.event_value < scenario.robot.frame_height,
+        "orientation_singular": monitors.event_index == 4 and abs(monitors.event_value) > limits.max_pitch,
+        "ill_conditioned": monitors.event_value > limits.max_condition,
+        "non_finite": True,
+    }
+    assert beyond[monitors.status]
     assert monitors.end_time == pytest.approx(monitors.event_time)
     assert run.recording.time[-1] == pytest.approx(monitors.event_time)
 
