@@ -16,9 +16,6 @@ import numpy as np
 
 from cablebot_cli.reprs import compact_repr
 
-DOF_NAMES: tuple[str, ...] = ("x", "y", "z", "roll", "pitch", "yaw")
-"""Generalised coordinates X = (x, y, z, ψ, θ, φ), docs/model.md §1.1."""
-
 STATUS_COMPLETED = "completed"
 """The run reached the end of its time span without stopping."""
 

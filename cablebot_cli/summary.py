@@ -17,6 +17,7 @@ import numpy as np
 
 from cablebot_cli.files import StrPath, atomic_write_text, refuse_overwrite
 from cablebot_cli.outcome import STATUS_COMPLETED, DlccResult, Monitors, Run, Trial
+from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES, SPATIAL_DOF_UNITS
 
 if TYPE_CHECKING:
     from cablebot_cli.statics import StaticEquilibrium
@@ -313,8 +314,9 @@ def statics_summary(
     """The table of `cablebot statics`: the pose and mass, each cable's tension, bounds, torque and envelope use
     (1-based cable numbers), the verdict, and the static capacity [kg] at the pose when given (`capacity.py`)."""
     pose = ", ".join(f"{name} = {value:.6g}" for name, value in zip(dof_names, equilibrium.pose))
+    units = {SPATIAL_DOF_UNITS[SPATIAL_DOF_NAMES.index(name)]: None for name in dof_names}
     rows = [
-        SummaryRow("pose", pose, "m, rad"),
+        SummaryRow("pose", pose, ", ".join(units)),
         SummaryRow("mass held (platform + payload)", equilibrium.total_mass, "kg"),
         SummaryRow("tensions from", "tension distribution" if equilibrium.distributed else "S_j^T T = -F", ""),
     ]

@@ -23,7 +23,7 @@ from cablebot_cli.controllers.lqr import (
     solve_error_system_lqr,
 )
 from cablebot_cli.errors import InputError
-from cablebot_cli.outcome import DOF_NAMES
+from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES
 
 DOUBLE_INTEGRATOR_A = np.array([[0.0, 1.0], [0.0, 0.0]])
 DOUBLE_INTEGRATOR_B = np.array([[0.0], [1.0]])
@@ -105,7 +105,7 @@ def test_check2_complex_mapping_raises_and_names_the_dof():
     Only pitch gets Q = R = 1; the other DOFs get the well-posed check 1 weights (k_d² = 120 ≥ 40).
     """
     q1, q2, r = same_weights(10.0, 10.0, 0.1)
-    pitch = DOF_NAMES.index("pitch")
+    pitch = SPATIAL_DOF_NAMES.index("pitch")
     q1[pitch], q2[pitch], r[pitch] = 1.0, 1.0, 1.0
     stiffness, damping = design_linear_gains(q1, q2, r)
     with pytest.raises(GainMappingError) as raised:
@@ -244,6 +244,6 @@ def test_gain_set_from_linear_with_mapping_raises_when_unmappable():
 def test_gain_set_table_rows_for_table2_gains():
     """Table 2 (λ = 20, k = 200, Φ = 10): rows (DOF, 400, 40, 20, 200, −20, −20) by check 5; atol 1e-9."""
     rows = GainSet.from_sliding_gains(np.full(6, 20.0), np.full(6, 200.0), 0.1).table_rows()
-    assert [row.dof for row in rows] == list(DOF_NAMES)
+    assert [row.dof for row in rows] == list(SPATIAL_DOF_NAMES)
     numbers = np.array([row[1:] for row in rows], dtype=complex)
     np.testing.assert_allclose(numbers, np.tile([400.0, 40.0, 20.0, 200.0, -20.0, -20.0], (6, 1)), atol=1e-9)

@@ -344,6 +344,14 @@ def test_statics_command_prints_the_fig9_tensions():
     outcome = runner.invoke(app, ["statics", str(SCENARIOS / "fig9_planar_point.yaml"), "--pose", "0, 0.45"])
     assert outcome.exit_code == 0, outcome.output
     assert "cable 2 tension" in outcome.output and "6.21759" in outcome.output and "holds" in outcome.output
+    pose_row = next(line for line in outcome.output.splitlines() if line.startswith("pose "))
+    assert pose_row.split()[-1] == "m"  # a planar point has no angles
+
+
+def test_the_statics_pose_units_are_the_classs():
+    planar = runner.invoke(app, ["statics", str(SCENARIOS / "planar_4cable_circle.yaml")])
+    pose_row = next(line for line in planar.output.splitlines() if line.startswith("pose "))
+    assert pose_row.endswith("m, rad") and "pitch = " in pose_row
 
 
 def test_statics_refuses_a_pose_of_the_wrong_length():

@@ -23,9 +23,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from cablebot_cli.errors import InputError
-from cablebot_cli.outcome import DOF_NAMES
+from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES
 
-DOF_COUNT = len(DOF_NAMES)
+DOF_COUNT = len(SPATIAL_DOF_NAMES)
 """Number of generalised coordinates of a spatial platform, X = (x, y, z, ψ, θ, φ): the most a class has."""
 
 PAPER_SWITCHING_SLOPE = 0.1
@@ -216,7 +216,7 @@ def _mapping_failure_message(
 
 
 def sliding_gains_from_linear(
-    stiffness: ArrayLike, damping: ArrayLike, switching_slope: float, dof_names: tuple[str, ...] = DOF_NAMES
+    stiffness: ArrayLike, damping: ArrayLike, switching_slope: float, dof_names: tuple[str, ...] = SPATIAL_DOF_NAMES
 ) -> tuple[np.ndarray, np.ndarray]:
     """Sliding-mode gains equivalent in the boundary layer to u = −k_p e − k_d ė (Eq. 20, docs/model.md §4.2).
 
@@ -317,7 +317,7 @@ class GainSet:
         stiffness: ArrayLike,
         damping: ArrayLike,
         switching_slope: float | None,
-        dof_names: tuple[str, ...] = DOF_NAMES,
+        dof_names: tuple[str, ...] = SPATIAL_DOF_NAMES,
     ) -> GainSet:
         """Gain set from (k_p, k_d); map them to (λ, k) by Eq. 20 unless `switching_slope` is None.
 
@@ -341,7 +341,7 @@ class GainSet:
         stiffness, damping = linear_gains_from_sliding(sliding_slope, switching_gain, switching_slope)
         return cls(stiffness, damping, sliding_slope, switching_gain, closed_loop_poles(stiffness, damping))
 
-    def table_rows(self, dof_names: tuple[str, ...] = DOF_NAMES) -> list[GainTableRow]:
+    def table_rows(self, dof_names: tuple[str, ...] = SPATIAL_DOF_NAMES) -> list[GainTableRow]:
         """One row per DOF, named by `dof_names`: name, k_p, k_d, λ, k, slow pole, fast pole."""
         return [
             GainTableRow(

@@ -16,7 +16,7 @@ import numpy as np
 from cablebot_cli import __version__
 from cablebot_cli.files import StrPath
 from cablebot_cli.interrupts import raise_if_interrupted
-from cablebot_cli.outcome import DOF_NAMES, DlccResult, Monitors, Recording, Run
+from cablebot_cli.outcome import DlccResult, Monitors, Recording, Run
 from cablebot_cli.output_set import OutputSet
 from cablebot_cli.results.layout import (
     ACCELERATION_UNITS,
@@ -40,6 +40,7 @@ from cablebot_cli.results.layout import (
     ZERO_BASED,
     DatasetSpec,
 )
+from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES
 from cablebot_cli.summary import SummaryRow, event_value_unit, summary_table_paths, write_summary_tables
 
 _COMPRESSION = {"compression": "gzip", "compression_opts": 4, "shuffle": True}
@@ -74,7 +75,7 @@ def atomic_h5_file(path: StrPath, *, force: bool) -> Iterator[h5py.File]:
 # ---------------------------------------------------------------------------------------------------
 
 
-_ANGLE_NAMES = frozenset(DOF_NAMES[3:])
+_ANGLE_NAMES = frozenset(SPATIAL_DOF_NAMES[3:])
 
 
 def _dof_units(units: str, dof_names: Sequence[str]) -> str:
