@@ -1,6 +1,7 @@
 """Which summary figures of a study get a picture: those that vary across its points by more than round-off."""
 
 import numpy as np
+import pytest
 
 from cablebot_cli.studies.figures import ROUND_OFF, _varying_figures
 from cablebot_cli.studies.study_file import Column
@@ -23,3 +24,25 @@ def test_figures_that_differ_only_in_their_last_bits_are_not_drawn_as_varying():
     assert [column.name for column in _varying_figures(columns)] == ["small but real", "varies"]
     spread = 10 * ROUND_OFF * 0.5
     assert [column.name for column in _varying_figures([figure("just above", [0.5, 0.5 + spread])])] == ["just above"]
+
+
+def test_panels_label_their_ticks_with_the_values_not_an_offset(tmp_path):
+    """A figure that varies in its sixth digit (a torque ratio 0.8656596 … 0.8656608) is labelled with those
+    values; matplotlib's default would show 0.0 … 1.2 and an offset "+8.656e-1" that crowds the panel's title."""
+    pytest.importorskip("matplotlib")
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from cablebot_cli.results import ResultFile
+    from cablebot_cli.studies.figures import _figure_against_axis, _figure_histograms
+
+    ratio = figure("motor 6 peak torque / envelope", [0.8656596, 0.8656602, 0.8656608])
+    axis = Column(name="controller.gains.position_weight.2", unit="", role="parameter",
+                  values=np.array([10.0, 30.0, 50.0]))
+    footer = ResultFile(tmp_path / "study.h5", {"kind": "study"}, {}, {}, {})
+    against, histograms = _figure_against_axis(footer, axis, [ratio]), _figure_histograms(footer, [ratio])
+    for drawn, ticks_of in ((against, lambda axes: axes.yaxis), (histograms, lambda axes: axes.xaxis)):
+        FigureCanvasAgg(drawn).draw()
+        ticks = ticks_of(drawn.axes[0])
+        assert ticks.get_offset_text().get_text() == ""
+        labels = [float(label.get_text()) for label in ticks.get_ticklabels() if label.get_text()]
+        assert labels and all(0.86565 < label < 0.86567 for label in labels)

@@ -116,6 +116,9 @@ def _figure_against_axis(footer: ResultFile, axis: Column, figures: list[Column]
     order = np.argsort(axis.values, kind="stable")
     for panels_axes, column in zip(panels, figures):
         panels_axes.plot(axis.values[order], column.values.astype(float)[order], marker="o", markersize=3)
+        # Tick labels that read as values: matplotlib's offset ("1e-6 + 8.656e-1") crowds the title and has to be
+        # added in the head to every tick.
+        panels_axes.ticklabel_format(axis="y", useOffset=False)
         panels_axes.set_title(_label(column), fontsize="small")
         panels_axes.set_xlabel(axis.name, fontsize="small")
         panels_axes.tick_params(labelsize="x-small")
@@ -144,6 +147,7 @@ def _figure_histograms(footer: ResultFile, figures: list[Column]) -> Figure:
     for panel, column in zip(panels, figures):
         values = column.values.astype(float)
         panel.hist(values[np.isfinite(values)], bins=30)
+        panel.ticklabel_format(axis="x", useOffset=False)  # as in `_figure_against_axis`
         panel.set_title(_label(column), fontsize="small")
         panel.tick_params(labelsize="x-small")
     return figure
