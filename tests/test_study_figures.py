@@ -39,10 +39,31 @@ def test_panels_label_their_ticks_with_the_values_not_an_offset(tmp_path):
     axis = Column(name="controller.gains.position_weight.2", unit="", role="parameter",
                   values=np.array([10.0, 30.0, 50.0]))
     footer = ResultFile(tmp_path / "study.h5", {"kind": "study"}, {}, {}, {})
-    against, histograms = _figure_against_axis(footer, axis, [ratio]), _figure_histograms(footer, [ratio])
+    statuses = np.array(["completed"] * 3)
+    against = _figure_against_axis(footer, axis, [ratio])
+    histograms = _figure_histograms(footer, [ratio], statuses)
     for drawn, ticks_of in ((against, lambda axes: axes.yaxis), (histograms, lambda axes: axes.xaxis)):
         FigureCanvasAgg(drawn).draw()
         ticks = ticks_of(drawn.axes[0])
         assert ticks.get_offset_text().get_text() == ""
         labels = [float(label.get_text()) for label in ticks.get_ticklabels() if label.get_text()]
         assert labels and all(0.86565 < label < 0.86567 for label in labels)
+
+
+def test_histograms_leave_out_the_points_that_diverged_and_say_so(tmp_path):
+    """A diverged run's figures (a tension of −884 N as the platform tumbles) would set every panel's range; the
+    histograms count only the others, and the title says how many are left out."""
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.results import ResultFile
+    from cablebot_cli.studies.figures import _figure_histograms
+
+    tension = figure("cable 1 min tension", [6.2, 5.9, -883.8, 7.1])
+    end_time = figure("end time", [8.0, 8.0, 0.9, 8.0])  # varies only through the diverged point: no panel
+    statuses = np.array(["completed", "min_tension", "orientation_singular", "completed"])
+    footer = ResultFile(tmp_path / "study.h5", {"kind": "study"}, {}, {}, {})
+    drawn = _figure_histograms(footer, [tension, end_time], statuses)
+    assert [axes.get_title() for axes in drawn.axes] == ["cable 1 min tension [m]"]
+    counts, edges = np.histogram([6.2, 5.9, 7.1], bins=30)
+    bars = drawn.axes[0].patches
+    assert [bar.get_height() for bar in bars] == list(counts)
+    assert bars[0].get_x() == edges[0] and "(1 diverged point left out)" in drawn.get_suptitle()

@@ -2,9 +2,9 @@
 
 * a one-axis grid: `against_<field>` — every summary figure that varies, against the axis, one panel each;
 * a two-axis grid: `heatmaps` — every varying figure as a heatmap over the two axes;
-* Monte Carlo (and grids of more axes): `histograms` — every varying figure's histogram, and `violations` —
-  the probability of each status and of ‖e‖ > E (when the table has the error and its bound), with 95 % Wilson
-  intervals;
+* Monte Carlo (and grids of more axes): `histograms` — every varying figure's histogram over the points that did
+  not diverge, and `violations` — the probability of each status and of ‖e‖ > E (when the table has the error and
+  its bound), with 95 % Wilson intervals;
 * every kept recording: `point<N>_<run>_path`, `_errors` and `_torques`, the simulation views of `cablebot plot`.
 
 Panels are drawn generically from the table: any number of motors, cables and figures.
@@ -62,7 +62,8 @@ def plot_study(
     elif description.is_grid and len(groups) == 2:
         makers["heatmaps"] = lambda: _figure_heatmaps(footer, description, columns, figures)
     else:
-        makers["histograms"] = lambda: _figure_histograms(footer, figures)
+        statuses = next(column for column in columns if column.name == "status").values
+        makers["histograms"] = lambda: _figure_histograms(footer, figures, statuses)
         makers["violations"] = lambda: _figure_violations(footer, columns)
     makers.update(_recording_views(Path(path), description.name, _point_labels(columns)))
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
@@ -142,8 +143,19 @@ def _figure_heatmaps(footer: ResultFile, description: SweepDescription, columns:
     return figure
 
 
-def _figure_histograms(footer: ResultFile, figures: list[Column]) -> Figure:
-    figure, panels = _panel_grid(footer, "Histograms of the summary figures", len(figures))
+def _figure_histograms(footer: ResultFile, figures: list[Column], statuses: np.ndarray) -> Figure:
+    """One histogram per figure that varies over the points that did not diverge: a diverged run's figures are
+    those of a platform leaving its workspace (tensions of hundreds of newtons) and would stretch every panel's
+    range. The title says how many are left out; the violations figure counts them."""
+    drawn = ~np.isin(statuses, sorted(DIVERGENCE_STATUSES))
+    left_out = int(np.sum(~drawn))
+    title = "Histograms of the summary figures"
+    if left_out:
+        title += f" ({left_out} diverged point{'s' if left_out > 1 else ''} left out)"
+    figures = _varying_figures(
+        [Column(column.name, column.unit, column.role, column.values[drawn]) for column in figures]
+    )
+    figure, panels = _panel_grid(footer, title, len(figures))
     for panel, column in zip(panels, figures):
         values = column.values.astype(float)
         panel.hist(values[np.isfinite(values)], bins=30)
