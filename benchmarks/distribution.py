@@ -20,6 +20,7 @@ from cablebot_cli.robot.distribution import (
     DISTRIBUTION_QUADRATIC,
     distribute_tensions,
     distribute_tensions_into,
+    later_stages,
     new_distribution_workspace,
 )
 
@@ -28,9 +29,9 @@ REPEATS = 5
 
 
 @compiled
-def _call_repeatedly(method, jacobian, force, lower, upper, weights, tensions, calls):
+def _call_repeatedly(method, jacobian, force, lower, upper, weights, tensions, calls, later_stages_address):
     n_cables, n_dof = jacobian.shape
-    work = new_distribution_workspace(n_dof)
+    work = new_distribution_workspace(n_dof, later_stages_address)
     feasible_calls = 0
     for _ in range(calls):
         feasible, _, _ = distribute_tensions_into(method, jacobian, force, lower, upper, weights, work, tensions)
@@ -63,11 +64,11 @@ def microseconds_per_call(method: int, jacobian, force, lower, upper) -> float:
     weights = np.ones(len(lower))
     tensions = np.empty(len(lower))
     arguments = (method, jacobian, force, lower, upper, weights, tensions)
-    _call_repeatedly(*arguments, 10)  # compile or load
+    _call_repeatedly(*arguments, 10, later_stages.address())  # compile or load
     best = np.inf
     for _ in range(REPEATS):
         start = time.perf_counter()
-        _call_repeatedly(*arguments, CALLS)
+        _call_repeatedly(*arguments, CALLS, later_stages.address())
         best = min(best, time.perf_counter() - start)
     return best / CALLS * 1e6
 

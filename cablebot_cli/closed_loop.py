@@ -43,7 +43,7 @@ from cablebot_cli.kernel_arrays import (
     LimitArrays,
     RobotArrays,
 )
-from cablebot_cli.robot.distribution import DistributionWorkspace, new_distribution_workspace
+from cablebot_cli.robot.distribution import DistributionWorkspace, later_stages, new_distribution_workspace
 from cablebot_cli.robot.dynamics import (
     coupled_acceleration_into,
     restrict_to_class_into,
@@ -165,8 +165,9 @@ def _integrate_one(
     slopes = np.empty((4, state_size))  # k₁ … k₄ of RK4, rows [Ẋ, Ẍ]
     distribution_work = distribution
     if distribution is not None:
-        # This run's own buffers at the kernel's constant sizes (the argument only selects the compiled variant).
-        distribution_work = new_distribution_workspace(dof_count)
+        # This run's own buffers at the kernel's constant sizes (the argument selects the compiled variant and
+        # says where the later stages are).
+        distribution_work = new_distribution_workspace(dof_count, distribution.later_stages)
     heap_buffers = (state, slopes, distribution_work)
     state, slopes, distribution_work = unowned(heap_buffers)
 
@@ -370,9 +371,12 @@ def integrate_batch(
     out: BatchOutput,
     threads: int | None = None,
     on_progress: Callable[[int, int], None] | None = None,
+    compile_only: bool = False,
 ) -> None:
     """Integrate B closed loops, filling `out` (allocate it with `allocate_output`), on `threads` threads
-    (default: one per core), each running its share of the batch in compiled code without the GIL.
+    (default: one per core), each running its share of the batch in compiled code without the GIL. With
+    `compile_only`, compile (or load from the cache) the kernel these arguments need and return: a process that
+    only compiles it then never compiles the distribution's later stages (`later_stages`), which only a run calls.
 
     Each thread claims the next element not yet claimed, in batch order, until none is left: runs that stop
     early (a DLCC grid's heavy, infeasible payloads, at the end of the batch) leave a thread free for the next
@@ -395,11 +399,13 @@ def integrate_batch(
     inputs = (robot, controller, limits, excitation)
     sizes = (robot.coordinates.shape[0], robot.base_points.shape[0])
     masses = (plant_mass, plant_inertia, model_mass, model_inertia)
-    distribution = _distribution_workspace(robot)  # selects the kernel; each run allocates its own
+    distribution = _distribution_workspace(robot, compile_only)  # selects the kernel; each run allocates its own
     kernel = _specialised_kernel(
         (0, initial_state[0], n_steps, *inputs, *(values[0] for values in masses), record_every, out,
          distribution, *sizes)
     )
+    if compile_only:
+        return
 
     claims = itertools.count()  # next() on it is one C call, atomic under the GIL: no element is run twice
 
@@ -477,15 +483,18 @@ def _compile_kernel(arguments: tuple) -> Callable[..., None]:
     return kernel
 
 
-def _distribution_workspace(robot: RobotArrays) -> DistributionWorkspace | None:
-    """A tension-distribution workspace, or None when the robot has as many cables as DOFs: it only selects the
-    kernel (each run allocates its own buffers at the kernel's constant sizes).
+def _distribution_workspace(robot: RobotArrays, compile_only: bool) -> DistributionWorkspace | None:
+    """A tension-distribution workspace, or None when the robot has as many cables as DOFs: it selects the kernel
+    and gives the address of the later stages (each run allocates its own buffers at the kernel's constant sizes).
+    To compile only, the address is 0: the type is the same, and nothing calls it.
 
     None is a type of its own to numba: the kernel is then compiled without the distribution (whose fallbacks
     are most of its machine code) and with the condition monitor's m = n branch alone, so a 6 × 6 robot's first
     run compiles only what it runs.
     """
     dof_count, cable_count = robot.coordinates.shape[0], robot.base_points.shape[0]
-    return None if cable_count == dof_count else new_distribution_workspace(dof_count)
+    if cable_count == dof_count:
+        return None
+    return new_distribution_workspace(dof_count, 0 if compile_only else later_stages.address())
 
 

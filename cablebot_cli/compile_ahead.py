@@ -8,34 +8,24 @@ left (`jit.compiling_elsewhere`). Where it cannot help — the kernel is cached,
 threads in this process (a forked copy of a thread's lock can never be released) — it does nothing, and the
 kernel compiles here as before. Either way the numbers are the same: the cache holds the same machine code.
 
-The two processes meet in the tension distribution (more cables than DOFs), which both compile: its
-bound-active stages are this process's to compile first (`compile_for_the_fork`), and the fork waits for them
-rather than compiling them a second time. This process also compiles, before its statics, the small functions
-that the fork's typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`).
+The fork compiles the kernel alone: the tension distribution's later stages (more cables than DOFs), which the
+kernel calls by address (robot/distribution/later_stages.py), are this process's, which its statics compile
+anyway. This process also compiles, before its statics, the small functions that the fork's typing of the
+kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`).
 """
 
 from __future__ import annotations
 
-import dataclasses
 import multiprocessing
 import os
 import signal
 import threading
-from collections.abc import Callable
 from multiprocessing.process import BaseProcess
-from typing import TYPE_CHECKING
 
 from cablebot_cli.jit import available_cores, compiling_elsewhere, kernel_cache_is_warm, kernel_specialisation
 from cablebot_cli.scenario import Scenario
 
-if TYPE_CHECKING:
-    from multiprocessing.synchronize import Event as EventType
-
 _started: list[BaseProcess] = []
-_stages_ready: list[EventType] = []
-"""Set once this process has compiled the distribution's bound-active stages, which the fork then waits for."""
-_STAGES_WAIT_S = 120.0
-"""The longest the fork waits for them (the command ends and kills it first if its checks fail)."""
 
 
 def compile_ahead(scenario: Scenario) -> bool:
@@ -44,25 +34,13 @@ def compile_ahead(scenario: Scenario) -> bool:
     specialisation = kernel_specialisation(scenario.robot_class.dof_count, scenario.robot.cable_count)
     if kernel_cache_is_warm(specialisation) or not can_fork_here():
         return False
-    context = multiprocessing.get_context("fork")
-    stages_ready = context.Event() if scenario.robot.cable_count > scenario.robot_class.dof_count else None
-    compiler = context.Process(
-        target=_compile_kernel, args=(scenario, stages_ready), name=f"cablebot kernel compile {specialisation}",
-        daemon=True,
+    compiler = multiprocessing.get_context("fork").Process(
+        target=_compile_kernel, args=(scenario,), name=f"cablebot kernel compile {specialisation}", daemon=True
     )
     compiler.start()
     _started.append(compiler)
-    if stages_ready is not None:
-        _stages_ready.append(stages_ready)
-    compiling_elsewhere(specialisation, lambda: _join(compiler))
+    compiling_elsewhere(specialisation, compiler.join)
     return True
-
-
-def _join(compiler: BaseProcess) -> None:
-    """Wait for the fork's compile, first releasing it from any wait for stages this process has not compiled
-    (its checks did not get that far): it then compiles them itself rather than waiting for nothing."""
-    _release_the_forks()
-    compiler.join()
 
 
 def compile_the_kernels_last_callees(dof_count: int, cable_count: int) -> None:
@@ -96,33 +74,14 @@ def compile_the_kernels_last_callees(dof_count: int, cable_count: int) -> None:
     )
 
 
-def _release_the_forks() -> None:
-    for stages_ready in _stages_ready:
-        stages_ready.set()
-    _stages_ready.clear()
-
-
 def compile_for_the_fork(dof_count: int, cable_count: int) -> None:
-    """Called just before this process's checks compile the start pose's statics, and with it the tension
-    distribution of a robot with more cables than DOFs: compile first the distribution's bound-active stages
-    (the least-squares fallback and the dual Newton iteration), which the fork compiling the kernel waits for and
-    then loads from the cache instead of compiling them too, and then the kernel's last callees
-    (`compile_the_kernels_last_callees`): the fork reaches them about a second after the stages, well before
-    this process's statics end. With as many cables as DOFs there are no stages, and the callees come first: the
-    fork reaches them while this process's statics compile (in the ICaSbot's timeline it had started compiling
-    them itself 0.3 s before those statics ended). The statics would compile the stages and the motor
-    equations anyway, in another order; the divergence check and the trace writer, which they do not use, this
+    """Called just before this process's checks compile the start pose's statics: compile first the kernel's
+    last callees (`compile_the_kernels_last_callees`), which the fork reaches while those statics compile (in
+    the ICaSbot's timeline it had started compiling them itself 0.3 s before they ended). The statics would
+    compile the motor equations anyway; the divergence check and the trace writer, which they do not use, this
     process compiles in place of the fork. Does nothing unless a fork compiles the kernel."""
-    if not any(compiler.is_alive() for compiler in _started):
-        return
-    if _stages_ready:
-        from cablebot_cli.robot.distribution.quadratic import compile_bound_active_stages
-
-        try:
-            compile_bound_active_stages()
-        finally:
-            _release_the_forks()
-    compile_the_kernels_last_callees(dof_count, cable_count)
+    if any(compiler.is_alive() for compiler in _started):
+        compile_the_kernels_last_callees(dof_count, cable_count)
 
 
 def can_fork_here() -> bool:
@@ -142,42 +101,19 @@ def stop_compiling_ahead() -> None:
     _started.clear()
 
 
-def _compile_kernel(scenario: Scenario, stages_ready: EventType | None) -> None:
-    """In the forked process: compile the kernel by running the scenario's closed loop for zero steps, which also
-    caches it. Any failure is left for the parent to meet and report (it then compiles the kernel itself).
-
-    With `stages_ready`, the distribution's bound-active stages are the parent's to compile: numba compiles a
-    function's callees while it types the function, and here each of them first waits for the parent to say they
-    are in the cache, then loads them from it. (Where a numba release types callees otherwise, the wait is not
-    called and this copy compiles them itself, as it did before.)"""
+def _compile_kernel(scenario: Scenario) -> None:
+    """In the forked process: compile the kernel (`run_payloads(..., compile_only=True)`), which also caches it.
+    Any failure is left for the parent to meet and report (it then compiles the kernel itself)."""
     from cablebot_cli.simulator import prepare, run_payloads
 
     # The parent's signal handlers would have this copy raise and clean up; it has nothing to clean up (numba
     # writes each cache file whole, by a rename), so a signal ends it at once.
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    if stages_ready is not None:
-        _wait_for_bound_active_stages(stages_ready)
     try:
         # The command checks the start pose itself; the kernel then finds the kinematics it compiles for that
         # in the cache rather than compiling them first.
-        prepared = dataclasses.replace(prepare(scenario, check_start=False), n_steps=0)
-        run_payloads(prepared, [scenario.payload.mass], record=False, threads=1)
+        run_payloads(prepare(scenario, check_start=False), [scenario.payload.mass], record=False, threads=1,
+                     compile_only=True)
     except Exception:  # an input error: the parent's to report, not this copy's
         os._exit(1)
-
-
-def _wait_for_bound_active_stages(stages_ready: EventType) -> None:
-    """In the forked process: have the bound-active stages' dispatchers wait for `stages_ready` before they
-    compile (or, by then, load) a signature."""
-    from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
-    from cablebot_cli.robot.distribution.quadratic import _dual_newton_into
-
-    for dispatcher in (least_squares_fallback, _dual_newton_into):
-        compile_here = dispatcher.compile
-
-        def compile_when_ready(signature: tuple, compile_here: Callable = compile_here) -> Callable:
-            stages_ready.wait(_STAGES_WAIT_S)
-            return compile_here(signature)
-
-        dispatcher.compile = compile_when_ready

@@ -49,6 +49,9 @@ condition monitor branches on the kernel's own argument (the distribution worksp
 so that only the branch of the robot's size compiles (the ICaSbot kernel 7.9 s -> 6.6 s). And the
 kernel is the only compiled entry point: the batch loops over its elements in Python, as a compiled loop calling
 the kernel would link, re-optimise and re-emit all of the kernel's code a second time (1–3 s at the first run).
+For the same reason the tension distribution's later stages, which run only when a bound is active, are a call
+by address (robot/distribution/later_stages.py): linked in, their code was three quarters of an m > n kernel's
+module, re-optimised at every kernel's first compile, which also had to wait for them to be compiled.
 `compile_ahead.py` overlaps what is left with the command's checks, on a second core.
 
 Sizes as constants: the kernel is compiled for each robot size, n DOFs and m cables being literal types of its
@@ -67,7 +70,7 @@ from functools import partial
 from pathlib import Path
 
 import numba
-from numba import njit
+from numba import cfunc, njit
 from numba.core.compiler import CompilerBase, DefaultPassBuilder
 from numba.core.compiler_machinery import PassManager
 from numba.core.typed_passes import NopythonRewrites
@@ -83,6 +86,7 @@ COMPILED_MODULES = (
     "robot/distribution/__init__.py",
     "robot/distribution/closed_form.py",
     "robot/distribution/common.py",
+    "robot/distribution/later_stages.py",
     "robot/distribution/least_squares.py",
     "robot/distribution/quadratic.py",
     "robot/dynamics.py",
@@ -160,6 +164,10 @@ compiled_inline = partial(njit, inline="always", **_OPTIONS)
 compiled_nogil = partial(njit, nogil=True, **_OPTIONS)
 """Decorator for the kernel, which releases the GIL so that threads can run slices of a batch at once.
 (numba's `parallel=True` would do the same with `prange`, but its parfor lowering doubles the one-time compile.)"""
+
+compiled_c_callback = partial(cfunc, **_OPTIONS)
+"""`compiled_c_callback(signature)(function)`: compile `function` into a C function of `signature` (a numba
+signature of C types: integers, floats, pointers), called by its `address` (robot/distribution/later_stages.py)."""
 
 
 def available_cores() -> int:

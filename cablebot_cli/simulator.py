@@ -162,6 +162,7 @@ def run_payloads(
     stop_on_violation: bool = False,
     threads: int | None = None,
     on_progress: Callable[[int, int], None] | None = None,
+    compile_only: bool = False,
 ) -> list[Run]:
     """Integrate one closed loop per payload mass [kg] in a single batched kernel call, on `threads` kernel threads
     (default: the prepared simulation's `kernel_threads`, else one per core; a sweep task asks for 1, its
@@ -170,6 +171,7 @@ def run_payloads(
     `stop_on_violation` ends each run at its first constraint violation, as a DLCC trial does (divergence
     always ends a run); otherwise violations are reported and the run goes on. `on_progress(steps_done,
     steps_in_all)` is called about every 0.1 s while the batch integrates (`closed_loop.integrate_batch`).
+    With `compile_only`, only the kernel is compiled (or loaded), and no run is returned.
 
     The plant carries platform + payload (a point mass at the CoM, or with the inertia scaled by (m+m_p)/m when
     `payload.inertia_scaling`); the controller's model carries the platform alone (`model_mass: nominal`) or
@@ -204,7 +206,10 @@ def run_payloads(
         output,
         threads=threads if threads is not None else prepared.kernel_threads,
         on_progress=on_progress,
+        compile_only=compile_only,
     )
+    if compile_only:
+        return []
     return [
         Run(
             payload_mass=float(payloads[element]),

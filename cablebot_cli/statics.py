@@ -17,7 +17,7 @@ from cablebot_cli.kernel_arrays import RobotArrays
 from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import BOUND_NAMES
-from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, new_distribution_workspace
+from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, later_stages, new_distribution_workspace
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.robot.motors import envelope_usage
@@ -123,8 +123,9 @@ def static_equilibrium(
             mass_matrix, bias, at_rest, kinematics.jacobian, zero_cable, zero_cable, robot.drum_radius,
             robot.rotor_inertia, robot.viscous_friction, robot.stall_torque, robot.no_load_speed,
             robot.cap_at_stall, float(min_tension), int(distribution_method),
-            np.ascontiguousarray(tension_weights, dtype=float), new_distribution_workspace(dof_count),
-            np.empty(dof_count), np.empty(cable_count), np.empty(cable_count), np.empty(cable_count), tension, torque,
+            np.ascontiguousarray(tension_weights, dtype=float),
+            new_distribution_workspace(dof_count, later_stages.address()), np.empty(dof_count), np.empty(cable_count),
+            np.empty(cable_count), np.empty(cable_count), tension, torque,
         )
     ratio = np.array([envelope_usage(t, -k1, k1) for t, k1 in zip(torque, robot.stall_torque)])
     return StaticEquilibrium(

@@ -145,93 +145,36 @@ def test_a_signal_during_the_first_compile_ends_the_background_compile_too(tmp_p
     assert not list((tmp_path / "cache").rglob("kernel-*.cached"))
 
 
-def test_the_fork_loads_the_distribution_stages_only_once_its_parent_has_compiled_them(monkeypatch):
-    """In the fork, the bound-active stages' dispatchers wait for the parent's word before each compile (which
-    then loads what the parent cached); the parent compiles them in the order it says, gives the word, and then
-    compiles the kernel's last callees, which the fork reaches next."""
-    from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
-    from cablebot_cli.robot.distribution.quadratic import _dual_newton_into, compile_bound_active_stages
-
-    events = []
-
-    class Word:
-        def wait(self, timeout: float) -> None:
-            events.append(("wait", timeout))
-
-        def set(self) -> None:
-            events.append(("set",))
-
-    def record_compiles() -> None:
-        for dispatcher in (least_squares_fallback, _dual_newton_into):
-            monkeypatch.setattr(dispatcher, "compile",
-                                lambda signature, name=dispatcher.py_func.__name__: events.append(("compile", name)))
-
-    record_compiles()
-    ahead._wait_for_bound_active_stages(Word())  # what the fork does
-    compile_bound_active_stages()
-    assert events == [("wait", ahead._STAGES_WAIT_S), ("compile", "least_squares_fallback"),
-                      ("wait", ahead._STAGES_WAIT_S), ("compile", "_dual_newton_into")]
-
-    events.clear()
-    record_compiles()  # what the parent does
-    monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(("callees", *sizes)))
-    monkeypatch.setattr(ahead, "_stages_ready", [Word()])
-    monkeypatch.setattr(ahead, "_started", [_Compiler(running=True)])
-    ahead.compile_for_the_fork(6, 8)
-    assert events == [("compile", "least_squares_fallback"), ("compile", "_dual_newton_into"), ("set",),
-                      ("callees", 6, 8)]
-    assert ahead._stages_ready == []
-
-
-def test_with_as_many_cables_as_dofs_the_parent_compiles_only_the_kernels_last_callees_before_its_statics(
-    monkeypatch,
+@pytest.mark.parametrize("cable_count", [6, 8])
+def test_while_a_fork_compiles_the_parent_compiles_the_kernels_last_callees_before_its_statics(
+    monkeypatch, cable_count
 ):
-    """No fork waits for stages when m = n, but one still compiles the kernel: the parent compiles the kernel's
-    last callees before its statics, and nothing of the distribution. Without a running fork it compiles nothing
-    (the kernel is cached, or compiles in this process later)."""
+    """While a fork compiles the kernel, the parent compiles the kernel's last callees before its statics, for
+    any robot size. Without a running fork it compiles nothing (the kernel is cached, or compiles in this
+    process later)."""
     events = []
     monkeypatch.setattr(ahead, "compile_the_kernels_last_callees", lambda *sizes: events.append(sizes))
-    monkeypatch.setattr(ahead, "_stages_ready", [])
     monkeypatch.setattr(ahead, "_started", [_Compiler(running=True)])
-    ahead.compile_for_the_fork(6, 6)
-    assert events == [(6, 6)]
+    ahead.compile_for_the_fork(6, cable_count)
+    assert events == [(6, cable_count)]
     for compilers in ([_Compiler(running=False)], []):
         monkeypatch.setattr(ahead, "_started", compilers)
-        ahead.compile_for_the_fork(6, 6)
-    assert events == [(6, 6)]
+        ahead.compile_for_the_fork(6, cable_count)
+    assert events == [(6, cable_count)]
 
 
 class _Compiler:
-    """A stand-in for the fork's process: alive or not, and a join that records itself in `events`."""
+    """A stand-in for the fork's process, alive or not."""
 
-    def __init__(self, running: bool, events: list | None = None) -> None:
+    def __init__(self, running: bool) -> None:
         self.running = running
-        self.events = events
 
     def is_alive(self) -> bool:
         return self.running
 
-    def join(self) -> None:
-        self.events.append("join")
-
-
-def test_the_kernel_call_releases_a_fork_still_waiting_for_the_stages(monkeypatch):
-    """Where this process's checks never compiled the stages, its wait for the fork's kernel first releases the
-    fork, which then compiles them itself instead of waiting out its limit."""
-    events = []
-
-    class Word:
-        def set(self) -> None:
-            events.append("set")
-
-    monkeypatch.setattr(ahead, "_stages_ready", [Word()])
-    ahead._join(_Compiler(running=True, events=events))
-    assert events == ["set", "join"]
-    assert ahead._stages_ready == []
-
 
 _KERNEL_AFTER_ITS_CALLEES = """
-import dataclasses, json, sys
+import json, sys
 from numba.core import event
 from cablebot_cli.compile_ahead import compile_the_kernels_last_callees
 from cablebot_cli.scenario import load_scenario
@@ -250,8 +193,7 @@ class Compiles(event.Listener):
         pass
 
 with event.install_listener("numba:compile", Compiles()):
-    prepared = dataclasses.replace(prepare(scenario, check_start=False), n_steps=0)
-    run_payloads(prepared, [0.0], record=False, threads=1)
+    run_payloads(prepare(scenario, check_start=False), [0.0], record=False, threads=1, compile_only=True)
 print(json.dumps(compiled))
 """
 
@@ -259,11 +201,14 @@ print(json.dumps(compiled))
 def test_the_callees_compiled_beside_the_fork_are_the_ones_the_kernel_calls(tmp_path):
     """`compile_the_kernels_last_callees` helps only if it compiles the very signatures the kernel's typing asks
     for: in a fresh cache, with them compiled first, the kernel's compile compiles none of them again (it loads
-    them). The planar point, the smallest kernel, with its own sizes."""
+    them). And the fork's compile-only run compiles nothing of the distribution's later stages, which the kernel
+    calls by address. The planar point, the smallest kernel, with its own sizes."""
     environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(tmp_path)}
     result = subprocess.run([sys.executable, "-c", _KERNEL_AFTER_ITS_CALLEES, str(PLANAR_POINT)], env=environment,
                             capture_output=True, text=True, check=True)
     compiled = json.loads(result.stdout.splitlines()[-1])
     callees = {"cable_tension", "torque_for_tension", "winding_speed", "torque_envelope", "envelope_usage",
                "divergence_event", "record_sample"}
-    assert "_integrate_one" in compiled and not callees & set(compiled), compiled
+    later_stages = {"closed_form_into", "least_squares_fallback", "_dual_newton_into", "_bounded_least_squares_into",
+                    "_primal_active_set_into", "_later_stages"}
+    assert "_integrate_one" in compiled and not (callees | later_stages) & set(compiled), compiled

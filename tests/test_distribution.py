@@ -22,10 +22,9 @@ from cablebot_cli.robot.distribution import (
     distribute_redundant_tensions_into,
     distribute_tensions,
     distribute_tensions_into,
+    later_stages,
     new_distribution_workspace,
 )
-from cablebot_cli.robot.distribution.least_squares import least_squares_fallback
-from cablebot_cli.robot.distribution.quadratic import _dual_newton_into, compile_bound_active_stages
 from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 
 GRAVITY = 9.81
@@ -347,7 +346,7 @@ def test_kernel_entry_points_reuse_one_workspace():
         if n_cables > n_dof:
             entry_points.append(distribute_redundant_tensions_into)
             redundant_problems += 1
-        work = new_distribution_workspace(n_dof)
+        work = new_distribution_workspace(n_dof, later_stages.address())
         tensions = np.empty(n_cables)
         for method, name in ((DISTRIBUTION_QUADRATIC, "quadratic"), (DISTRIBUTION_CLOSED_FORM, "closed_form")):
             expected = distribute_tensions(jacobian, force, lower, upper, weights, method=name)
@@ -441,16 +440,3 @@ def test_bad_inputs_raise_clear_value_errors(arguments, message):
     problem.update(arguments)
     with pytest.raises(ValueError, match=message):
         distribute_tensions(**problem)
-
-
-def test_bound_active_stages_compile_for_the_signature_the_distribution_calls():
-    """`compile_bound_active_stages` (the first-run compile order, compile_ahead.py) is only of use if it compiles
-    the very signatures the distribution then calls: an infeasible 8-cable problem, which runs the dual Newton
-    iteration and the least-squares fallback, compiles no further overload of either."""
-    compile_bound_active_stages()
-    overloads = (len(_dual_newton_into.overloads), len(least_squares_fallback.overloads))
-    jacobian = spatial_eight_cable_jacobian()
-    force = np.array([0.0, 0.0, -GRAVITY, 0.0, 0.0, 0.0])
-    result = distribute_tensions(jacobian, force, np.zeros(8), np.full(8, 0.1))
-    assert not result.feasible
-    assert (len(_dual_newton_into.overloads), len(least_squares_fallback.overloads)) == overloads

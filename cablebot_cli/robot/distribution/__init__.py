@@ -18,7 +18,9 @@ lo_i > hi_i is allowed (then no tension is feasible). Two methods:
   middle of the box, (lo + hi)/2; the finite bound where the other is infinite, 0 where both are.
 
 The package's modules: `common` (bound codes, tolerances, workspaces, the residual), `quadratic` (the start, the
-dual Newton iteration, m = n), `least_squares` (the fallback) and `closed_form`; this one holds the entry points.
+dual Newton iteration, m = n), `least_squares` (the fallback), `closed_form`, and `later_stages` (the closed-form
+method and all of the quadratic one after its start, behind one C entry point that the kernel calls by address);
+this one holds the entry points.
 `distribute_tensions_into` is the compiled entry point for any m ≥ n and `distribute_redundant_tensions_into` the
 kernel's, for m > n (one call per RK4 stage; allocation-free when no bound is active, the later stages allocate
 their scratch when they run);
@@ -44,15 +46,18 @@ from typing import NamedTuple
 import numpy as np
 
 from cablebot_cli.jit import compiled_inline
-from cablebot_cli.robot.distribution.closed_form import closed_form_into
+from cablebot_cli.robot.distribution import later_stages
 from cablebot_cli.robot.distribution.common import (
     BOUND_LOWER,
     BOUND_NAMES,
     BOUND_UPPER,
+    DISTRIBUTION_CLOSED_FORM,
+    DISTRIBUTION_QUADRATIC,
     DistributionWorkspace,
     new_distribution_workspace,
 )
-from cablebot_cli.robot.distribution.quadratic import redundant_quadratic_into, square_quadratic_into
+from cablebot_cli.robot.distribution.later_stages import later_stages_into
+from cablebot_cli.robot.distribution.quadratic import crossed_cable_of, minimum_norm_start_into, square_quadratic_into
 
 __all__ = [
     "BOUND_LOWER",
@@ -66,11 +71,10 @@ __all__ = [
     "distribute_redundant_tensions_into",
     "distribute_tensions",
     "distribute_tensions_into",
+    "later_stages",
     "new_distribution_workspace",
 ]
 
-DISTRIBUTION_QUADRATIC = 0
-DISTRIBUTION_CLOSED_FORM = 1
 DISTRIBUTION_METHODS = {"quadratic": DISTRIBUTION_QUADRATIC, "closed_form": DISTRIBUTION_CLOSED_FORM}
 """Scenario name of each method → the code the kernel passes."""
 
@@ -85,7 +89,8 @@ def distribute_tensions_into(
 
     method: DISTRIBUTION_QUADRATIC or DISTRIBUTION_CLOSED_FORM (any other code runs the quadratic method).
     jacobian: (m, n) S_j, m ≥ n. force: (n,) F [N, N·m]. lower, upper: (m,) bounds [N], ±inf allowed.
-    weights: (m,) w_i > 0 of Σ w_i T_i² (quadratic only). work: `new_distribution_workspace(n)`.
+    weights: (m,) w_i > 0 of Σ w_i T_i² (quadratic only). work: `new_distribution_workspace(n,
+    later_stages.address())`. Every array C-contiguous.
     Returns (feasible, binding cable or −1, BOUND_LOWER / BOUND_UPPER or −1); the binding cable is −1 when feasible.
 
     quadratic, feasible: the unique minimiser of Σ w_i T_i² with S_jᵀT = −F and lo ≤ T ≤ hi (for m = n,
@@ -105,10 +110,18 @@ def distribute_redundant_tensions_into(
     weights: np.ndarray, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
     """`distribute_tensions_into` for m > n only, the kernel's entry point: without the m = n branch, which its
-    compile would otherwise include (numba compiles every function a function calls, whether or not it runs)."""
-    if method == DISTRIBUTION_CLOSED_FORM:
-        return closed_form_into(jacobian, force, lower, upper, work, tensions)
-    return redundant_quadratic_into(jacobian, force, lower, upper, weights, work, tensions)
+    compile would otherwise include (numba compiles every function a function calls, whether or not it runs).
+
+    The quadratic method's minimum-norm start is inlined here, the every-stage path when no bound is active; the
+    rest, and the closed-form method, are the later stages, a call by address (`later_stages`)."""
+    crossed_cable = crossed_cable_of(lower, upper)
+    start = -1
+    if method != DISTRIBUTION_CLOSED_FORM and crossed_cable < 0:
+        start = minimum_norm_start_into(jacobian, force, lower, upper, weights, work.target, work.multiplier,
+                                        work.normal_matrix, work.residual, tensions)
+        if start == 1:
+            return True, -1, -1
+    return later_stages_into(method, jacobian, force, lower, upper, weights, crossed_cable, start, work, tensions)
 
 
 class TensionDistribution(NamedTuple):
@@ -175,6 +188,6 @@ def distribute_tensions(
     tensions = np.empty(n_cables)
     feasible, binding_cable, binding_bound = distribute_tensions_into(
         DISTRIBUTION_METHODS[method], jacobian, force, lower, upper, weights,
-        new_distribution_workspace(n_dof), tensions,
+        new_distribution_workspace(n_dof, later_stages.address()), tensions,
     )
     return TensionDistribution(tensions, bool(feasible), int(binding_cable), BOUND_NAMES.get(int(binding_bound)))

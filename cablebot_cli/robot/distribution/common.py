@@ -23,12 +23,17 @@ PIVOT_TOLERANCE = 1e-13
 """Smallest Cholesky pivot, relative to the largest diagonal entry, taken as positive (below it: rank-deficient)."""
 
 
-class DistributionWorkspace(NamedTuple):
-    """The arrays of the distribution's every-stage path, for n DOFs: create with `new_distribution_workspace`.
+DISTRIBUTION_QUADRATIC = 0
+DISTRIBUTION_CLOSED_FORM = 1
 
-    Only these five: a tuple that enters inlined code costs a reference-count pair per array at every RK4 stage
-    (jit.py; the kernel's are unowned views, which cost none, but the statics and the tests pass owned arrays),
-    and the later stages, which run only when some bound is active, allocate the rest of their scratch
+
+class DistributionWorkspace(NamedTuple):
+    """The arrays of the distribution's every-stage path, for n DOFs, and where its later stages are: create with
+    `new_distribution_workspace`.
+
+    Only these five arrays: a tuple that enters inlined code costs a reference-count pair per array at every RK4
+    stage (jit.py; the kernel's are unowned views, which cost none, but the statics and the tests pass owned
+    arrays), and the later stages, which run only when some bound is active, allocate the rest of their scratch
     (`SolverWorkspace`) when they run.
     """
 
@@ -37,13 +42,15 @@ class DistributionWorkspace(NamedTuple):
     multiplier: np.ndarray  # (n,) y, the dual variable of S_jᵀT = −F
     residual: np.ndarray  # (n,) −F − S_jᵀT
     step: np.ndarray  # (n,) Newton direction d, or a least-squares solve
+    later_stages: int  # address of the compiled later stages in this process (`later_stages.address`)
 
 
 @compiled_inline
-def new_distribution_workspace(n_dof: int) -> DistributionWorkspace:
-    """Allocate the arrays of `distribute_tensions_into` for n_dof DOFs."""
+def new_distribution_workspace(n_dof: int, later_stages: int) -> DistributionWorkspace:
+    """Allocate the arrays of `distribute_tensions_into` for n_dof DOFs, with the later stages at the address
+    `later_stages` (`later_stages.address()`)."""
     return DistributionWorkspace(
-        np.empty((n_dof, n_dof)), np.empty(n_dof), np.empty(n_dof), np.empty(n_dof), np.empty(n_dof)
+        np.empty((n_dof, n_dof)), np.empty(n_dof), np.empty(n_dof), np.empty(n_dof), np.empty(n_dof), later_stages
     )
 
 

@@ -3,7 +3,6 @@ and the only stage inlined into the kernel; the semismooth Newton ascent on the 
 Where these do not end it, the least-squares fallback (`least_squares.py`).
 """
 
-import numba
 import numpy as np
 
 from cablebot_cli.jit import compiled, compiled_inline
@@ -106,7 +105,7 @@ def _weighted_normal_matrix(
 
 
 @compiled_inline
-def _minimum_norm_start_into(
+def minimum_norm_start_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     target: np.ndarray, multiplier: np.ndarray, matrix: np.ndarray, residual: np.ndarray, tensions: np.ndarray,
 ) -> int:
@@ -203,8 +202,9 @@ def _square_into(
 ) -> bool:
     """m = n: T = −S_j⁻ᵀF (m,) into `tensions`; True when S_j is regular and T lies in the box.
 
-    Not in the kernel's call chain at all (`redundant_quadratic_into`): the kernel distributes only for m > n, and
-    typing compiles every callee of a function, taken or not (0.7 s of the 8-cable kernel's first compile).
+    Not in the kernel's call chain at all (`distribute_redundant_tensions_into`): the kernel distributes only for
+    m > n, and typing compiles every callee of a function, taken or not (0.7 s of the 8-cable kernel's first
+    compile).
     """
     n_cables, n_dof = jacobian.shape
     for j in range(n_dof):
@@ -218,23 +218,7 @@ def _square_into(
 
 
 @compiled_inline
-def redundant_quadratic_into(
-    jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
-    work: DistributionWorkspace, tensions: np.ndarray,
-) -> tuple:
-    """The quadratic method for m > n, the kernel's: the minimum-norm start inlined, the rest a call."""
-    crossed_cable = _crossed_cable(lower, upper)
-    start = -1
-    if crossed_cable < 0:
-        start = _minimum_norm_start_into(jacobian, force, lower, upper, weights, work.target, work.multiplier,
-                                         work.normal_matrix, work.residual, tensions)
-        if start == 1:
-            return True, -1, -1
-    return _quadratic_from_start_into(jacobian, force, lower, upper, weights, crossed_cable, start, work, tensions)
-
-
-@compiled_inline
-def _crossed_cable(lower: np.ndarray, upper: np.ndarray) -> int:
+def crossed_cable_of(lower: np.ndarray, upper: np.ndarray) -> int:
     """The first cable whose bounds cross (lo > hi), or −1."""
     for i in range(lower.shape[0]):
         if lower[i] > upper[i]:
@@ -249,39 +233,26 @@ def square_quadratic_into(
 ) -> tuple:
     """The quadratic method for m = n: T = −S_j⁻ᵀF by LU when the bounds do not cross and it lies in the box, else
     the least-squares fallback."""
-    crossed_cable = _crossed_cable(lower, upper)
+    crossed_cable = crossed_cable_of(lower, upper)
     solver_work = solver_workspace(work, jacobian.shape[0])
     if crossed_cable < 0 and _square_into(jacobian, force, lower, upper, solver_work, tensions):
         return True, -1, -1
     return least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, solver_work, tensions)
 
 
-@compiled
-def _quadratic_from_start_into(
+@compiled_inline
+def quadratic_from_start_into(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     crossed_cable: int, start: int, work: DistributionWorkspace, tensions: np.ndarray,
 ) -> tuple:
-    """The quadratic method for m > n after its start (`redundant_quadratic_into`), with the scratch it allocates:
-    the dual Newton iteration from the minimum-norm multiplier (`start`: the code `_minimum_norm_start_into`
-    returned, 0 to go on from its multiplier, −1 for a singular S_jᵀW⁻¹S_j; −1 also where it did not run); the
-    least-squares fallback where that does not end it (crossed bounds, a singular S_jᵀW⁻¹S_j, a Newton iteration
-    without an answer)."""
+    """The quadratic method for m > n after its start (`distribute_redundant_tensions_into`), with the scratch it
+    allocates: the dual Newton iteration from the minimum-norm multiplier (`start`: the code
+    `minimum_norm_start_into` returned, 0 to go on from its multiplier, −1 for a singular S_jᵀW⁻¹S_j; −1 also
+    where it did not run); the least-squares fallback where that does not end it (crossed bounds, a singular
+    S_jᵀW⁻¹S_j, a Newton iteration without an answer). Inlined into the later stages' entry point
+    (`later_stages`), which the kernel calls: as a compiled function of its own it would be one more module that
+    numba links and optimises again."""
     solver_work = solver_workspace(work, jacobian.shape[0])
     if crossed_cable < 0 and start == 0 and _dual_newton_into(jacobian, force, lower, upper, weights, solver_work, tensions):
         return True, -1, -1
     return least_squares_fallback(jacobian, force, lower, upper, weights, crossed_cable, solver_work, tensions)
-
-
-def compile_bound_active_stages() -> None:
-    """Compile (or load from the cache) the stages that run only when some bound is active, the least-squares
-    fallback and then the dual Newton iteration, for the one signature that every robot size uses (their sizes
-    are not compile-time constants). What calls them compiles them anyway; this only lets a process choose when
-    (compile_ahead.py)."""
-    vector, indices, flags, matrix = np.empty(1), np.empty(1, dtype=np.int64), np.empty(1, dtype=np.bool_), np.empty((1, 1))
-    work = SolverWorkspace(matrix, indices, vector, vector, vector, vector, vector, vector, vector, vector, vector,
-                           indices, indices, flags)
-    vector_type, matrix_type, work_type = numba.typeof(vector), numba.typeof(matrix), numba.typeof(work)
-    least_squares_fallback.compile(
-        (matrix_type, vector_type, vector_type, vector_type, vector_type, numba.types.int64, work_type, vector_type)
-    )
-    _dual_newton_into.compile((matrix_type, vector_type, vector_type, vector_type, vector_type, work_type, vector_type))
