@@ -10,8 +10,11 @@ kernel compiles here as before. Either way the numbers are the same: the cache h
 
 The fork compiles the kernel alone: the tension distribution's later stages (more cables than DOFs), which the
 kernel calls by address (robot/distribution/later_stages.py), are this process's, which its statics compile
-anyway. This process also compiles, before its statics, the small functions that the fork's typing of the
-kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`).
+anyway. The two processes share the rest: this process compiles, before its statics, the small functions that
+the fork's typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`);
+with more cables than DOFs the fork compiles first the torque command of this process's statics, which this
+process reaches only after the later stages (`statics.compile_the_distributed_rest_command`), and then finds in
+the cache.
 """
 
 from __future__ import annotations
@@ -111,6 +114,10 @@ def _compile_kernel(scenario: Scenario) -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     try:
+        if scenario.robot.cable_count > scenario.robot_class.dof_count:
+            from cablebot_cli.statics import compile_the_distributed_rest_command
+
+            compile_the_distributed_rest_command()
         # The command checks the start pose itself; the kernel then finds the kinematics it compiles for that
         # in the cache rather than compiling them first.
         run_payloads(prepare(scenario, check_start=False), [scenario.payload.mass], record=False, threads=1,

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from cablebot_cli.kernel_arrays import RobotArrays
@@ -142,6 +143,19 @@ def static_equilibrium(
         binding_bound=BOUND_NAMES[int(binding_bound)],
         condition=jacobian_condition(kinematics.jacobian),
     )
+
+
+def compile_the_distributed_rest_command() -> None:
+    """Compile (or load) the torque command that `static_equilibrium` calls for a robot with more cables than
+    DOFs, for the argument types it gives it (C-contiguous float64 arrays, whose sizes are not compile-time
+    constants here, the controller's scalars and a distribution workspace): one signature for every robot size.
+    A process compiling the kernel in the background does this first (compile_ahead.py), so that the command's
+    statics, which come after the distribution's later stages, find it in the cache."""
+    vector, matrix = np.empty(1), np.empty((1, 1))
+    workspace = new_distribution_workspace.py_func(1, 0)
+    arguments = (matrix, vector, vector, matrix, vector, vector, vector, vector, vector, vector, vector, True, 0.0, 0,
+                 vector, workspace, vector, vector, vector, vector, vector, vector)
+    redundant_torque_command_into.compile(tuple(numba.typeof(value) for value in arguments))
 
 
 def statics_of(

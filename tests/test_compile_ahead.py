@@ -212,3 +212,15 @@ def test_the_callees_compiled_beside_the_fork_are_the_ones_the_kernel_calls(tmp_
     later_stages = {"closed_form_into", "least_squares_fallback", "_dual_newton_into", "_bounded_least_squares_into",
                     "_primal_active_set_into", "_later_stages"}
     assert "_integrate_one" in compiled and not (callees | later_stages) & set(compiled), compiled
+
+
+def test_the_statics_command_compiled_by_the_fork_is_the_one_the_statics_call():
+    """`compile_the_distributed_rest_command` (what the fork compiles first for a robot with more cables than DOFs)
+    helps only if it compiles the very signature `statics_of` then calls, for every such robot: one overload."""
+    from cablebot_cli.controllers.smc import redundant_torque_command_into
+    from cablebot_cli.statics import compile_the_distributed_rest_command, statics_of
+
+    compile_the_distributed_rest_command()
+    for name in ("fig9_planar_point", "camera_4cable_waypoints", "spatial_8cable_move"):
+        assert statics_of(load_scenario(REPOSITORY / "scenarios" / f"{name}.yaml")).distributed
+    assert len(redundant_torque_command_into.signatures) == 1
