@@ -440,3 +440,16 @@ def test_bad_inputs_raise_clear_value_errors(arguments, message):
     problem.update(arguments)
     with pytest.raises(ValueError, match=message):
         distribute_tensions(**problem)
+
+
+def test_the_later_stages_take_only_contiguous_arrays():
+    """The later stages are called with the arrays' data pointers (later_stages.py), so an array whose elements are
+    not in C order is refused when compiling, by name, rather than read in the wrong order."""
+    from numba.core.errors import TypingError
+
+    jacobian = np.asfortranarray(spatial_eight_cable_jacobian())
+    force = np.array([0.0, 0.0, -GRAVITY, 0.0, 0.0, 0.0])
+    work = new_distribution_workspace(6, later_stages.address())
+    with pytest.raises(TypingError, match="the later stages' jacobian must be a C-contiguous"):
+        distribute_redundant_tensions_into(DISTRIBUTION_QUADRATIC, jacobian, force, np.zeros(8), np.full(8, 100.0),
+                                           np.ones(8), work, np.empty(8))

@@ -83,6 +83,8 @@ _VECTOR, _MATRIX = types.Array(types.float64, 1, "C"), types.Array(types.float64
 _ARRAY_ARGUMENTS = {2: _MATRIX, 3: _VECTOR, 4: _VECTOR, 5: _VECTOR, 6: _VECTOR, 9: _MATRIX, 10: _VECTOR,
                     11: _VECTOR, 12: _VECTOR, 13: _VECTOR, 14: _VECTOR, 15: types.Array(types.int64, 1, "C")}
 """Positions and types of the array arguments of `_call_at`; the others are integers."""
+_ARGUMENT_NAMES = ("address", "method", "jacobian", "force", "lower", "upper", "weights", "crossed_cable", "start",
+                   "normal_matrix", "target", "multiplier", "residual", "step", "tensions", "outcome")
 
 
 @intrinsic
@@ -95,14 +97,14 @@ def _call_at(
     """Call the entry point at `address` on these arrays' data (C-contiguous, float64; outcome int64)."""
     arguments = (address, method, jacobian, force, lower, upper, weights, crossed_cable, start, normal_matrix,
                  target, multiplier, residual, step, tensions, outcome)
-    for position, argument in enumerate(arguments):
+    for position, (name, argument) in enumerate(zip(_ARGUMENT_NAMES, arguments)):
         expected = _ARRAY_ARGUMENTS.get(position)
         if expected is None:
             if not isinstance(argument, types.Integer):
-                raise TypingError(f"_call_at: argument {position} must be an integer, got {argument}")
+                raise TypingError(f"the later stages' {name} must be an integer, got {argument}")
         elif not (isinstance(argument, types.Array) and (argument.dtype, argument.ndim, argument.layout)
                   == (expected.dtype, expected.ndim, expected.layout)):
-            raise TypingError(f"_call_at: argument {position} must be a C-contiguous {expected}, got {argument}")
+            raise TypingError(f"the later stages' {name} must be a C-contiguous {expected}, got {argument}")
 
     def codegen(context: Any, builder: Any, signature: Any, values: Any) -> Any:
         integer = ir.IntType(64)
