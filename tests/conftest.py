@@ -5,6 +5,7 @@ import builtins
 import textwrap
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -86,3 +87,13 @@ def assert_alias_bomb_refused(tmp_path: Path, command: str) -> None:
     message = " ".join(result.output.split())
     assert message.startswith(f"error: {path}:") and "invalid YAML: the document expands to more than" in message
     assert list(tmp_path.iterdir()) == [path]
+
+
+def decoupled_error(time: np.ndarray, initial_error: np.ndarray, stiffness, damping) -> np.ndarray:
+    """Closed form of ë + k_d ė + k_p e = 0 with e(0) = e₀, ė(0) = 0, per DOF: shape (time, DOFs). With a known
+    payload each DOF of the closed loop follows it exactly (docs/model.md §7, check 15)."""
+    roots = np.stack([np.roots([1.0, d, k]) for k, d in zip(stiffness, damping)]).astype(complex)
+    first, second = roots[:, 0], roots[:, 1]
+    coefficient_first = -second * initial_error / (first - second)
+    coefficient_second = first * initial_error / (first - second)
+    return np.real(coefficient_first * np.exp(np.outer(time, first)) + coefficient_second * np.exp(np.outer(time, second)))

@@ -9,6 +9,7 @@ import pytest
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads, simulate
+from conftest import decoupled_error
 
 CIRCLE = "scenarios/icasbot_circle.yaml"
 DISTURBED = "scenarios/icasbot_circle_disturbed.yaml"
@@ -48,15 +49,6 @@ def _settling_time(time, error_norm, fraction=0.02):
     return time[outside[-1] + 1]
 
 
-def _decoupled_error(time, initial_error, stiffness, damping):
-    """Closed form of ë + k_d ė + k_p e = 0, e(0) = e₀, ė(0) = 0, per DOF (shape (n, 3))."""
-    roots = np.stack([np.roots([1.0, d, k]) for k, d in zip(stiffness, damping)]).astype(complex)
-    first, second = roots[:, 0], roots[:, 1]
-    coefficient_first = -second * initial_error / (first - second)
-    coefficient_second = first * initial_error / (first - second)
-    return np.real(coefficient_first * np.exp(np.outer(time, first)) + coefficient_second * np.exp(np.outer(time, second)))
-
-
 @pytest.mark.parametrize(
     "overrides, stiffness, damping, expected_settling",
     [
@@ -72,7 +64,7 @@ def test_point_to_point_settles_like_the_decoupled_error_system(overrides, stiff
     recording = run.recording
     initial_error = recording.error[0, :3]
     np.testing.assert_allclose(
-        recording.error[:, :3], _decoupled_error(recording.time, initial_error, stiffness, damping), atol=1e-6
+        recording.error[:, :3], decoupled_error(recording.time, initial_error, stiffness, damping), atol=1e-6
     )
     error_norm = np.linalg.norm(recording.error[:, :3], axis=1)
     assert _settling_time(recording.time, error_norm) == pytest.approx(expected_settling, abs=0.1)
