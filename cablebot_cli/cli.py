@@ -284,8 +284,10 @@ def statics(
     from cablebot_cli.summary import format_table, statics_summary
 
     scenario = console.read_scenario(scenario_file, overrides, quiet=False)
-    equilibrium = statics_of(scenario, None if pose is None else console.parse_pose(pose), payload)
-    capacity = static_capacity_of(scenario, equilibrium.pose)
+    at_pose = None if pose is None else console.parse_pose(pose)
+    with console.announcing_statics_compile(scenario):
+        equilibrium = statics_of(scenario, at_pose, payload)
+        capacity = static_capacity_of(scenario, equilibrium.pose)
     typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
 
 

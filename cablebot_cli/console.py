@@ -117,6 +117,28 @@ def compile_kernel_ahead(scenario: Scenario, quiet: bool) -> None:
         typer.echo(_COMPILE_NOTICE, err=True)
 
 
+_STATICS_NOTICE = (
+    "compiling the statics{of_kind} (first run after an install or an edit of the physics; {seconds}, cached for "
+    "later runs)..."
+)
+
+
+@contextmanager
+def announcing_statics_compile(scenario: Scenario) -> Iterator[None]:
+    """For `statics`: say why its first run takes a while, when the compiled statics of this kind of robot (as many
+    cables as DOFs, or more, with the tension distribution's code) are not cached yet; record them once done."""
+    from cablebot_cli.jit import compiled_code_is_cached, mark_compiled_code_cached
+
+    distributed = scenario.robot.cable_count > scenario.robot_class.dof_count
+    name = "statics-distributed" if distributed else "statics"
+    if not compiled_code_is_cached(name):
+        of_kind = " and the tension distribution" if distributed else ""
+        typer.echo(_STATICS_NOTICE.format(of_kind=of_kind, seconds="15 to 30 s" if distributed else "3 to 10 s"),
+                   err=True)
+    yield
+    mark_compiled_code_cached(name)
+
+
 def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
     """`announce_compile` for scenarios that run in worker processes (`check`), which cannot print it: up front,
     when the kernel of any of them is not cached. A file that does not load is left to the command to report."""

@@ -209,7 +209,7 @@ def announce_compile(specialisation: str) -> None:
     wait = _compiling_elsewhere.pop(specialisation, None)
     if wait is not None:
         wait()
-    if _compile_notice is None or specialisation in _marked_in_this_process:
+    if _compile_notice is None or _kernel_name(specialisation) in _marked_in_this_process:
         return
     if not kernel_cache_is_warm(specialisation):
         notice, _compile_notice = _compile_notice, None
@@ -218,25 +218,40 @@ def announce_compile(specialisation: str) -> None:
 
 def kernel_cache_is_warm(specialisation: str) -> bool:
     """Whether the closed loop's kernel for `specialisation` (`closed_loop.kernel_specialisation`) of these exact
-    sources is already on disk. numba's cache index does not say which signatures it holds (not publicly), so
-    the kernel leaves a marker of its own beside it once compiled."""
-    return _kernel_marker(specialisation).exists()
+    sources is already on disk (`compiled_code_is_cached`)."""
+    return compiled_code_is_cached(_kernel_name(specialisation))
+
+
+def mark_kernel_cached(specialisation: str) -> None:
+    """Record that the kernel for `specialisation` is compiled and cached (see `kernel_cache_is_warm`)."""
+    mark_compiled_code_cached(_kernel_name(specialisation))
+
+
+def compiled_code_is_cached(name: str) -> bool:
+    """Whether the compiled code recorded as `name` (`mark_compiled_code_cached`) of these exact sources is already
+    on disk. numba's cache index does not say which signatures it holds (not publicly), so the code's user leaves
+    a marker of its own beside it once compiled."""
+    return _marker(name).exists()
 
 
 _marked_in_this_process: set[str] = set()
 
 
-def mark_kernel_cached(specialisation: str) -> None:
-    """Record that the kernel for `specialisation` is compiled and cached (see `kernel_cache_is_warm`): once
-    per process, not at every kernel call."""
-    if specialisation in _marked_in_this_process:
+def mark_compiled_code_cached(name: str) -> None:
+    """Record that the compiled code `name` (the kernel of a size, the statics of a kind of robot) is compiled and
+    cached: once per process, not at every call."""
+    if name in _marked_in_this_process:
         return
-    _marked_in_this_process.add(specialisation)
+    _marked_in_this_process.add(name)
     try:
-        _kernel_marker(specialisation).touch()
+        _marker(name).touch()
     except OSError:  # a read-only cache: the next run announces a compile that is not needed, nothing worse
         pass
 
 
-def _kernel_marker(specialisation: str) -> Path:
-    return KERNEL_CACHE_DIRECTORY / f"kernel-{specialisation}.cached"
+def _kernel_name(specialisation: str) -> str:
+    return f"kernel-{specialisation}"
+
+
+def _marker(name: str) -> Path:
+    return KERNEL_CACHE_DIRECTORY / f"{name}.cached"

@@ -357,3 +357,29 @@ def test_the_statics_pose_units_are_the_classs():
 def test_statics_refuses_a_pose_of_the_wrong_length():
     outcome = runner.invoke(app, ["statics", str(SCENARIOS / "fig9_planar_point.yaml"), "--pose", "0, 0, 0.45"])
     assert outcome.exit_code == 2 and "expected 2 values (x, z)" in outcome.output
+
+
+def test_the_statics_first_run_says_it_compiles_and_then_is_cached(tmp_path):
+    """A first `cablebot statics` after an install compiles numba code for seconds: it says so on stderr, once
+    (the second run finds the code cached and says nothing), and the table on stdout is the same."""
+    import os
+    import subprocess
+    import sys
+
+    from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE
+
+    environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(tmp_path)}
+    command = [sys.executable, "-m", "cablebot_cli", "statics", str(SCENARIOS / "icasbot_circle.yaml")]
+    first, second = (subprocess.run(command, env=environment, capture_output=True, text=True, check=True)
+                     for _ in range(2))
+    assert first.stderr.startswith("compiling the statics (first run after an install") and second.stderr == ""
+    assert first.stdout == second.stdout and "holds" in first.stdout
+
+
+def test_the_statics_notice_names_the_distribution_for_more_cables_than_dofs(monkeypatch):
+    monkeypatch.setattr("cablebot_cli.jit.compiled_code_is_cached", lambda name: name != "statics-distributed")
+    distributed = runner.invoke(app, ["statics", str(SCENARIOS / "fig9_planar_point.yaml")])
+    square = runner.invoke(app, ["statics", str(SCENARIOS / "icasbot_circle.yaml")])
+    assert distributed.exit_code == square.exit_code == 0
+    assert "compiling the statics and the tension distribution" in distributed.stderr
+    assert "compiling" not in square.stderr
