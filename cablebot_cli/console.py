@@ -124,14 +124,15 @@ _STATICS_NOTICE = (
 
 
 @contextmanager
-def announcing_statics_compile(scenario: Scenario) -> Iterator[None]:
-    """For `statics`: say why its first run takes a while, when the compiled statics of this kind of robot (as many
-    cables as DOFs, or more, with the tension distribution's code) are not cached yet; record them once done."""
+def announcing_statics_compile(scenario: Scenario, quiet: bool) -> Iterator[None]:
+    """For `statics` and `workspace`: say why their first run takes a while (unless `quiet`), when the compiled
+    statics of this kind of robot (as many cables as DOFs, or more, with the tension distribution's code) are not
+    cached yet; record them once done."""
     from cablebot_cli.jit import compiled_code_is_cached, mark_compiled_code_cached
 
     distributed = scenario.robot.cable_count > scenario.robot_class.dof_count
     name = "statics-distributed" if distributed else "statics"
-    if not compiled_code_is_cached(name):
+    if not quiet and not compiled_code_is_cached(name):
         of_kind = " and the tension distribution" if distributed else ""
         typer.echo(_STATICS_NOTICE.format(of_kind=of_kind, seconds="15 to 30 s" if distributed else "3 to 10 s"),
                    err=True)
