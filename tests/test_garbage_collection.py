@@ -4,11 +4,14 @@ whose work allocates without bound, and what is alive at the end frozen so that 
 
 import gc
 import sys
+from types import SimpleNamespace
 
 import pytest
 
 from cablebot_cli import cli, console
 from cablebot_cli.errors import InputError
+from cablebot_cli.scenario import load_scenario
+from conftest import REPOSITORY
 
 
 @pytest.fixture
@@ -67,8 +70,10 @@ def test_a_sweep_collects_garbage_again_once_its_points_are_read(monkeypatch, re
 )
 def test_the_other_unbounded_commands_collect_garbage_again(monkeypatch, restore_collector, tmp_path, arguments,
                                                             reader, worker):
+    # What the reader returns stands for a read file; a map's command reads its robot (the statics notice).
+    read = SimpleNamespace(scenario=load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml"))
     monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(reader, lambda *args, **kwargs: object())
+    monkeypatch.setattr(reader, lambda *args, **kwargs: read)
     monkeypatch.setattr("cablebot_cli.compare.format_comparison", lambda comparison: "")
     seen = _collector_state_during(monkeypatch, *worker.rsplit(".", 1))
     assert _run_main(monkeypatch, arguments) == cli.EXIT_INPUT_ERROR
