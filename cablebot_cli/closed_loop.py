@@ -43,7 +43,12 @@ from cablebot_cli.kernel_arrays import (
     LimitArrays,
     RobotArrays,
 )
-from cablebot_cli.robot.distribution import DistributionWorkspace, later_stages, new_distribution_workspace
+from cablebot_cli.robot.distribution import (
+    DistributionWorkspace,
+    distribution_workspace,
+    later_stages,
+    new_distribution_workspace,
+)
 from cablebot_cli.robot.dynamics import (
     coupled_acceleration_into,
     restrict_to_class_into,
@@ -495,6 +500,6 @@ def _distribution_workspace(robot: RobotArrays, compile_only: bool) -> Distribut
     dof_count, cable_count = robot.coordinates.shape[0], robot.base_points.shape[0]
     if cable_count == dof_count:
         return None
-    return new_distribution_workspace(dof_count, 0 if compile_only else later_stages.address())
+    return distribution_workspace(dof_count, 0 if compile_only else later_stages.address())
 
 

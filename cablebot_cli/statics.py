@@ -18,7 +18,7 @@ from cablebot_cli.kernel_arrays import RobotArrays
 from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
 from cablebot_cli.errors import InputError
 from cablebot_cli.outcome import BOUND_NAMES
-from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, later_stages, new_distribution_workspace
+from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, distribution_workspace, later_stages
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.robot.motors import envelope_usage
@@ -125,7 +125,7 @@ def static_equilibrium(
             robot.rotor_inertia, robot.viscous_friction, robot.stall_torque, robot.no_load_speed,
             robot.cap_at_stall, float(min_tension), int(distribution_method),
             np.ascontiguousarray(tension_weights, dtype=float),
-            new_distribution_workspace(dof_count, later_stages.address()), np.empty(dof_count), np.empty(cable_count),
+            distribution_workspace(dof_count, later_stages.address()), np.empty(dof_count), np.empty(cable_count),
             np.empty(cable_count), np.empty(cable_count), tension, torque,
         )
     ratio = np.array([envelope_usage(t, -k1, k1) for t, k1 in zip(torque, robot.stall_torque)])
@@ -152,7 +152,7 @@ def compile_the_distributed_rest_command() -> None:
     A process compiling the kernel in the background does this first (compile_ahead.py), so that the command's
     statics, which come after the distribution's later stages, find it in the cache."""
     vector, matrix = np.empty(1), np.empty((1, 1))
-    workspace = new_distribution_workspace.py_func(1, 0)
+    workspace = distribution_workspace(1, 0)
     arguments = (matrix, vector, vector, matrix, vector, vector, vector, vector, vector, vector, vector, True, 0.0, 0,
                  vector, workspace, vector, vector, vector, vector, vector, vector)
     redundant_torque_command_into.compile(tuple(numba.typeof(value) for value in arguments))

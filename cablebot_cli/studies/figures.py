@@ -143,11 +143,16 @@ def _figure_heatmaps(footer: ResultFile, description: SweepDescription, columns:
     return figure
 
 
+def _diverged(statuses: np.ndarray) -> np.ndarray:
+    """Which points' runs diverged (bool, one per point)."""
+    return np.isin(statuses, sorted(DIVERGENCE_STATUSES))
+
+
 def _figure_histograms(footer: ResultFile, figures: list[Column], statuses: np.ndarray) -> Figure:
     """One histogram per figure that varies over the points that did not diverge: a diverged run's figures are
     those of a platform leaving its workspace (tensions of hundreds of newtons) and would stretch every panel's
     range. The title says how many are left out; the violations figure counts them."""
-    drawn = ~np.isin(statuses, sorted(DIVERGENCE_STATUSES))
+    drawn = ~_diverged(statuses)
     left_out = int(np.sum(~drawn))
     title = "Histograms of the summary figures"
     if left_out:
@@ -174,7 +179,7 @@ def violation_probabilities(columns: list[Column]) -> dict[str, tuple[float, flo
     events = {f"status {status}": int(np.sum(statuses == status)) for status in sorted(set(statuses))}
     if _MAX_ERROR in by_name and _ERROR_BOUND in by_name:
         exceeded = by_name[_MAX_ERROR].values.astype(float) > by_name[_ERROR_BOUND].values.astype(float)
-        diverged = np.isin(statuses, sorted(DIVERGENCE_STATUSES))
+        diverged = _diverged(statuses)
         events["‖e‖ > E (or diverged)"] = int(np.sum(exceeded | diverged))
     return {label: (hits / count, *_wilson(hits, count)) for label, hits in events.items()}
 

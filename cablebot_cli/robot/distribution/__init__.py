@@ -54,6 +54,7 @@ from cablebot_cli.robot.distribution.common import (
     DISTRIBUTION_CLOSED_FORM,
     DISTRIBUTION_QUADRATIC,
     DistributionWorkspace,
+    distribution_workspace,
     new_distribution_workspace,
 )
 from cablebot_cli.robot.distribution.later_stages import later_stages_into
@@ -71,6 +72,7 @@ __all__ = [
     "distribute_redundant_tensions_into",
     "distribute_tensions",
     "distribute_tensions_into",
+    "distribution_workspace",
     "later_stages",
     "new_distribution_workspace",
 ]
@@ -90,7 +92,7 @@ def distribute_tensions_into(
     method: DISTRIBUTION_QUADRATIC or DISTRIBUTION_CLOSED_FORM (any other code runs the quadratic method).
     jacobian: (m, n) S_j, m ≥ n. force: (n,) F [N, N·m]. lower, upper: (m,) bounds [N], ±inf allowed.
     weights: (m,) w_i > 0 of Σ w_i T_i² (quadratic only). work: `new_distribution_workspace(n,
-    later_stages.address())`. Every array C-contiguous.
+    later_stages.address())` (`distribution_workspace` from Python). Every array C-contiguous.
     Returns (feasible, binding cable or −1, BOUND_LOWER / BOUND_UPPER or −1); the binding cable is −1 when feasible.
 
     quadratic, feasible: the unique minimiser of Σ w_i T_i² with S_jᵀT = −F and lo ≤ T ≤ hi (for m = n,
@@ -188,6 +190,6 @@ def distribute_tensions(
     tensions = np.empty(n_cables)
     feasible, binding_cable, binding_bound = distribute_tensions_into(
         DISTRIBUTION_METHODS[method], jacobian, force, lower, upper, weights,
-        new_distribution_workspace(n_dof, later_stages.address()), tensions,
+        distribution_workspace(n_dof, later_stages.address()), tensions,
     )
     return TensionDistribution(tensions, bool(feasible), int(binding_cable), BOUND_NAMES.get(int(binding_bound)))

@@ -54,6 +54,12 @@ def new_distribution_workspace(n_dof: int, later_stages: int) -> DistributionWor
     )
 
 
+def distribution_workspace(n_dof: int, later_stages: int) -> DistributionWorkspace:
+    """`new_distribution_workspace` for a caller in Python: the same arrays, allocated by numpy, where calling the
+    compiled helper from Python would compile a copy of it of its own first (0.25 s of a first run)."""
+    return new_distribution_workspace.py_func(n_dof, later_stages)
+
+
 class SolverWorkspace(NamedTuple):
     """Scratch of the dual Newton iteration, the bounded least squares and the active-set method: the
     every-stage arrays and the rest."""
