@@ -14,7 +14,7 @@ anyway. The two processes share the rest: this process compiles, before its stat
 the fork's typing of the kernel reaches last, which the fork then loads (`compile_the_kernels_last_callees`);
 with more cables than DOFs the fork compiles first the torque command of this process's statics, which this
 process reaches only after the later stages (`statics.compile_the_distributed_rest_command`), and then finds in
-the cache.
+the cache; the kernel calls the same compiled command, which the fork then already has.
 """
 
 from __future__ import annotations

@@ -150,7 +150,8 @@ def compile_the_distributed_rest_command() -> None:
     DOFs, for the argument types it gives it (C-contiguous float64 arrays, whose sizes are not compile-time
     constants here, the controller's scalars and a distribution workspace): one signature for every robot size.
     A process compiling the kernel in the background does this first (compile_ahead.py), so that the command's
-    statics, which come after the distribution's later stages, find it in the cache."""
+    statics, which come after the distribution's later stages, find it in the cache, and the kernel, which calls
+    it with the same argument types, links it rather than compiling it again."""
     vector, matrix = np.empty(1), np.empty((1, 1))
     workspace = distribution_workspace(1, 0)
     arguments = (matrix, vector, vector, matrix, vector, vector, vector, vector, vector, vector, vector, True, 0.0, 0,

@@ -179,9 +179,11 @@ from numba.core import event
 from cablebot_cli.compile_ahead import compile_the_kernels_last_callees
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
+from cablebot_cli.statics import compile_the_distributed_rest_command
 
 scenario = load_scenario(sys.argv[1])
 compile_the_kernels_last_callees(scenario.robot_class.dof_count, scenario.robot.cable_count)
+compile_the_distributed_rest_command()  # as the fork does first, for more cables than DOFs
 compiled = []
 
 class Compiles(event.Listener):
@@ -201,14 +203,15 @@ print(json.dumps(compiled))
 def test_the_callees_compiled_beside_the_fork_are_the_ones_the_kernel_calls(tmp_path):
     """`compile_the_kernels_last_callees` helps only if it compiles the very signatures the kernel's typing asks
     for: in a fresh cache, with them compiled first, the kernel's compile compiles none of them again (it loads
-    them). And the fork's compile-only run compiles nothing of the distribution's later stages, which the kernel
+    them), nor the torque command the fork compiles first for more cables than DOFs, for the statics: the kernel
+    calls that very compiled function. And the fork's compile-only run compiles nothing of the distribution's later stages, which the kernel
     calls by address. The planar point, the smallest kernel, with its own sizes."""
     environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(tmp_path)}
     result = subprocess.run([sys.executable, "-c", _KERNEL_AFTER_ITS_CALLEES, str(PLANAR_POINT)], env=environment,
                             capture_output=True, text=True, check=True)
     compiled = json.loads(result.stdout.splitlines()[-1])
     callees = {"cable_tension", "torque_for_tension", "winding_speed", "torque_envelope", "envelope_usage",
-               "divergence_event", "record_sample"}
+               "divergence_event", "record_sample", "redundant_torque_command_into"}
     later_stages = {"closed_form_into", "least_squares_fallback", "_dual_newton_into", "_bounded_least_squares_into",
                     "_primal_active_set_into", "_later_stages"}
     assert "_integrate_one" in compiled and not (callees | later_stages) & set(compiled), compiled

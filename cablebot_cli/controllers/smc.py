@@ -11,7 +11,7 @@ COMMANDED winding acceleration β̈_cmd = −(S_j a + Ṡ_jẊ)/r.
 
 import numpy as np
 
-from cablebot_cli.jit import compiled_inline
+from cablebot_cli.jit import compiled, compiled_inline
 from cablebot_cli.robot.distribution import BOUND_UPPER, DistributionWorkspace, distribute_redundant_tensions_into
 from cablebot_cli.robot.linalg import lu_factor_in_place, lu_solve_in_place
 from cablebot_cli.robot.motors import cable_tension, torque_envelope, torque_for_tension, winding_speed
@@ -151,7 +151,7 @@ BOUND_FROM_UPPER_ENVELOPE = 3
 """A tension's upper bound (always the motor's upper torque envelope)."""
 
 
-@compiled_inline
+@compiled
 def redundant_torque_command_into(
     model_mass_matrix: np.ndarray,
     model_bias: np.ndarray,
@@ -185,6 +185,13 @@ def redundant_torque_command_into(
 
     Returns (feasible, cable, bound): when no tension in the bounds realises F, the tensions are the bounded
     least-squares ones, `cable` (0-based) is the binding cable and `bound` one of BOUND_FROM_* (else −1, 0).
+
+    A call, not inlined: the kernel and the statics call this one compiled function with the same argument types
+    (C-contiguous arrays, the kernel's unowned: numba types them alike), so one compile serves both and every
+    robot size, and a kernel's first compile links it instead of copying its IR into the stage (the 8-cable
+    kernel's compile 23.0 s → 17.4 s after the statics' compile). The loops here then run to sizes known only at
+    run time: 1–1.5 ms more per 8 s run of the small robots (planar bar 12.6 → 14.1 ms, planar point 9.6 → 10.5 ms),
+    none measurable for the 8-cable one; the numbers are the same bit for bit (jit.py).
     """
     cable_count, dof_count = jacobian.shape
     for i in range(dof_count):

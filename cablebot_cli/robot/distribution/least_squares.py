@@ -5,7 +5,7 @@ active-set method, which then finds the exact answer.
 
 import numpy as np
 
-from cablebot_cli.jit import compiled
+from cablebot_cli.jit import compiled, compiled_inline
 from cablebot_cli.robot.distribution.common import (
     BOUND_LOWER,
     BOUND_UPPER,
@@ -297,14 +297,18 @@ def _primal_active_set_into(
             state[blocking] = _AT_LOWER if blocking_at_lower else _AT_UPPER
 
 
-@compiled
+@compiled_inline
 def least_squares_fallback(
     jacobian: np.ndarray, force: np.ndarray, lower: np.ndarray, upper: np.ndarray, weights: np.ndarray,
     crossed_cable: int, work: SolverWorkspace, tensions: np.ndarray,
 ) -> tuple:
     """The quadratic method's answer where the dual Newton iteration did not reach one: bounded least squares; if
     that meets the equality, the primal active-set method from there (the exact answer), else the verdict of the
-    docstring of the package (`robot.distribution`). A cable with crossed bounds (lo > hi) is held at hi."""
+    docstring of the package (`robot.distribution`). A cable with crossed bounds (lo > hi) is held at hi.
+
+    Inlined into its two callers, the later stages' entry point and the m = n quadratic method: as a call of its
+    own it was one more module that re-optimised the two methods' code linked into it, and the later stages took
+    13.2–14.7 s to compile rather than 12.1–12.4 s."""
     n_cables, n_dof = jacobian.shape
     for i in range(n_cables):
         work.lower[i] = min(lower[i], upper[i])
