@@ -9,8 +9,10 @@ For the shipped Table 1 circle (8 s at dt = 1 ms), in this process unless said o
 4. the circle DLCC (grid, nominal controller model, E = 0.1 m) and its ratio to one run, with the least time
    its own runs could take on these cores (`search_floor`: rounds run one after another, runs are not split);
 5. `cablebot simulate scenarios/icasbot_circle.yaml` end to end as a fresh process, with the compiled kernel
-   cached and with an empty cache (the first run after an install), and the first run of the 8-cable move (the
-   first robot with more cables than DOFs compiles the tension distribution too);
+   and Python's bytecode cached (fresh_process.py: as any run after the first on a user's machine; also without
+   the bytecode, as this sandbox's PYTHONDONTWRITEBYTECODE would have it) and with an empty cache and no
+   bytecode (the first run after an install), and the first run of the 8-cable move (the first robot with more
+   cables than DOFs compiles the tension distribution too);
 6. the peak memory of a fresh `cablebot simulate` of a 600 000-step recorded run, beside the bytes it records
    (its HDF5 datasets) and beside the same command for a 1-step run (the interpreter and libraries).
 
@@ -36,6 +38,14 @@ from pathlib import Path
 import h5py
 import numba
 import numpy as np
+
+from fresh_process import (
+    BYTECODE_SWITCH,
+    bytecode_note,
+    remove_package_bytecode,
+    user_environment,
+    without_bytecode_environment,
+)
 
 from cablebot_cli.dlcc import find_dlcc
 from cablebot_cli.jit import CACHE_ENVIRONMENT_VARIABLE, available_cores
@@ -122,8 +132,15 @@ def cpu_seconds(function: Callable[[], None]) -> float:
     return time.thread_time() - started
 
 
-def end_to_end_seconds(cache_directory: str | None, scenario: Path = SCENARIO) -> float:
-    environment = dict(os.environ)
+def end_to_end_seconds(cache_directory: str | None, scenario: Path = SCENARIO, bytecode: bool = True) -> float:
+    """Wall time of a fresh `cablebot simulate` of `scenario` with numba's cache in `cache_directory` (None: the
+    package's own). `bytecode`: with Python's bytecode caching, as a user has it (a first run after an install
+    removes the package's bytecode first); False: the package's modules compiled from source at the start."""
+    if bytecode:
+        environment = user_environment()
+    else:
+        remove_package_bytecode()
+        environment = without_bytecode_environment()
     if cache_directory is not None:
         environment[CACHE_ENVIRONMENT_VARIABLE] = cache_directory
     with tempfile.TemporaryDirectory() as output_directory:
@@ -241,12 +258,19 @@ def main() -> None:
           f"and {result.runs - len(result.trials)} recorded runs need at least {floor:.1f} run lengths on "
           f"{available_cores()} cores, each round waiting for the one before: the floor of this search here")
 
+    print(f"5. {bytecode_note()}")
+    end_to_end_seconds(None)  # the first start writes the bytecode
     warm = min(end_to_end_seconds(None) for _ in range(3))
-    print(f"5. cablebot simulate, fresh process, warm cache:  {warm:.2f} s; target <= 1.0 s: {verdict(warm, 1.0)}")
+    print(f"   cablebot simulate, fresh process, warm cache:  {warm:.2f} s; target <= 1.0 s: {verdict(warm, 1.0)}")
+    no_bytecode = min(end_to_end_seconds(None, bytecode=False) for _ in range(3))
+    print(f"   the same compiling the package's bytecode at each start ({BYTECODE_SWITCH}=1, none kept): "
+          f"{no_bytecode:.2f} s")
     with tempfile.TemporaryDirectory() as empty_cache:
+        remove_package_bytecode()
         cold = end_to_end_seconds(empty_cache)
     print(f"   cablebot simulate, fresh process, no cache:    {cold:.2f} s; target <= 10 s: {verdict(cold, 10.0)}")
     with tempfile.TemporaryDirectory() as empty_cache:
+        remove_package_bytecode()
         cold = end_to_end_seconds(empty_cache, REPOSITORY / "scenarios" / OTHER_CLASSES[0][1])
     print(f"   the same for the {OTHER_CLASSES[0][0]}:          {cold:.2f} s; target <= 15 s: {verdict(cold, 15.0)}")
 

@@ -5,8 +5,8 @@ slopes λ (10–25 1/s), controller model nominal. Prints:
 
 1. the single-process rate: the sweep's own tasks (8 payloads per kernel call) run one after the other in this
    warm process, on one kernel thread — what one core does;
-2. `cablebot sweep` end to end as a fresh process (LocalCluster of one thread per core started and stopped,
-   study file written), the same `run_sweep` in this warm process (its own local cluster, as the command starts
+2. `cablebot sweep` end to end as a fresh process, best of two (LocalCluster of one thread per core started and
+   stopped, study file written; Python's bytecode kept, as on a user's machine: fresh_process.py), the same `run_sweep` in this warm process (its own local cluster, as the command starts
    it: the command without its start-up), and the same sweep on an already running cluster of worker processes;
    each with its parallel efficiency, rate / (cores × single-process rate); and, for the strong-scaling reading
    of efficiency, `cablebot sweep --workers 1` end to end, T(1 worker) / (cores × T(cores workers));
@@ -29,6 +29,8 @@ import tempfile
 import textwrap
 import time
 from pathlib import Path
+
+from fresh_process import bytecode_note, user_environment
 
 from cablebot_cli.jit import available_cores
 from cablebot_cli.studies.description import read_sweep
@@ -66,7 +68,7 @@ def single_process_seconds(sweep) -> float:
 def cli_sweep_seconds(sweep_path: Path, output: Path, workers: int) -> float:
     started = time.perf_counter()
     subprocess.run([sys.executable, "-m", "cablebot_cli", "sweep", str(sweep_path), "-o", str(output), "-q",
-                    "--workers", str(workers)], check=True)
+                    "--workers", str(workers)], check=True, env=user_environment())
     return time.perf_counter() - started
 
 
@@ -111,7 +113,7 @@ def shell_loop_seconds(sweep, directory: Path, count: int) -> float:
     for point in sweep.points[:count]:
         overrides = [argument for override in fixed + point.overrides for argument in ("--set", override)]
         subprocess.run([sys.executable, "-m", "cablebot_cli", "simulate", str(base), *overrides, "-q",
-                        "-o", str(directory / f"point{point.index}.h5")], check=True)
+                        "-o", str(directory / f"point{point.index}.h5")], check=True, env=user_environment())
     return time.perf_counter() - started
 
 
@@ -129,8 +131,11 @@ def main() -> None:
         small_path.write_text(textwrap.dedent(SMALL_SWEEP), encoding="utf-8")
         points = len(sweep.points)
         single = single_process_seconds(sweep)
-        end_to_end = cli_sweep_seconds(sweep_path, work / "cli.h5", cores)
-        one_worker = cli_sweep_seconds(sweep_path, work / "one.h5", 1)
+        cli_sweep_seconds(small_path, work / "bytecode.h5", cores)  # the first start writes the bytecode
+        end_to_end, one_worker = float("inf"), float("inf")
+        for attempt in range(2):  # interleaved: the machine's speed drifts
+            end_to_end = min(end_to_end, cli_sweep_seconds(sweep_path, work / f"cli{attempt}.h5", cores))
+            one_worker = min(one_worker, cli_sweep_seconds(sweep_path, work / f"one{attempt}.h5", 1))
         in_process = warm_process_seconds(sweep, work / "in-process.h5")
         warm = warm_cluster_seconds(sweep, work / "warm.h5")
         pool = pool_seconds(sweep, cores)
@@ -140,7 +145,7 @@ def main() -> None:
     def efficiency(seconds: float) -> float:
         return (points / seconds) / (cores * points / single)
 
-    print(f"cores: {cores}, points: {points} (8 s circle each, 8000 RK4 steps)")
+    print(f"cores: {cores}, points: {points} (8 s circle each, 8000 RK4 steps); {bytecode_note()}")
     print(f"1. single process, same tasks one after another: {single:7.2f} s  ({points / single:6.1f} points/s)")
     print(f"2. cablebot sweep, fresh process, LocalCluster:  {end_to_end:7.2f} s  ({points / end_to_end:6.1f} points/s)"
           f"  parallel efficiency {efficiency(end_to_end):.0%}")
