@@ -94,6 +94,7 @@ def _integrate_one(
     record_every: int,
     out: BatchOutput,
     distribution: DistributionWorkspace | None,
+    square: bool | None,
     dof_count: int,
     cable_count: int,
 ) -> None:
@@ -103,7 +104,13 @@ def _integrate_one(
     inlines a function by deep-copying its IR with everything it has inlined itself, and a stage helper
     (inlined, taking the kernel's tuples and a tuple of its buffers) cost 10.5 s of the ICaSbot's first compile
     (11.5 -> 22.8 s), also because it inlined both torque commands, m = n and the distribution, before numba
-    pruned the one this robot's size does not run. The arrays the stage uses are on the kernel's stack or
+    pruned the one this robot's size does not run.
+
+    Which branches a robot size compiles: numba prunes a branch on `argument is None` before it inlines the
+    branch's calls, but only where the argument's type is None (of any other type it cannot tell the value). So
+    the m > n code tests `distribution` (None for m = n) and the m = n code tests `square` (True for m = n, None
+    for m > n): each size's kernel inlines its own torque command and condition monitor alone (an m > n kernel
+    inlined, typed and lowered the m = n ones as well, for LLVM to drop). The arrays the stage uses are on the kernel's stack or
     unowned views of heap arrays (unowned.py), whose reference counts the optimiser removes: the ICaSbot
     kernel's optimised code keeps one call that counts up and three that count down, for its heap buffers.
     """
@@ -232,14 +239,14 @@ def _integrate_one(
                 rigid_body_terms_into(body_mass, body_inertia, robot.gravity, full_velocity, rate_matrix,
                                       rate_matrix_dot, full_mass_matrix, full_bias)
                 restrict_to_class_into(full_mass_matrix, full_bias, coordinates, body_mass_matrix, body_bias)
-            if distribution is None:  # as many cables as DOFs: numba compiles this branch alone
+            if square is not None:  # as many cables as DOFs: numba compiles this branch alone (docstring)
                 solved = motor_torque_command_into(
                     model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
                     rotor_inertia, viscous_friction, transposed_factors, pivots, model_tension, torque,
                 )
                 if not solved:
                     continue  # S_j is singular: the stage's row of `slopes` is left as it was
-            else:
+            if distribution is not None:
                 feasible, binding_cable, binding_bound = redundant_torque_command_into(
                     model_mass_matrix, model_bias, command, jacobian, jacobian_rate_term, cable_speed, drum_radius,
                     rotor_inertia, viscous_friction, stall_torque, no_load_speed, robot.cap_at_stall,
@@ -280,9 +287,9 @@ def _integrate_one(
         if solved:
             # The branch of this robot's size alone is compiled (the other one cost 1.3 s of the ICaSbot's first
             # compile). m = n: ‖S_jᵀ‖₁‖S_j⁻ᵀ‖₁ from the LU of S_jᵀ the controller already has.
-            if distribution is None:
+            if square is not None:
                 condition = one_norm_condition(jacobian.T, transposed_factors, pivots, scratch)
-            else:
+            if distribution is not None:
                 condition = redundant_jacobian_condition(jacobian, transposed_factors, pivots, gram, scratch)
         cable_quantities_into(
             jacobian, jacobian_rate_term, acceleration, applied_torque, cable_speed, drum_radius, rotor_inertia,
@@ -405,9 +412,10 @@ def integrate_batch(
     sizes = (robot.coordinates.shape[0], robot.base_points.shape[0])
     masses = (plant_mass, plant_inertia, model_mass, model_inertia)
     distribution = _distribution_workspace(robot, compile_only)  # selects the kernel; each run allocates its own
+    square = True if distribution is None else None  # which branches the kernel compiles (_integrate_one)
     kernel = _specialised_kernel(
         (0, initial_state[0], n_steps, *inputs, *(values[0] for values in masses), record_every, out,
-         distribution, *sizes)
+         distribution, square, *sizes)
     )
     if compile_only:
         return
@@ -422,7 +430,7 @@ def integrate_batch(
         # of 32, 326 ms copied and 323 ms shared; 8-cable batch of 8, 148 and 139 ms).
         while (element := next(claims)) < batch_size:
             kernel(element, initial_state[element], n_steps, *inputs,
-                   *(values[element] for values in masses), record_every, out, distribution, *sizes)
+                   *(values[element] for values in masses), record_every, out, distribution, square, *sizes)
     if threads == 1 and on_progress is None:
         run_share()
         return

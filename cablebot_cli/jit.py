@@ -46,7 +46,10 @@ compiling it on its own. Code the kernel never runs at a robot size, or runs wit
 therefore a call instead: the m = n branch of the quadratic distribution and the closed-form distribution (the
 8-cable kernel's first compile 34 s -> 22 s, its quadratic run unchanged, a closed-form run ~7% slower), and the
 condition monitor branches on the kernel's own argument (the distribution workspace or None), which numba prunes,
-so that only the branch of the robot's size compiles (the ICaSbot kernel 7.9 s -> 6.6 s). And the
+so that only the branch of the robot's size compiles (the ICaSbot kernel 7.9 s -> 6.6 s). numba prunes such a
+branch only where the argument is None, so the m = n branches test an argument of their own that is None for
+m > n (`_integrate_one`: an m > n kernel had inlined and lowered the m = n torque command and monitor too; the
+planar point's kernel 26.0 s -> 18.3 s, the 8-cable one 23.8 s -> 16.0 s on a slow day of this host). And the
 kernel is the only compiled entry point: the batch loops over its elements in Python, as a compiled loop calling
 the kernel would link, re-optimise and re-emit all of the kernel's code a second time (1–3 s at the first run).
 For the same reason the tension distribution's later stages, which run only when a bound is active, are a call

@@ -175,7 +175,7 @@ class _Compiler:
 
 _KERNEL_AFTER_ITS_CALLEES = """
 import json, sys
-from numba.core import event
+from numba.core import event, inline_closurecall
 from cablebot_cli.compile_ahead import compile_the_kernels_last_callees
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads
@@ -184,7 +184,14 @@ from cablebot_cli.statics import compile_the_distributed_rest_command
 scenario = load_scenario(sys.argv[1])
 compile_the_kernels_last_callees(scenario.robot_class.dof_count, scenario.robot.cable_count)
 compile_the_distributed_rest_command()  # as the fork does first, for more cables than DOFs
-compiled = []
+compiled, inlined = [], []
+inline = inline_closurecall.InlineWorker.inline_function
+
+def recording_inline(worker, caller_ir, block, index, function, *arguments):
+    inlined.append(function.__name__)
+    return inline(worker, caller_ir, block, index, function, *arguments)
+
+inline_closurecall.InlineWorker.inline_function = recording_inline
 
 class Compiles(event.Listener):
     def on_start(self, data):
@@ -196,7 +203,7 @@ class Compiles(event.Listener):
 
 with event.install_listener("numba:compile", Compiles()):
     run_payloads(prepare(scenario, check_start=False), [0.0], record=False, threads=1, compile_only=True)
-print(json.dumps(compiled))
+print(json.dumps({"compiled": compiled, "inlined": inlined}))
 """
 
 
@@ -204,17 +211,20 @@ def test_the_callees_compiled_beside_the_fork_are_the_ones_the_kernel_calls(tmp_
     """`compile_the_kernels_last_callees` helps only if it compiles the very signatures the kernel's typing asks
     for: in a fresh cache, with them compiled first, the kernel's compile compiles none of them again (it loads
     them), nor the torque command the fork compiles first for more cables than DOFs, for the statics: the kernel
-    calls that very compiled function. And the fork's compile-only run compiles nothing of the distribution's later stages, which the kernel
+    calls that very compiled function, and it inlines no m = n branch. And the fork's compile-only run compiles nothing of the distribution's later stages, which the kernel
     calls by address. The planar point, the smallest kernel, with its own sizes."""
     environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(tmp_path)}
     result = subprocess.run([sys.executable, "-c", _KERNEL_AFTER_ITS_CALLEES, str(PLANAR_POINT)], env=environment,
                             capture_output=True, text=True, check=True)
-    compiled = json.loads(result.stdout.splitlines()[-1])
+    record = json.loads(result.stdout.splitlines()[-1])
+    compiled, inlined = record["compiled"], record["inlined"]
     callees = {"cable_tension", "torque_for_tension", "winding_speed", "torque_envelope", "envelope_usage",
                "divergence_event", "record_sample", "redundant_torque_command_into"}
     later_stages = {"closed_form_into", "least_squares_fallback", "_dual_newton_into", "_bounded_least_squares_into",
                     "_primal_active_set_into", "_later_stages"}
     assert "_integrate_one" in compiled and not (callees | later_stages) & set(compiled), compiled
+    # The m > n kernel inlines its own condition monitor and none of the m = n code (`_integrate_one`: pruning).
+    assert "redundant_jacobian_condition" in inlined and "motor_torque_command_into" not in inlined, inlined
 
 
 def test_the_statics_command_compiled_by_the_fork_is_the_one_the_statics_call():
