@@ -110,9 +110,11 @@ def _integrate_one(
     branch's calls, but only where the argument's type is None (of any other type it cannot tell the value). So
     the m > n code tests `distribution` (None for m = n) and the m = n code tests `square` (True for m = n, None
     for m > n): each size's kernel inlines its own torque command and condition monitor alone (an m > n kernel
-    inlined, typed and lowered the m = n ones as well, for LLVM to drop). The arrays the stage uses are on the kernel's stack or
-    unowned views of heap arrays (unowned.py), whose reference counts the optimiser removes: the ICaSbot
-    kernel's optimised code keeps one call that counts up and three that count down, for its heap buffers.
+    inlined, typed and lowered the m = n ones as well, for LLVM to drop).
+
+    The arrays the stage uses are on the kernel's stack or unowned views of heap arrays (unowned.py), whose
+    reference counts the optimiser removes: the ICaSbot kernel's optimised code keeps one call that counts up and
+    three that count down, for its heap buffers.
     """
     robot, controller, limits, excitation, out = (
         unowned(robot), unowned(controller), unowned(limits), unowned(excitation), unowned(out)
