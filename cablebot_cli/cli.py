@@ -285,9 +285,9 @@ def statics(
 
     scenario = console.read_scenario(scenario_file, overrides, quiet=False)
     at_pose = None if pose is None else console.parse_pose(pose)
-    with console.announcing_statics_compile(scenario, quiet=False):
-        equilibrium = statics_of(scenario, at_pose, payload)
-        capacity = static_capacity_of(scenario, equilibrium.pose)
+    console.announce_statics_compile(scenario, quiet=False)
+    equilibrium = statics_of(scenario, at_pose, payload)
+    capacity = static_capacity_of(scenario, equilibrium.pose)
     typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
 
 
@@ -437,8 +437,8 @@ def workspace(
 
     workspace_map = read_map(map_file)
     _collect_garbage_from_here()
-    with console.announcing_statics_compile(workspace_map.scenario, quiet), \
-            console.progress_bar(quiet, "workspace") as progress:
+    console.announce_statics_compile(workspace_map.scenario, quiet)
+    with console.progress_bar(quiet, "workspace") as progress:
         job = workspace_to_file(workspace_map, output, force=force, scheduler=scheduler, progress=progress)
     if not quiet:
         typer.echo(format_table(job.summary))

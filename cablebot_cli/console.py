@@ -123,21 +123,19 @@ _STATICS_NOTICE = (
 )
 
 
-@contextmanager
-def announcing_statics_compile(scenario: Scenario, quiet: bool) -> Iterator[None]:
+def announce_statics_compile(scenario: Scenario, quiet: bool) -> None:
     """For `statics` and `workspace`: say why their first run takes a while (unless `quiet`), when the compiled
     statics of this kind of robot (as many cables as DOFs, or more, with the tension distribution's code) are not
-    cached yet; record them once done."""
-    from cablebot_cli.jit import compiled_code_is_cached, mark_compiled_code_cached
+    cached yet (`statics.compiled_statics_name`: any command that computed them, e.g. `simulate`'s start check,
+    recorded them)."""
+    from cablebot_cli.jit import compiled_code_is_cached
+    from cablebot_cli.statics import compiled_statics_name
 
     distributed = scenario.robot.cable_count > scenario.robot_class.dof_count
-    name = "statics-distributed" if distributed else "statics"
-    if not quiet and not compiled_code_is_cached(name):
+    if not quiet and not compiled_code_is_cached(compiled_statics_name(distributed)):
         of_kind = " and the tension distribution" if distributed else ""
         typer.echo(_STATICS_NOTICE.format(of_kind=of_kind, seconds="15 to 30 s" if distributed else "3 to 10 s"),
                    err=True)
-    yield
-    mark_compiled_code_cached(name)
 
 
 def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:

@@ -17,6 +17,7 @@ import numpy as np
 from cablebot_cli.kernel_arrays import RobotArrays
 from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_torque_command_into
 from cablebot_cli.errors import InputError
+from cablebot_cli.jit import mark_compiled_code_cached
 from cablebot_cli.outcome import BOUND_NAMES
 from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, distribution_workspace, later_stages
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
@@ -129,6 +130,7 @@ def static_equilibrium(
             np.empty(cable_count), np.empty(cable_count), tension, torque,
         )
     ratio = np.array([envelope_usage(t, -k1, k1) for t, k1 in zip(torque, robot.stall_torque)])
+    mark_compiled_code_cached(compiled_statics_name(distributed=cable_count > dof_count))
     return StaticEquilibrium(
         pose=pose,
         total_mass=float(total_mass),
@@ -143,6 +145,13 @@ def static_equilibrium(
         binding_bound=BOUND_NAMES[int(binding_bound)],
         condition=jacobian_condition(kinematics.jacobian),
     )
+
+
+def compiled_statics_name(distributed: bool) -> str:
+    """The name the compiled statics of a kind of robot are recorded under once cached (`jit.compiled_code_is_cached`;
+    `static_equilibrium` records them, whichever command ran it): "statics" for as many cables as DOFs,
+    "statics-distributed" for more, with the tension distribution's code."""
+    return "statics-distributed" if distributed else "statics"
 
 
 def compile_the_distributed_rest_command() -> None:

@@ -376,6 +376,19 @@ def test_the_statics_first_run_says_it_compiles_and_then_is_cached(tmp_path):
     assert first.stdout == second.stdout and "holds" in first.stdout
 
 
+def test_any_command_that_computes_the_statics_records_them_as_cached(monkeypatch):
+    """`cablebot statics` announces a compile only while the statics of that kind of robot are not cached; the
+    statics `simulate` computes for its start check are the same compiled code, so they record it too (before,
+    only `statics` and `workspace` did, and a `statics` after a `simulate` announced a compile it did not do)."""
+    from cablebot_cli.preflight import preflight
+
+    recorded = []
+    monkeypatch.setattr("cablebot_cli.statics.mark_compiled_code_cached", recorded.append)
+    for name in ("icasbot_circle", "fig9_planar_point"):
+        preflight(load_scenario(SCENARIOS / f"{name}.yaml"), "simulate", name)
+    assert recorded == ["statics", "statics-distributed"]
+
+
 def test_the_statics_notice_names_the_distribution_for_more_cables_than_dofs(monkeypatch):
     monkeypatch.setattr("cablebot_cli.jit.compiled_code_is_cached", lambda name: name != "statics-distributed")
     distributed = runner.invoke(app, ["statics", str(SCENARIOS / "fig9_planar_point.yaml")])
