@@ -208,13 +208,18 @@ def compiling_elsewhere(specialisation: str, wait: Callable[[], None]) -> None:
 def announce_compile(specialisation: str) -> None:
     """Called by the kernel before it compiles or loads `specialisation`: waits for a compile of it elsewhere
     (`compiling_elsewhere`), then gives the notice when it is not cached."""
-    global _compile_notice
     wait = _compiling_elsewhere.pop(specialisation, None)
     if wait is not None:
         wait()
-    if _compile_notice is None or _kernel_name(specialisation) in _marked_in_this_process:
-        return
-    if not kernel_cache_is_warm(specialisation):
+    if _kernel_name(specialisation) not in _marked_in_this_process:
+        announce_compile_of(_kernel_name(specialisation))
+
+
+def announce_compile_of(name: str) -> None:
+    """Give the notice of `notify_before_compiling` (once in this process) before compiling the compiled code
+    recorded as `name` (`mark_compiled_code_cached`), when it is not cached."""
+    global _compile_notice
+    if _compile_notice is not None and not compiled_code_is_cached(name):
         notice, _compile_notice = _compile_notice, None
         notice()
 

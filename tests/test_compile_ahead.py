@@ -237,3 +237,23 @@ def test_the_statics_command_compiled_by_the_fork_is_the_one_the_statics_call():
     for name in ("fig9_planar_point", "camera_4cable_waypoints", "spatial_8cable_move"):
         assert statics_of(load_scenario(REPOSITORY / "scenarios" / f"{name}.yaml")).distributed
     assert len(redundant_torque_command_into.signatures) == 1
+
+
+def test_the_later_stages_give_the_compile_notice_when_they_compile(monkeypatch):
+    """A first m > n run interrupted once its kernel was cached leaves the distribution's later stages uncompiled;
+    the next run's kernel then loads without a notice, so the later stages' compile gives the command's notice
+    itself: when they are not cached, and not when they are. Either way they are recorded as cached after."""
+    from cablebot_cli import jit
+    from cablebot_cli.robot.distribution import later_stages
+
+    notices, recorded = [], []
+    monkeypatch.setattr(jit, "_compile_notice", None)
+    monkeypatch.setattr(later_stages, "mark_compiled_code_cached", recorded.append)
+    addresses = []
+    for cached in (True, False):
+        monkeypatch.setattr(later_stages, "_entry_point", [])
+        monkeypatch.setattr(jit, "compiled_code_is_cached", lambda name, cached=cached: cached)
+        jit.notify_before_compiling(lambda cached=cached: notices.append(cached))
+        addresses.append(later_stages.address())
+    assert notices == [False] and recorded == ["later-stages", "later-stages"]
+    assert all(addresses)

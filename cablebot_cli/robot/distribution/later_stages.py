@@ -24,7 +24,7 @@ from numba.core import cgutils
 from numba.core.errors import TypingError
 from numba.extending import intrinsic
 
-from cablebot_cli.jit import compiled_c_callback, compiled_inline
+from cablebot_cli.jit import announce_compile_of, compiled_c_callback, compiled_inline, mark_compiled_code_cached
 from cablebot_cli.robot.distribution.closed_form import closed_form_into
 from cablebot_cli.robot.distribution.common import DISTRIBUTION_CLOSED_FORM, DistributionWorkspace
 from cablebot_cli.robot.distribution.quadratic import quadratic_from_start_into
@@ -69,13 +69,19 @@ def _later_stages(
 
 
 _entry_point: list = []
+_CACHED_AS = "later-stages"
+"""The name the entry point is recorded under once cached (`jit.mark_compiled_code_cached`)."""
 
 
 def address() -> int:
     """The address of the later stages' entry point in this process, compiled (or loaded from the cache) at the
-    first call. A process that only compiles the kernel never needs it."""
+    first call. A process that only compiles the kernel never needs it. A compile gives the command's notice,
+    if it has not been given (`jit.notify_before_compiling`): a first run interrupted once its kernel was cached
+    would otherwise compile these for 10–20 s in silence."""
     if not _entry_point:
+        announce_compile_of(_CACHED_AS)
         _entry_point.append(compiled_c_callback(_C_SIGNATURE)(_later_stages))
+        mark_compiled_code_cached(_CACHED_AS)
     return _entry_point[0].address
 
 
