@@ -211,8 +211,7 @@ def announce_compile(specialisation: str) -> None:
     wait = _compiling_elsewhere.pop(specialisation, None)
     if wait is not None:
         wait()
-    if _kernel_name(specialisation) not in _marked_in_this_process:
-        announce_compile_of(_kernel_name(specialisation))
+    announce_compile_of(_kernel_name(specialisation))
 
 
 def announce_compile_of(name: str) -> None:
@@ -238,16 +237,16 @@ def mark_kernel_cached(specialisation: str) -> None:
 def compiled_code_is_cached(name: str) -> bool:
     """Whether the compiled code recorded as `name` (`mark_compiled_code_cached`) of these exact sources is already
     on disk. numba's cache index does not say which signatures it holds (not publicly), so the code's user leaves
-    a marker of its own beside it once compiled."""
-    return _marker(name).exists()
+    a marker of its own beside it once compiled (or has it compiled in this process, whatever the disk allows)."""
+    return name in _marked_in_this_process or _marker(name).exists()
 
 
 _marked_in_this_process: set[str] = set()
 
 
 def mark_compiled_code_cached(name: str) -> None:
-    """Record that the compiled code `name` (the kernel of a size, the statics of a kind of robot) is compiled and
-    cached: once per process, not at every call."""
+    """Record that the compiled code `name` (the kernel of a size, the statics of a kind of robot, the
+    distribution's later stages) is compiled and cached: once per process, not at every call."""
     if name in _marked_in_this_process:
         return
     _marked_in_this_process.add(name)

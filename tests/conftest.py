@@ -89,6 +89,11 @@ def assert_alias_bomb_refused(tmp_path: Path, command: str) -> None:
     assert list(tmp_path.iterdir()) == [path]
 
 
+EQ24_STIFFNESS = (10.0, 10.0, 83.666003)
+EQ24_DAMPING = (10.954451, 22.803509, 71.884157)
+"""The (k_p, k_d) of x, y, z that Eq. 24's LQR weights give (docs/model.md §4, and §7 check 3)."""
+
+
 def decoupled_error(time: np.ndarray, initial_error: np.ndarray, stiffness, damping) -> np.ndarray:
     """Closed form of ë + k_d ė + k_p e = 0 with e(0) = e₀, ė(0) = 0, per DOF: shape (time, DOFs). With a known
     payload each DOF of the closed loop follows it exactly (docs/model.md §7, check 15)."""

@@ -9,7 +9,7 @@ import pytest
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.simulator import prepare, run_payloads, simulate
-from conftest import decoupled_error
+from conftest import EQ24_DAMPING, EQ24_STIFFNESS, decoupled_error
 
 CIRCLE = "scenarios/icasbot_circle.yaml"
 DISTURBED = "scenarios/icasbot_circle_disturbed.yaml"
@@ -52,7 +52,7 @@ def _settling_time(time, error_norm, fraction=0.02):
 @pytest.mark.parametrize(
     "overrides, stiffness, damping, expected_settling",
     [
-        ([], [10, 10, 83.666003], [10.954451, 22.803509, 71.884157], 3.3),
+        ([], EQ24_STIFFNESS, EQ24_DAMPING, 3.3),
         (TABLE3_GAINS, [1, 1, 10], [np.sqrt(3), np.sqrt(3), np.sqrt(120)], 3.95),
     ],
     ids=["eq24", "table3"],

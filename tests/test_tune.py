@@ -29,7 +29,7 @@ from cablebot_cli.studies.tune_file import (
     record_path,
 )
 
-from conftest import assert_alias_bomb_refused, decoupled_error
+from conftest import EQ24_DAMPING, EQ24_STIFFNESS, assert_alias_bomb_refused, decoupled_error
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 P2P = REPOSITORY / "scenarios" / "icasbot_p2p_eq24_dlcc.yaml"
@@ -157,7 +157,7 @@ def test_the_secondary_figure_adds_to_the_cost():
     # With the payload known each DOF follows ë + k_d ė + k_p e = 0 (check 15, Eq. 24's gains): the RMS of ‖e_xyz‖
     # over the 4001 steps of 4 s, from the closed form (within 1e-6 m of the RK4 path: rel 1e-5 of a 0.117 m RMS).
     time = np.arange(4001) * 1e-3
-    error = decoupled_error(time, np.array([0.05, 0.0, 0.35]), [10, 10, 83.666003], [10.954451, 22.803509, 71.884157])
+    error = decoupled_error(time, np.array([0.05, 0.0, 0.35]), EQ24_STIFFNESS, EQ24_DAMPING)
     expected = math.sqrt(np.mean(np.sum(error**2, axis=1)))
     assert evaluation.secondary == pytest.approx(expected, rel=1e-5)
     assert evaluation.cost == pytest.approx(-evaluation.dlcc + 10.0 * evaluation.secondary, rel=1e-12)

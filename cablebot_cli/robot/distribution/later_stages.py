@@ -113,8 +113,6 @@ def _call_at(
             raise TypingError(f"the later stages' {name} must be a C-contiguous {expected}, got {argument}")
 
     def codegen(context: Any, builder: Any, signature: Any, values: Any) -> Any:
-        integer = ir.IntType(64)
-
         def as_int64(position: int) -> Any:
             return context.cast(builder, values[position], signature.args[position], types.int64)
 
