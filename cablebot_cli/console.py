@@ -92,29 +92,34 @@ def report_job(job: SimulationJob | DlccJob, quiet: bool) -> None:
 _COMPILE_SECONDS = "10 to 40 s"
 """How long numba takes to compile one robot size's kernel on a 2-core machine (benchmarks/simulate.py)."""
 _COMPILE_NOTICE = (
-    "compiling the simulation kernel for this robot's size (first run after an install or an edit of the physics; "
+    "compiling {what} (first run after an install or an edit of the physics; "
     f"{_COMPILE_SECONDS}, cached for later runs)..."
 )
 
 
+def _compile_notice(what: str) -> str:
+    return _COMPILE_NOTICE.format(what=what)
+
+
 def announce_compile(quiet: bool) -> None:
-    """Say why the first run of a robot size takes a while, just before the kernel compiles it (numba compiles
-    the kernel once per size of robot, then caches it)."""
+    """Say why the first run of a robot size takes a while, just before compiled code that is not cached compiles:
+    the kernel (numba compiles it once per size of robot, then caches it) or the tension distribution it calls."""
     from cablebot_cli.jit import notify_before_compiling
 
     if not quiet:
-        notify_before_compiling(lambda: typer.echo(_COMPILE_NOTICE, err=True))
+        notify_before_compiling(lambda what: typer.echo(_compile_notice(what), err=True))
 
 
 def compile_kernel_ahead(scenario: Scenario, quiet: bool) -> None:
     """`announce_compile`, and where a second core allows, the kernel compiled in the background while the
     checks run (compile_ahead.py): then the notice comes now, as the compile starts."""
     from cablebot_cli.compile_ahead import compile_ahead
+    from cablebot_cli.jit import KERNEL_DESCRIPTION
 
     if not compile_ahead(scenario):
         announce_compile(quiet)
     elif not quiet:
-        typer.echo(_COMPILE_NOTICE, err=True)
+        typer.echo(_compile_notice(KERNEL_DESCRIPTION), err=True)
 
 
 _STATICS_NOTICE = (
@@ -141,6 +146,7 @@ def announce_statics_compile(scenario: Scenario, quiet: bool) -> None:
 def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
     """`announce_compile` for scenarios that run in worker processes (`check`), which cannot print it: up front,
     when the kernel of any of them is not cached. A file that does not load is left to the command to report."""
+    from cablebot_cli.jit import KERNEL_DESCRIPTION
     from cablebot_cli.scenario import load_scenario
 
     if quiet:
@@ -151,7 +157,7 @@ def announce_compile_in_workers(quiet: bool, paths: Iterable[Path]) -> None:
         except InputError:
             continue
         if not kernel_is_cached(scenario):
-            typer.echo(_COMPILE_NOTICE, err=True)
+            typer.echo(_compile_notice(KERNEL_DESCRIPTION), err=True)
             return
 
 

@@ -186,12 +186,16 @@ def kernel_specialisation(dof_count: int, cable_count: int) -> str:
     return f"{dof_count}x{cable_count}"
 
 
-_compile_notice: Callable[[], None] | None = None
+KERNEL_DESCRIPTION = "the simulation kernel for this robot's size"
+"""What the compile notice names when the closed loop's kernel compiles (`notify_before_compiling`)."""
+
+_compile_notice: Callable[[str], None] | None = None
 
 
-def notify_before_compiling(notice: Callable[[], None] | None) -> None:
-    """Have `notice()` called, once in this process, just before the kernel compiles a robot size that is not
-    cached (None: compile silently). The command line uses it to say why the first run takes a while."""
+def notify_before_compiling(notice: Callable[[str], None] | None) -> None:
+    """Have `notice(what)` called, once in this process, just before compiled code that is not cached compiles:
+    the kernel of a robot size (`what` is KERNEL_DESCRIPTION) or code it calls (None: compile silently). The
+    command line uses it to say why the first run takes a while."""
     global _compile_notice
     _compile_notice = notice
 
@@ -211,16 +215,16 @@ def announce_compile(specialisation: str) -> None:
     wait = _compiling_elsewhere.pop(specialisation, None)
     if wait is not None:
         wait()
-    announce_compile_of(_kernel_name(specialisation))
+    announce_compile_of(_kernel_name(specialisation), KERNEL_DESCRIPTION)
 
 
-def announce_compile_of(name: str) -> None:
-    """Give the notice of `notify_before_compiling` (once in this process) before compiling the compiled code
-    recorded as `name` (`mark_compiled_code_cached`), when it is not cached."""
+def announce_compile_of(name: str, what: str) -> None:
+    """Give the notice of `notify_before_compiling` (once in this process), naming `what` compiles, before
+    compiling the compiled code recorded as `name` (`mark_compiled_code_cached`), when it is not cached."""
     global _compile_notice
     if _compile_notice is not None and not compiled_code_is_cached(name):
         notice, _compile_notice = _compile_notice, None
-        notice()
+        notice(what)
 
 
 def kernel_cache_is_warm(specialisation: str) -> bool:

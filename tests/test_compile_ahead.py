@@ -253,7 +253,7 @@ def test_the_later_stages_give_the_compile_notice_when_they_compile(monkeypatch)
     for cached in (True, False):
         monkeypatch.setattr(later_stages, "_entry_point", [])
         monkeypatch.setattr(jit, "compiled_code_is_cached", lambda name, cached=cached: cached)
-        jit.notify_before_compiling(lambda cached=cached: notices.append(cached))
+        jit.notify_before_compiling(lambda what, cached=cached: notices.append((cached, what)))
         addresses.append(later_stages.address())
-    assert notices == [False] and recorded == ["later-stages", "later-stages"]
+    assert notices == [(False, later_stages._DESCRIPTION)] and recorded == ["later-stages", "later-stages"]
     assert all(addresses)

@@ -71,6 +71,8 @@ def _later_stages(
 _entry_point: list = []
 _CACHED_AS = "later-stages"
 """The name the entry point is recorded under once cached (`jit.mark_compiled_code_cached`)."""
+_DESCRIPTION = "the tension distribution of robots with more cables than DOFs"
+"""What the compile notice names (one compile serves every robot size)."""
 
 
 def address() -> int:
@@ -79,7 +81,7 @@ def address() -> int:
     if it has not been given (`jit.notify_before_compiling`): a first run interrupted once its kernel was cached
     would otherwise compile these for 10–20 s in silence."""
     if not _entry_point:
-        announce_compile_of(_CACHED_AS)
+        announce_compile_of(_CACHED_AS, _DESCRIPTION)
         _entry_point.append(compiled_c_callback(_C_SIGNATURE)(_later_stages))
         mark_compiled_code_cached(_CACHED_AS)
     return _entry_point[0].address
