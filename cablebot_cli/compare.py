@@ -3,7 +3,7 @@
 The files must describe the same robot and the same trajectory (their resolved scenarios' `robot` and
 `trajectory` sections are equal), so that the numbers compare like with like: two controllers, two payloads, a
 disturbance or not. Anything else is refused unless forced. This module reads files and builds the table; the
-overlay figures are in `plots.compare_figures`.
+overlay figures are in `plots.overlay_figures`.
 """
 
 from __future__ import annotations
@@ -168,13 +168,13 @@ def comparison_markdown(comparison: Comparison) -> str:
 
 
 def write_comparison(comparison: Comparison, directory: Path, *, fmt: str = "png", force: bool = False) -> list[Path]:
-    """Write `compare.csv`, `compare.md` and the overlay figures (`plots.compare_figures`) into `directory`.
+    """Write `compare.csv`, `compare.md` and the overlay figures (`plots.overlay_figures`) into `directory`.
 
     Refuses (InputError) before writing anything when a target exists and `force` is False. Returns the paths.
     """
     from cablebot_cli.files import atomic_write_text, refuse_overwrite
     from cablebot_cli.plots.canvas import FORMATS, require_matplotlib, save_figure
-    from cablebot_cli.plots.compare_figures import COMPARE_VIEWS
+    from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS, comparison_overlay
 
     if fmt not in FORMATS:
         raise InputError(f"unknown figure format {fmt!r}; expected one of {', '.join(FORMATS)}")
@@ -182,9 +182,10 @@ def write_comparison(comparison: Comparison, directory: Path, *, fmt: str = "png
     if directory.exists() and not directory.is_dir():
         raise InputError(f"{directory}: is a file; expected a directory for the comparison")
     tables = [directory / "compare.csv", directory / "compare.md"]
-    figures = [directory / f"{name}.{fmt}" for name in COMPARE_VIEWS]
+    figures = [directory / f"compare_{view}.{fmt}" for view in OVERLAY_VIEWS]
     refuse_overwrite([*tables, *figures], force=force)
-    made = [make(comparison) for make in COMPARE_VIEWS.values()]  # before writing: a file without a run refuses
+    overlay = comparison_overlay(comparison)  # before writing: a file without a recorded run refuses
+    made = [make(overlay) for make in OVERLAY_VIEWS.values()]
     directory.mkdir(parents=True, exist_ok=True)
     atomic_write_text(tables[0], comparison_csv(comparison))
     atomic_write_text(tables[1], comparison_markdown(comparison))

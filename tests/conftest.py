@@ -2,7 +2,10 @@
 optional dependency look uninstalled, and an alias bomb (`billion_laughs`) with the check that a command refuses it."""
 
 import builtins
+import os
 import textwrap
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -102,3 +105,22 @@ def decoupled_error(time: np.ndarray, initial_error: np.ndarray, stiffness, damp
     coefficient_first = -second * initial_error / (first - second)
     coefficient_second = first * initial_error / (first - second)
     return np.real(coefficient_first * np.exp(np.outer(time, first)) + coefficient_second * np.exp(np.outer(time, second)))
+
+
+@contextmanager
+def local_process_cluster(worker_count: int) -> Iterator[str]:
+    """A Dask LocalCluster of `worker_count` single-threaded worker processes on 127.0.0.1 for the `with` block;
+    yields its scheduler address. distributed's nanny writes the workers' environment (MALLOC_TRIM_THRESHOLD_,
+    OMP_NUM_THREADS, PYTHONHASHSEED …) into this process's os.environ and leaves it there, where every later
+    test's subprocess would inherit it (the memory test measured a third less growth under that malloc setting):
+    the environment is put back as it was."""
+    from distributed import LocalCluster
+
+    environment = dict(os.environ)
+    try:
+        with LocalCluster(n_workers=worker_count, threads_per_worker=1, processes=True, host="127.0.0.1",
+                          dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster:
+            yield cluster.scheduler_address
+    finally:
+        os.environ.clear()
+        os.environ.update(environment)

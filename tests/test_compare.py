@@ -76,18 +76,21 @@ def test_one_file_is_not_a_comparison(fig9_pair):
 
 def test_the_overlay_figures_draw_the_stored_datasets(fig9_pair, tmp_path):
     pytest.importorskip("matplotlib")
-    from cablebot_cli.plots.compare_figures import figure_compare_error_norm, figure_compare_path, figure_compare_torques
+    from cablebot_cli.plots.overlay_figures import (
+        comparison_overlay, figure_overlay_error_norm, figure_overlay_path, figure_overlay_torques,
+    )
 
     comparison = load_comparison(fig9_pair)
+    overlay = comparison_overlay(comparison)
     runs = [read_result(path).run() for path in fig9_pair]
-    path_lines = {line.get_label(): line for line in figure_compare_path(comparison).axes[0].get_lines()}
+    path_lines = {line.get_label(): line for line in figure_overlay_path(overlay).axes[0].get_lines()}
     for label, run in zip(comparison.labels, runs):
         np.testing.assert_array_equal(path_lines[label].get_xdata(), run.recording.pose[:, 0])
         np.testing.assert_array_equal(path_lines[label].get_ydata(), run.recording.pose[:, 1])
-    norm_lines = {line.get_label(): line for line in figure_compare_error_norm(comparison).axes[0].get_lines()}
+    norm_lines = {line.get_label(): line for line in figure_overlay_error_norm(overlay).axes[0].get_lines()}
     for label, run in zip(comparison.labels, runs):
         np.testing.assert_allclose(norm_lines[label].get_ydata(), np.linalg.norm(run.recording.error, axis=1))
-    torque_axes = [axes for axes in figure_compare_torques(comparison).axes if axes.get_visible()]
+    torque_axes = [axes for axes in figure_overlay_torques(overlay).axes if axes.get_visible()]
     assert len(torque_axes) == 3  # one panel per motor of the 3-cable robot
     for motor, axes in enumerate(torque_axes):
         lines = {line.get_label(): line for line in axes.get_lines()}
@@ -107,21 +110,48 @@ def test_the_output_directory_gets_the_tables_and_figures_and_is_not_overwritten
     assert again.exit_code == 2 and "--force" in again.output
 
 
+def test_the_path_is_drawn_in_the_plane_the_runs_move_in(icasbot_path, tmp_path):
+    """The circle moves in x–y at constant z; the point-to-point move goes down in x–z at y = 0: each run's path
+    figure takes the two DOFs of most travel (an x–y picture of the move would be a dot on a line)."""
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.plots.overlay_figures import comparison_overlay, figure_overlay_path, path_plane
+
+    moves = [
+        simulate_to_file(load_scenario(REPOSITORY / "scenarios" / "icasbot_p2p.yaml", [*SHORT, f"payload.mass={mass}"]),
+                         tmp_path / f"p2p{mass}.h5").result_path
+        for mass in (0.0, 1.0)
+    ]
+    heavier_circle = load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml", [*SHORT, "payload.mass=1.0"])
+    circles = [icasbot_path, simulate_to_file(heavier_circle, tmp_path / "c1.h5").result_path]
+    for paths, plane in ((moves, ("x", "z")), (circles, ("x", "y"))):
+        comparison = load_comparison(paths)
+        overlay = comparison_overlay(comparison)
+        assert path_plane(overlay.runs) == plane
+        lines = {line.get_label(): line for line in figure_overlay_path(overlay).axes[0].get_lines()}
+        for label, path in zip(comparison.labels, paths):
+            recording = read_result(path).run().recording
+            np.testing.assert_array_equal(lines[label].get_xdata(), recording.pose[:, 0])
+            np.testing.assert_array_equal(lines[label].get_ydata(), recording.pose[:, "xyz".index(plane[1])])
+
+
 def test_forced_figures_across_robot_classes_use_each_runs_own_dofs(fig9_pair, icasbot_path, tmp_path):
     """The spatial robot first, so that its DOF and motor indices are out of range for the planar one."""
     pytest.importorskip("matplotlib")
-    from cablebot_cli.plots.compare_figures import figure_compare_error_norm, figure_compare_path, figure_compare_torques
+    from cablebot_cli.plots.overlay_figures import (
+        comparison_overlay, figure_overlay_error_norm, figure_overlay_path, figure_overlay_torques,
+    )
 
     paths = [icasbot_path, fig9_pair[0]]
     comparison = load_comparison(paths, force=True)
+    overlay = comparison_overlay(comparison)
     runs = [read_result(path).run() for path in paths]
     assert [len(run.monitors.dof_names) for run in runs] == [6, 2]
-    path_lines = {line.get_label(): line for line in figure_compare_path(comparison).axes[0].get_lines()}
+    path_lines = {line.get_label(): line for line in figure_overlay_path(overlay).axes[0].get_lines()}
     for label, run in zip(comparison.labels, runs):  # in x–z, the plane both classes have
         names = run.monitors.dof_names
         np.testing.assert_array_equal(path_lines[label].get_xdata(), run.recording.pose[:, names.index("x")])
         np.testing.assert_array_equal(path_lines[label].get_ydata(), run.recording.pose[:, names.index("z")])
-    norm_axes = figure_compare_error_norm(comparison).axes[0]
+    norm_axes = figure_overlay_error_norm(overlay).axes[0]
     norm_lines = {line.get_label(): line for line in norm_axes.get_lines()}
     spatial, planar = runs
     np.testing.assert_allclose(norm_lines[comparison.labels[0]].get_ydata(),
@@ -129,7 +159,7 @@ def test_forced_figures_across_robot_classes_use_each_runs_own_dofs(fig9_pair, i
     np.testing.assert_allclose(norm_lines[comparison.labels[1]].get_ydata(),
                                np.linalg.norm(planar.recording.error, axis=1))
     assert norm_axes.get_ylabel() == "‖e_xyz‖, ‖e_xz‖ [m]"
-    torque_axes = [axes for axes in figure_compare_torques(comparison).axes if axes.get_visible()]
+    torque_axes = [axes for axes in figure_overlay_torques(overlay).axes if axes.get_visible()]
     assert len(torque_axes) == 6  # the spatial robot's six motors; the planar one has the first three
     for motor, axes in enumerate(torque_axes):
         lines = {line.get_label(): line for line in axes.get_lines()}
@@ -148,14 +178,14 @@ def test_forced_figures_across_robot_classes_use_each_runs_own_dofs(fig9_pair, i
 
 def test_a_dlcc_file_is_overlaid_with_its_run_at_the_capacity_that_its_table_describes(icasbot_path, tmp_path):
     pytest.importorskip("matplotlib")
-    from cablebot_cli.plots.compare_figures import figure_compare_torques
+    from cablebot_cli.plots.overlay_figures import comparison_overlay, figure_overlay_torques
 
     paths = [icasbot_path, circle_dlcc(tmp_path)]
     comparison = load_comparison(paths)
     at_capacity = read_result(paths[1]).run(DLCC_LAST_FEASIBLE)
     table = {row.quantity: row.values[1] for row in comparison.rows}
     assert table["at capacity: max position error"] == at_capacity.monitors.max_position_error
-    figure = figure_compare_torques(comparison)
+    figure = figure_overlay_torques(comparison_overlay(comparison))
     lines = {line.get_label(): line for line in figure.axes[0].get_lines()}
     np.testing.assert_array_equal(lines[comparison.labels[1]].get_ydata(), at_capacity.recording.motor_torque[:, 0])
     assert any(f"circle.dlcc.h5 ({DLCC_LAST_FEASIBLE})" in text.get_text() for text in figure.texts)

@@ -216,6 +216,33 @@ def all_axis_labels(figure) -> str:
 # ---------------------------------------------------------------------------------------------------
 
 
+@pytest.mark.parametrize("labels, rows", [
+    (["x", "y", "z", "reference"], 1),
+    ([f"point {index} (controller.gains.position_weight.2 = {index}0.0)" for index in range(5)], 3),
+])
+def test_a_figure_legend_takes_as_few_rows_as_fit_the_figure_and_stays_below_the_axes(labels, rows):
+    """Measured on the rendered figure: every entry lies inside the figure's width, the legend below the axes,
+    and long labels (a study's points) wrap into rows rather than run off the edge: two of them fit the 12-inch
+    width side by side (about 320 pt each at 10 pt), so five take three rows."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from cablebot_cli.plots.canvas import add_figure_legend
+
+    figure = Figure(figsize=(12.0, 5.0), dpi=100, layout="constrained")
+    axes = figure.add_subplot()
+    handles = [axes.plot([0.0, 1.0], [0.0, float(index)], label=label)[0] for index, label in enumerate(labels)]
+    add_figure_legend(figure, handles)
+    canvas = FigureCanvasAgg(figure)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    (legend,) = figure.legends
+    texts = [text.get_window_extent(renderer) for text in legend.get_texts()]
+    assert min(box.x0 for box in texts) >= 0.0 and max(box.x1 for box in texts) <= figure.bbox.width
+    assert len({round(box.y0) for box in texts}) == rows
+    assert legend.get_window_extent(renderer).y1 <= axes.get_tightbbox(renderer).y0
+
+
 def test_the_path_is_drawn_against_the_reference_with_z_pointing_down(circle):
     figure = plots.figure_path(circle)
     space, plane, history = figure.axes

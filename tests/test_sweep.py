@@ -35,7 +35,7 @@ from cablebot_cli.studies.executor import plan_tasks
 from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_parts, read_study
 from cablebot_cli.studies.sweep import run_sweep
 
-from conftest import assert_alias_bomb_refused
+from conftest import assert_alias_bomb_refused, local_process_cluster
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
@@ -68,11 +68,8 @@ grid:
 @pytest.fixture(scope="module")
 def cluster_address():
     """One LocalCluster (two single-threaded worker processes) for the library-level tests of this module."""
-    from distributed import LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
-                      scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster:
-        yield cluster.scheduler_address
+    with local_process_cluster(2) as address:
+        yield address
 
 
 @pytest.fixture
@@ -595,6 +592,41 @@ def test_plot_draws_a_study_against_its_axes_and_its_kept_runs(write_sweep, tmp_
     assert runner.invoke(app, ["plot", str(one_axis.study_path), "-q"]).exit_code == 0
     assert (tmp_path / "one_plots" / "against_payload.mass.png").is_file()
     assert runner.invoke(app, ["plot", str(two_axes.study_path), "-q"]).exit_code == 2  # no silent overwrite
+
+
+def test_the_kept_runs_of_a_study_are_overlaid_with_the_numbers_of_each_point_run_alone(write_sweep, tmp_path,
+                                                                                       cluster_address):
+    """Two kept points (the paper's Figs. 12–14 set two gains side by side): `kept_*` draw each point's run, and
+    its lines are bit for bit the recording of the same point run alone through `simulate_to_file`."""
+    pytest.importorskip("matplotlib")
+    from cablebot_cli.jobs import simulate_to_file
+    from cablebot_cli.plots.overlay_figures import RUN_COLORS
+    from cablebot_cli.results import read_result
+    from cablebot_cli.studies.figures import plot_study
+
+    gains = GRID_SWEEP.replace("  - {field: payload.mass, linspace: [0, 3, 4]}\n", "").replace("[1]", "all")
+    sweep_path = write_sweep(gains)
+    study = run_sweep(read_sweep(sweep_path), tmp_path / "gains.h5", scheduler=cluster_address).study_path
+    written = {path.name for path in plot_study(study)}
+    assert {"kept_path.png", "kept_error_norm.png", "kept_torques.png"} <= written
+
+    from cablebot_cli.studies import figures
+
+    columns = read_columns(study)[0]
+    labels = figures._point_labels(columns)
+    kept = figures._kept_runs(Path(study), "grid", labels)
+    views = figures._overlay_views(Path(study), "grid", kept, labels)
+    sweep = read_sweep(sweep_path)
+    fixed = [f"{field}={value}" for field, value in sweep.description.set.items()]
+    norm_lines = {line.get_label(): line for line in views["kept_error_norm"]().axes[0].get_lines()}
+    torque_lines = {line.get_label(): line for line in views["kept_torques"]().axes[0].get_lines()}
+    assert len(norm_lines) == 2 <= len(RUN_COLORS)
+    for index, point in enumerate(sweep.points):
+        scenario = load_scenario(sweep_path.parent / sweep.description.base, fixed + point.overrides)
+        alone = read_result(simulate_to_file(scenario, tmp_path / f"alone{index}.h5").result_path).run()
+        np.testing.assert_array_equal(norm_lines[labels[index]].get_ydata(),
+                                      np.linalg.norm(alone.recording.error[:, :3], axis=1))
+        np.testing.assert_array_equal(torque_lines[labels[index]].get_ydata(), alone.recording.motor_torque[:, 0])
 
 
 def test_monte_carlo_pictures_and_violation_probabilities(write_sweep, tmp_path, cluster_address):

@@ -29,7 +29,7 @@ from cablebot_cli.studies.tune_file import (
     record_path,
 )
 
-from conftest import EQ24_DAMPING, EQ24_STIFFNESS, assert_alias_bomb_refused, decoupled_error
+from conftest import EQ24_DAMPING, EQ24_STIFFNESS, assert_alias_bomb_refused, decoupled_error, local_process_cluster
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 P2P = REPOSITORY / "scenarios" / "icasbot_p2p_eq24_dlcc.yaml"
@@ -52,11 +52,8 @@ seed: 1
 
 @pytest.fixture(scope="module")
 def cluster_address():
-    from distributed import LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
-                      scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster:
-        yield cluster.scheduler_address
+    with local_process_cluster(2) as address:
+        yield address
 
 
 @pytest.fixture(scope="module")

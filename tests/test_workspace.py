@@ -22,7 +22,7 @@ from cablebot_cli.simulator import robot_arrays
 from cablebot_cli.studies.map_file import read_map_file
 from cablebot_cli.studies.maps import compute_map, read_map
 
-from conftest import REPOSITORY, assert_alias_bomb_refused
+from conftest import REPOSITORY, assert_alias_bomb_refused, local_process_cluster
 
 SCENARIOS = REPOSITORY / "scenarios"
 GRAVITY = 9.81
@@ -295,14 +295,13 @@ def test_plot_of_a_map_draws_its_views_and_the_robot_with_cables_of_the_kinemati
 def test_a_map_on_a_dask_cluster_equals_the_map_in_process(tmp_path):
     """`--scheduler`: the capacity LPs of a map solved on a Dask cluster (chunks of 5 poses) are bit for bit those
     solved in the command's process."""
-    distributed = pytest.importorskip("distributed")
+    pytest.importorskip("distributed")
     workspace_map = read_map(_write_map(tmp_path, "spatial_8cable_hold.yaml", """\
         axes: {x: {linspace: [-1.5, 1.5, 4]}, y: {linspace: [-1.5, 1.5, 4]}}
         chunk_size: 5
     """))
-    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None, scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster:
-        on_cluster = compute_map(workspace_map, scheduler=cluster.scheduler_address)
+    with local_process_cluster(1) as address:
+        on_cluster = compute_map(workspace_map, scheduler=address)
     in_process = compute_map(workspace_map)
     np.testing.assert_array_equal(on_cluster.capacity, in_process.capacity)
     assert np.isfinite(in_process.capacity).all()

@@ -82,12 +82,39 @@ def new_figure(result: ResultFile, title: str, *, size_in: tuple[float, float]) 
 
 
 def add_figure_legend(figure: Figure, handles: list[Artist]) -> None:
-    """One legend for the whole figure, in a row just above the footer (for panels that share their entries).
+    """One legend for the whole figure, just above the footer (for panels that share their entries): in one row
+    when it fits the figure's width, else in as few rows as fit (long labels, e.g. a study's points).
 
-    matplotlib's "outside" legend locations overlap the title or the footer, so the row is placed by hand."""
-    _reserve_bottom(figure, FOOTER_HEIGHT_IN + LEGEND_ROW_HEIGHT_IN)
-    figure.legend(handles=handles, loc="lower center", ncols=len(handles), frameon=False,
+    matplotlib's "outside" legend locations overlap the title or the footer, so the rows are placed by hand."""
+    columns = _legend_columns(figure, [str(handle.get_label()) for handle in handles])
+    rows = -(-len(handles) // columns)
+    _reserve_bottom(figure, FOOTER_HEIGHT_IN + rows * LEGEND_ROW_HEIGHT_IN)
+    figure.legend(handles=handles, loc="lower center", ncols=columns, frameon=False,
                   bbox_to_anchor=(0.5, FOOTER_HEIGHT_IN / figure.get_figheight()))
+
+
+def _legend_columns(figure: Figure, labels: list[str]) -> int:
+    """The most columns (up to one per label) in which a legend of `labels` fits the figure's width. matplotlib
+    fills a legend's columns one after another, each as wide as its widest entry: a handle, a pad and the label's
+    text (measured in the legend's font), with a spacing between columns and a border around them."""
+    from matplotlib import rcParams
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import TextToPath
+
+    font = FontProperties(size=rcParams["legend.fontsize"])
+    em_pt = font.get_size_in_points()
+    measure = TextToPath()
+    entry_pt = [(rcParams["legend.handlelength"] + rcParams["legend.handletextpad"]) * em_pt
+                + measure.get_text_width_height_descent(label, font, ismath=False)[0] for label in labels]
+    border_pt = 2.0 * (rcParams["legend.borderaxespad"] + rcParams["legend.borderpad"]) * em_pt
+    available_pt = figure.get_figwidth() * 72.0
+    for columns in range(len(labels), 1, -1):
+        rows = -(-len(labels) // columns)
+        widths = [max(entry_pt[start:start + rows]) for start in range(0, len(labels), rows)]
+        spacing_pt = (len(widths) - 1) * rcParams["legend.columnspacing"] * em_pt
+        if sum(widths) + spacing_pt + border_pt <= available_pt:
+            return columns
+    return 1
 
 
 def save_figure(figure: Figure, target: Path, fmt: str) -> None:

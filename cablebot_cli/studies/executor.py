@@ -27,6 +27,11 @@ from cablebot_cli.scenario import Scenario
 from cablebot_cli.studies.description import Point, Sweep
 from cablebot_cli.summary import SummaryRow
 
+SIMULATION_RUN = "run"
+"""The name of a simulate point's kept run (study file: `recordings/<point>/<name>`)."""
+RUN_AT_CAPACITY, RUN_ABOVE_CAPACITY = "last_feasible", "first_infeasible"
+"""The names of a dlcc point's kept runs: the heaviest feasible payload's and the first infeasible one's."""
+
 if TYPE_CHECKING:
     from distributed import Client
 
@@ -129,7 +134,7 @@ def _simulate_batch(task: Task) -> list[PointResult]:
                 message="" if status == STATUS_COMPLETED else describe_event(run.monitors),
                 wall_time=0.0,
                 summary=simulation_summary(run, position_error_bound=scenario.limits.position_error),
-                runs={"run": run} if task.record else {},
+                runs={SIMULATION_RUN: run} if task.record else {},
             )
         )
     return results
@@ -144,7 +149,8 @@ def _dlcc_point(task: Task) -> PointResult:
     result = find_dlcc(scenario, threads=KERNEL_THREADS_PER_TASK)
     runs = {}
     if task.record:
-        runs = {name: run for name, run in (("last_feasible", result.last_feasible), ("first_infeasible", result.first_infeasible)) if run is not None}
+        pair = ((RUN_AT_CAPACITY, result.last_feasible), (RUN_ABOVE_CAPACITY, result.first_infeasible))
+        runs = {name: run for name, run in pair if run is not None}
     return PointResult(
         index=task.indices[0],
         status=result.outcome,

@@ -5,6 +5,8 @@
 * Monte Carlo (and grids of more axes): `histograms` — every varying figure's histogram over the points that did
   not diverge, and `violations` — the probability of each status and of ‖e‖ > E (when the table has the error and
   its bound), with 95 % Wilson intervals;
+* two to nine kept runs: `kept_path`, `kept_error_norm` and `kept_torques`, the overlay figures of `cablebot
+  compare` with every point's run (a dlcc point's at its capacity), one colour and legend entry per point;
 * every kept recording: `point<N>_<run>_path`, `_errors` and `_torques`, the simulation views of `cablebot plot`.
 
 Panels are drawn generically from the table: any number of motors, cables and figures.
@@ -14,6 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -25,9 +28,12 @@ from cablebot_cli.files import StrPath, refuse_overwrite
 from cablebot_cli.outcome import DIVERGENCE_STATUSES
 from cablebot_cli.plots import default_plot_directory
 from cablebot_cli.plots.canvas import FORMATS, new_figure, require_matplotlib, save_figure
+from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS, RUN_COLORS, RunOverlay
 from cablebot_cli.plots.run_figures import figure_errors, figure_path, figure_torques
+from cablebot_cli.plots.sources import recorded_run
 from cablebot_cli.results import ResultFile
 from cablebot_cli.studies.description import SweepDescription
+from cablebot_cli.studies.executor import RUN_AT_CAPACITY, SIMULATION_RUN
 from cablebot_cli.studies.study_file import Column, read_columns
 
 if TYPE_CHECKING:
@@ -65,7 +71,10 @@ def plot_study(
         statuses = next(column for column in columns if column.name == "status").values
         makers["histograms"] = lambda: _figure_histograms(footer, figures, statuses)
         makers["violations"] = lambda: _figure_violations(footer, columns)
-    makers.update(_recording_views(Path(path), description.name, _point_labels(columns)))
+    labels = _point_labels(columns)
+    kept = _kept_runs(Path(path), description.name, labels)
+    makers.update(_overlay_views(Path(path), description.name, kept, labels))
+    makers.update(_recording_views(kept))
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
     if directory.exists() and not directory.is_dir():
         raise InputError(f"{directory}: is a file; expected a directory for the figures")
@@ -225,17 +234,57 @@ def _short(value: Any) -> str:
     return f"{value:.4g}" if isinstance(value, (float, np.floating)) else str(value)
 
 
-def _recording_views(path: Path, study_name: str, labels: list[str]) -> dict[str, Callable[[], Figure]]:
-    """The simulation views of every kept run, each drawn from a `ResultFile` of that run."""
-    views: dict[str, Callable[[], Figure]] = {}
+@dataclass(frozen=True)
+class _KeptRun:
+    """One kept run of a study: its point, its name in `recordings/<point>/` and the run as a result file."""
+
+    point: int
+    name: str
+    result: ResultFile
+
+
+_OVERLAID_RUNS = (SIMULATION_RUN, RUN_AT_CAPACITY)
+"""The kept run of a point that the overlays draw: a simulate point's run, or a dlcc point's run at its capacity
+(the run its row's "at capacity" figures describe)."""
+
+
+def _kept_runs(path: Path, study_name: str, labels: list[str]) -> list[_KeptRun]:
+    """Every kept run of the study file, point by point."""
+    kept = []
     with h5py.File(path, "r") as file:
         for point, runs in file["recordings"].items():
             for run_name in runs:
                 label = f"{study_name} {labels[int(point)]} {run_name}"
                 result = _run_result(path, runs[run_name], label, str(runs.attrs["scenario_yaml"]))
-                for view, make in _RUN_VIEWS.items():
-                    views[f"point{point}_{run_name}_{view}"] = (lambda make=make, result=result: make(result))
-    return views
+                kept.append(_KeptRun(int(point), run_name, result))
+    return kept
+
+
+def _recording_views(kept: list[_KeptRun]) -> dict[str, Callable[[], Figure]]:
+    """The simulation views of every kept run."""
+    return {
+        f"point{run.point}_{run.name}_{view}": (lambda make=make, result=run.result: make(result))
+        for run in kept for view, make in _RUN_VIEWS.items()
+    }
+
+
+def _overlay_views(
+    path: Path, study_name: str, kept: list[_KeptRun], labels: list[str]
+) -> dict[str, Callable[[], Figure]]:
+    """`kept_path`, `kept_error_norm` and `kept_torques`: the overlaid runs of every point (`_OVERLAID_RUNS`) in
+    one picture each, when there are two to len(RUN_COLORS) of them, so that each has a colour of its own (the
+    paper's Figs. 12–14 set the two gains' runs side by side like this); none for fewer or more."""
+    overlaid = [run for run in kept if run.name in _OVERLAID_RUNS]
+    if not 2 <= len(overlaid) <= len(RUN_COLORS):
+        return {}
+    at_capacity = " (each point's run at its capacity)" if overlaid[0].name == RUN_AT_CAPACITY else ""
+    overlay = RunOverlay(
+        labels=tuple(labels[run.point] for run in overlaid),
+        runs=tuple(recorded_run(run.result) for run in overlaid),
+        noun="kept",
+        footer=f"study {study_name}: the kept runs of {path.name}{at_capacity}",
+    )
+    return {f"kept_{view}": (lambda make=make: make(overlay)) for view, make in OVERLAY_VIEWS.items()}
 
 
 def _run_result(path: Path, group: h5py.Group, label: str, scenario_yaml: str) -> ResultFile:
