@@ -187,7 +187,8 @@ def schema(
 @app.command()
 def export(
     result_file: Annotated[
-        Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc.", show_default=False)
+        Path, typer.Argument(metavar="RESULT", help="Result file (.h5) of simulate or dlcc, or a study file (its kept runs).",
+                             show_default=False)
     ],
     csv_dir: Annotated[
         Path, typer.Option("--csv", metavar="DIR", help="Directory for the CSV files (created).", show_default=False)
@@ -195,7 +196,8 @@ def export(
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing CSV files.")] = False,
     quiet: QuietOption = False,
 ) -> None:
-    """Write the time series of a result file as CSV: one wide table per run, with names and units in the header."""
+    """Write the time series of a result file (or a study's kept runs) as CSV: one wide table per run, with names
+    and units in the header."""
     from cablebot_cli.export import export_csv
 
     paths = export_csv(result_file, csv_dir, force=force)

@@ -2,7 +2,8 @@
 
 One wide table per run: a simulation file gives `<stem>.csv`; a DLCC file gives `history.csv` (one row per
 trial), `last_feasible.csv` and `first_infeasible.csv` (the recorded runs either side of the capacity) and, for
-`exact`, `profile.csv`. The header names each column with its unit, `pose x [m]`, `motor/torque motor 1 [N m]`,
+`exact`, `profile.csv`; a study file gives `point<N>_<run>.csv` for every run it kept (its table is the CSV
+beside it already). The header names each column with its unit, `pose x [m]`, `motor/torque motor 1 [N m]`,
 and an index column that counts from 0 says so, `binding_motor (0-based)` (the printed tables number motors from
 1); numbers are written with `repr` precision, so they read back exactly. The tables are one output set: they
 appear together or not at all, and existing ones are replaced only with `force`.
@@ -20,7 +21,7 @@ import numpy as np
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.output_set import OutputSet
-from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, read_result
+from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, file_kind, read_result
 from cablebot_cli.results.layout import ZERO_BASED
 
 _MIXED_UNITS = re.compile(r"^(?P<linear>.+?) \(x, y, z\), (?P<angular>.+?) \(roll, pitch, yaw\)$")
@@ -107,17 +108,33 @@ def _tables(result: ResultFile) -> dict[str, str]:
     return tables
 
 
-def export_csv(result_path: StrPath, directory: StrPath, *, force: bool = False) -> list[Path]:
-    """Write the CSV tables of the result file at `result_path` into `directory`; return their paths.
+def _study_tables(study_path: StrPath) -> dict[str, str]:
+    """File name → CSV text of every run a study file kept."""
+    from cablebot_cli.studies.study_file import csv_path, read_kept_runs
 
-    Raises InputError for a file that is not a cablebot result, one that lacks the time series, an existing
-    table without `force`, or a directory that cannot be written.
+    kept = read_kept_runs(study_path)
+    if not kept:
+        raise InputError(
+            f"{study_path} is a cablebot study file (kind 'study') that kept no runs, so it has no time series to "
+            f"export: cablebot_cli.read_study(path) reads its table, as does {csv_path(study_path).name} beside it; "
+            "a sweep's `keep_recordings` keeps runs"
+        )
+    return {f"point{run.point}_{run.name}.csv": _table(run.result, _run_series(run.result, ""), "") for run in kept}
+
+
+def export_csv(result_path: StrPath, directory: StrPath, *, force: bool = False) -> list[Path]:
+    """Write the CSV tables of the result or study file at `result_path` into `directory`; return their paths.
+
+    Raises InputError for a file that is not a cablebot result or study, one that lacks the time series, an
+    existing table without `force`, or a directory that cannot be written.
     """
-    result = read_result(result_path)
+    from cablebot_cli.studies.study_file import STUDY_KIND
+
+    is_study = file_kind(result_path) == STUDY_KIND
     try:
-        tables = _tables(result)
-    except (KeyError, IndexError, ValueError) as error:
-        raise InputError(f"{result.path}: malformed result file, cannot export it ({type(error).__name__}: {error})") from None
+        tables = _study_tables(result_path) if is_study else _tables(read_result(result_path))
+    except (KeyError, IndexError, ValueError, OSError, RuntimeError) as error:  # h5py's errors of a damaged file
+        raise InputError(f"{result_path}: malformed result file, cannot export it ({type(error).__name__}: {error})") from None
     target_directory = Path(directory)
     if target_directory.exists() and not target_directory.is_dir():
         raise InputError(f"{target_directory}: is a file; expected a directory for the CSV files")

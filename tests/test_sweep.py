@@ -32,7 +32,7 @@ from cablebot_cli.regression import UNCOMPARED_FIGURES
 from cablebot_cli.scenario import load_scenario
 from cablebot_cli.studies.description import SweepDescription, ZippedAxes, point_values, read_sweep
 from cablebot_cli.studies.executor import plan_tasks
-from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_parts, read_study
+from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_kept_runs, read_parts, read_study
 from cablebot_cli.studies.sweep import run_sweep
 
 from conftest import assert_alias_bomb_refused, local_process_cluster
@@ -594,11 +594,14 @@ def test_plot_draws_a_study_against_its_axes_and_its_kept_runs(write_sweep, tmp_
     assert runner.invoke(app, ["plot", str(two_axes.study_path), "-q"]).exit_code == 2  # no silent overwrite
 
 
-def test_the_kept_runs_of_a_study_are_overlaid_with_the_numbers_of_each_point_run_alone(write_sweep, tmp_path,
-                                                                                       cluster_address):
-    """Two kept points (the paper's Figs. 12–14 set two gains side by side): `kept_*` draw each point's run, and
-    its lines are bit for bit the recording of the same point run alone through `simulate_to_file`."""
+def test_the_kept_runs_of_a_study_are_overlaid_and_exported_with_the_numbers_of_each_point_run_alone(
+    write_sweep, tmp_path, cluster_address
+):
+    """Two kept points (the paper's Figs. 12–14 set two gains side by side): `kept_*` draw each point's run, its
+    lines bit for bit the recording of the same point run alone through `simulate_to_file`, and `export` writes
+    each kept run as the same CSV text as that run's own file gives."""
     pytest.importorskip("matplotlib")
+    from cablebot_cli.export import export_csv
     from cablebot_cli.jobs import simulate_to_file
     from cablebot_cli.plots.overlay_figures import RUN_COLORS
     from cablebot_cli.results import read_result
@@ -614,10 +617,13 @@ def test_the_kept_runs_of_a_study_are_overlaid_with_the_numbers_of_each_point_ru
 
     columns = read_columns(study)[0]
     labels = figures._point_labels(columns)
-    kept = figures._kept_runs(Path(study), "grid", labels)
+    kept = read_kept_runs(study)
     views = figures._overlay_views(Path(study), "grid", kept, labels)
     sweep = read_sweep(sweep_path)
     fixed = [f"{field}={value}" for field, value in sweep.description.set.items()]
+    exported = runner.invoke(app, ["export", str(study), "--csv", str(tmp_path / "csv"), "-q"])
+    assert exported.exit_code == 0, exported.output
+    assert sorted(path.name for path in (tmp_path / "csv").iterdir()) == ["point0_run.csv", "point1_run.csv"]
     norm_lines = {line.get_label(): line for line in views["kept_error_norm"]().axes[0].get_lines()}
     torque_lines = {line.get_label(): line for line in views["kept_torques"]().axes[0].get_lines()}
     assert len(norm_lines) == 2 <= len(RUN_COLORS)
@@ -627,6 +633,9 @@ def test_the_kept_runs_of_a_study_are_overlaid_with_the_numbers_of_each_point_ru
         np.testing.assert_array_equal(norm_lines[labels[index]].get_ydata(),
                                       np.linalg.norm(alone.recording.error[:, :3], axis=1))
         np.testing.assert_array_equal(torque_lines[labels[index]].get_ydata(), alone.recording.motor_torque[:, 0])
+        export_csv(tmp_path / f"alone{index}.h5", tmp_path / f"alone{index}_csv")
+        assert (tmp_path / f"alone{index}_csv" / f"alone{index}.csv").read_text(encoding="utf-8") == \
+            (tmp_path / "csv" / f"point{index}_run.csv").read_text(encoding="utf-8")
 
 
 def test_monte_carlo_pictures_and_violation_probabilities(write_sweep, tmp_path, cluster_address):

@@ -16,11 +16,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import h5py
 import numpy as np
 
 from cablebot_cli.errors import InputError
@@ -34,7 +32,7 @@ from cablebot_cli.plots.sources import recorded_run
 from cablebot_cli.results import ResultFile
 from cablebot_cli.studies.description import SweepDescription
 from cablebot_cli.studies.executor import RUN_AT_CAPACITY, SIMULATION_RUN
-from cablebot_cli.studies.study_file import Column, read_columns
+from cablebot_cli.studies.study_file import Column, KeptRun, read_columns, read_kept_runs
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -72,7 +70,7 @@ def plot_study(
         makers["histograms"] = lambda: _figure_histograms(footer, figures, statuses)
         makers["violations"] = lambda: _figure_violations(footer, columns)
     labels = _point_labels(columns)
-    kept = _kept_runs(Path(path), description.name, labels)
+    kept = read_kept_runs(path, [f"{description.name} {label}" for label in labels])
     makers.update(_overlay_views(Path(path), description.name, kept, labels))
     makers.update(_recording_views(kept))
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
@@ -234,33 +232,12 @@ def _short(value: Any) -> str:
     return f"{value:.4g}" if isinstance(value, (float, np.floating)) else str(value)
 
 
-@dataclass(frozen=True)
-class _KeptRun:
-    """One kept run of a study: its point, its name in `recordings/<point>/` and the run as a result file."""
-
-    point: int
-    name: str
-    result: ResultFile
-
-
 _OVERLAID_RUNS = (SIMULATION_RUN, RUN_AT_CAPACITY)
 """The kept run of a point that the overlays draw: a simulate point's run, or a dlcc point's run at its capacity
 (the run its row's "at capacity" figures describe)."""
 
 
-def _kept_runs(path: Path, study_name: str, labels: list[str]) -> list[_KeptRun]:
-    """Every kept run of the study file, point by point."""
-    kept = []
-    with h5py.File(path, "r") as file:
-        for point, runs in file["recordings"].items():
-            for run_name in runs:
-                label = f"{study_name} {labels[int(point)]} {run_name}"
-                result = _run_result(path, runs[run_name], label, str(runs.attrs["scenario_yaml"]))
-                kept.append(_KeptRun(int(point), run_name, result))
-    return kept
-
-
-def _recording_views(kept: list[_KeptRun]) -> dict[str, Callable[[], Figure]]:
+def _recording_views(kept: list[KeptRun]) -> dict[str, Callable[[], Figure]]:
     """The simulation views of every kept run."""
     return {
         f"point{run.point}_{run.name}_{view}": (lambda make=make, result=run.result: make(result))
@@ -269,7 +246,7 @@ def _recording_views(kept: list[_KeptRun]) -> dict[str, Callable[[], Figure]]:
 
 
 def _overlay_views(
-    path: Path, study_name: str, kept: list[_KeptRun], labels: list[str]
+    path: Path, study_name: str, kept: list[KeptRun], labels: list[str]
 ) -> dict[str, Callable[[], Figure]]:
     """`kept_path`, `kept_error_norm` and `kept_torques`: the overlaid runs of every point (`_OVERLAID_RUNS`) in
     one picture each, when there are two to len(RUN_COLORS) of them, so that each has a colour of its own (the
@@ -285,19 +262,3 @@ def _overlay_views(
         footer=f"study {study_name}: the kept runs of {path.name}{at_capacity}",
     )
     return {f"kept_{view}": (lambda make=make: make(overlay)) for view, make in OVERLAY_VIEWS.items()}
-
-
-def _run_result(path: Path, group: h5py.Group, label: str, scenario_yaml: str) -> ResultFile:
-    datasets: dict[str, np.ndarray] = {}
-    dataset_attrs: dict[str, dict[str, Any]] = {}
-
-    def collect(name: str, item: h5py.Dataset | h5py.Group) -> None:
-        if isinstance(item, h5py.Dataset):
-            datasets[name] = np.asarray(item.asstr()[()] if h5py.check_string_dtype(item.dtype) else item[()])
-            dataset_attrs[name] = dict(item.attrs)
-
-    group.visititems(collect)
-    status = str(datasets["monitors/status"])
-    attributes = {"kind": "simulation", "scenario_name": label, "status": status,
-                  "scenario_yaml": scenario_yaml}
-    return ResultFile(path, attributes, datasets, dataset_attrs, {"": attributes})

@@ -44,7 +44,7 @@ from cablebot_cli import __version__
 from cablebot_cli.errors import InputError, missing_extra
 from cablebot_cli.files import StrPath, atomic_write_text
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import atomic_h5_file, file_kind, write_run_group
+from cablebot_cli.results import ResultFile, atomic_h5_file, file_kind, write_run_group
 from cablebot_cli.studies.description import Sweep, SweepDescription
 from cablebot_cli.studies.executor import PointResult
 
@@ -300,6 +300,46 @@ def read_columns(path: StrPath) -> tuple[list[Column], dict[str, Any]]:
                 Column(str(dataset.attrs["name"]), str(dataset.attrs["units"]), str(dataset.attrs["role"]), np.asarray(values))
             )
     return columns, attributes
+
+
+@dataclass(frozen=True)
+class KeptRun:
+    """One kept run of a study file: its point, its name in `recordings/<point>/` (`executor.SIMULATION_RUN`, or
+    `RUN_AT_CAPACITY` and `RUN_ABOVE_CAPACITY` for dlcc) and the run, read as a simulation result."""
+
+    point: int
+    name: str
+    result: ResultFile
+
+
+def read_kept_runs(path: StrPath, point_names: Sequence[str] | None = None) -> list[KeptRun]:
+    """Every kept run of the study file at `path`, point by point, each a simulation `ResultFile` (with its
+    point's resolved scenario) named "<point name> <run name>" (point names from `point_names`, by default
+    "point <N>"). Empty when the study kept none."""
+    kept = []
+    with _open_study(path) as file:
+        for point, runs in file.get("recordings", {}).items():
+            point_name = f"point {point}" if point_names is None else point_names[int(point)]
+            for run_name, group in runs.items():
+                result = _kept_result(Path(path), group, f"{point_name} {run_name}", str(runs.attrs["scenario_yaml"]))
+                kept.append(KeptRun(int(point), run_name, result))
+    return kept
+
+
+def _kept_result(path: Path, group: h5py.Group, name: str, scenario_yaml: str) -> ResultFile:
+    """The run stored in `group` (a simulation file's layout) as a simulation result named `name`."""
+    datasets: dict[str, np.ndarray] = {}
+    dataset_attrs: dict[str, dict[str, Any]] = {}
+
+    def collect(dataset_path: str, item: h5py.Dataset | h5py.Group) -> None:
+        if isinstance(item, h5py.Dataset):
+            datasets[dataset_path] = np.asarray(item.asstr()[()] if h5py.check_string_dtype(item.dtype) else item[()])
+            dataset_attrs[dataset_path] = dict(item.attrs)
+
+    group.visititems(collect)
+    attributes = {"kind": "simulation", "scenario_name": name, "status": str(datasets["monitors/status"]),
+                  "scenario_yaml": scenario_yaml}
+    return ResultFile(path, attributes, datasets, dataset_attrs, {"": attributes})
 
 
 def read_study(path: StrPath, *, as_dataset: bool = False) -> pandas.DataFrame | xarray.Dataset:
