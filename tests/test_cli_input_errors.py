@@ -5,6 +5,7 @@ the `validate` and `schema` commands, and the lazy imports."""
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import yaml
@@ -306,3 +307,27 @@ def test_simulate_refuses_a_start_pose_the_cables_cannot_control(tmp_path, examp
 
     assert_input_error(result, "ill-conditioned at the start pose")
     assert not output.exists()
+
+
+INPUT_FILES = {
+    "scenario": ("scenarios/icasbot_circle.yaml", "cablebot simulate"),
+    "sweep": ("studies/p2p_gain_qz.yaml", "cablebot sweep"),
+    "tune": ("studies/circle_e010_tune.yaml", "cablebot tune"),
+    "map": ("maps/icasbot_capacity.yaml", "cablebot workspace"),
+}
+COMMAND_READS = {"simulate": "scenario", "dlcc": "scenario", "validate": "scenario", "statics": "scenario",
+                 "sweep": "sweep", "tune": "tune", "workspace": "map"}
+
+
+@pytest.mark.parametrize(("command", "kind"), [(command, kind) for command, reads in sorted(COMMAND_READS.items())
+                                               for kind in sorted(INPUT_FILES) if kind != reads])
+def test_a_file_given_to_a_command_that_reads_another_kind_names_the_command_that_runs_it(tmp_path, command, kind):
+    """Every shipped kind of input file through every command that reads another kind: exit 2, one message that
+    says what the file is and which command runs it (not its first key the command does not know), no output."""
+    expected_kind = COMMAND_READS[command]
+    relative, runs_it = INPUT_FILES[kind]
+    path = Path(__file__).resolve().parents[1] / relative
+    output = [] if command in ("validate", "statics") else ["-o", str(tmp_path / "out.h5")]
+    result = runner.invoke(app, [command, str(path), *output])
+    assert_input_error(result, f"{path}: this is a {kind} file, not a {expected_kind} file", f"run it with {runs_it}")
+    assert list(tmp_path.iterdir()) == []

@@ -16,6 +16,7 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from cablebot_cli.presets import ROBOT_PRESETS
+from cablebot_cli.input_kinds import SCENARIO, other_kind_message
 from cablebot_cli.scenario.errors import ScenarioError
 from cablebot_cli.scenario.frames import GIVEN_IN_FRAME_F, z_up_rule
 from cablebot_cli.scenario.messages import describe_value, validation_message
@@ -49,6 +50,8 @@ def scenario_from_text(
             f"{source}: expected a mapping of sections (name, robot, controller, trajectory, ...) at the top level, "
             f"found {describe_value(data)}"
         )
+    if (other_kind := other_kind_message(data, source, SCENARIO)) is not None:
+        raise ScenarioError(other_kind)
     origins = Origins(source, key_lines)
     # Overrides applied after the last preset expansion wrote their paths in the file's frame.
     preset_overridden_from = 0 if _expand_robot_preset(data, origins) else None

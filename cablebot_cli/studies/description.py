@@ -43,6 +43,7 @@ from pydantic import Discriminator, Field, StrictStr, Tag, ValidationError, mode
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
+from cablebot_cli.input_kinds import SWEEP, other_kind_message
 from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
 from cablebot_cli.studies.description_files import read_description_file, validate_description
@@ -285,8 +286,8 @@ def read_sweep(path: str | Path) -> Sweep:
     data = sweep_file.data
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, command and grid or random")
-    if "parameters" in data and not ({"grid", "random"} & set(data)):
-        raise InputError(f"{source}: this is a tune file (it has parameters, no grid or random): run it with cablebot tune")
+    if (other_kind := other_kind_message(data, str(source), SWEEP)) is not None:
+        raise InputError(other_kind)
     description = validate_description(
         SweepDescription, sweep_file, discriminator_keys=(_DISTRIBUTION_KEY,), tags=GRID_ENTRY_TAGS
     )

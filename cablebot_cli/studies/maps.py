@@ -37,6 +37,7 @@ import numpy as np
 from pydantic import Field, StrictStr, model_validator
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.input_kinds import MAP, other_kind_message
 from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.scenario.fields import FieldError, Section, exact_count
 from cablebot_cli.scenario.origins import Origins
@@ -175,6 +176,8 @@ def read_map(path: str | Path) -> WorkspaceMap:
     map_file = read_description_file(source, "map file")
     if not isinstance(map_file.data, dict):
         raise InputError(f"{source}: expected a mapping with name, base and workspace")
+    if (other_kind := other_kind_message(map_file.data, str(source), MAP)) is not None:
+        raise InputError(other_kind)
     description = validate_description(MapDescription, map_file)
     fixed = [override_text(field, value) for field, value in description.set.items()]
     try:

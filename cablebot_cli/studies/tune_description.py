@@ -37,6 +37,7 @@ from pydantic import Field, StrictStr, model_validator
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
+from cablebot_cli.input_kinds import TUNE, other_kind_message
 from cablebot_cli.scenario import Scenario, load_scenario
 from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
 from cablebot_cli.scenario.origins import Origins
@@ -216,10 +217,8 @@ def read_tune(path: str | Path) -> Tuning:
     data = tune_file.data
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping with name, base, parameters, budget and seed")
-    if {"grid", "random"} & set(data):
-        raise InputError(
-            f"{source}: this is a sweep file (it has a grid or random section): run it with cablebot sweep"
-        )
+    if (other_kind := other_kind_message(data, str(source), TUNE)) is not None:
+        raise InputError(other_kind)
     description = validate_description(TuneDescription, tune_file)
     fixed = [override_text(name, value) for name, value in description.set.items()]
     try:
