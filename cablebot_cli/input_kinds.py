@@ -32,7 +32,13 @@ def input_kind(document: Mapping) -> str | None:
 def other_kind_message(document: object, source: str, expected: str) -> str | None:
     """The one-paragraph refusal of a document read from `source` that is plainly another kind of input file than
     `expected` (naming the command that runs it), or None when it is not."""
-    kind = input_kind(document) if isinstance(document, Mapping) else None
+    if not isinstance(document, Mapping):
+        return None
+    kind = input_kind(document)
+    if kind is None and expected == SCENARIO and "base" in document:
+        # A sweep, tune or map file without the section that tells which: a scenario never has a base.
+        return (f"{source}: this is not a scenario file: `base` names the scenario that a sweep, tune or map file "
+                "runs (run those with cablebot sweep, tune or workspace)")
     if kind is None or kind == expected:
         return None
     return f"{source}: this is a {kind} file, not a {expected} file ({_WHAT_RUNS_IT[kind]})"

@@ -331,3 +331,12 @@ def test_a_file_given_to_a_command_that_reads_another_kind_names_the_command_tha
     result = runner.invoke(app, [command, str(path), *output])
     assert_input_error(result, f"{path}: this is a {kind} file, not a {expected_kind} file", f"run it with {runs_it}")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_study_file_without_its_telling_section_is_still_not_taken_for_a_scenario(tmp_path):
+    """A sweep file that lacks its grid: `simulate` says what `base` means rather than stopping at it."""
+    sweep = tmp_path / "unfinished.yaml"
+    sweep.write_text("name: unfinished\nbase: ../scenarios/icasbot_circle.yaml\ncommand: simulate\n", encoding="utf-8")
+    result = runner.invoke(app, ["simulate", str(sweep), "-o", str(tmp_path / "out.h5")])
+    assert_input_error(result, f"{sweep}: this is not a scenario file", "run those with cablebot sweep, tune or workspace")
+    assert not (tmp_path / "out.h5").exists()
