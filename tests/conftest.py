@@ -124,3 +124,10 @@ def local_process_cluster(worker_count: int) -> Iterator[str]:
     finally:
         os.environ.clear()
         os.environ.update(environment)
+
+
+@pytest.fixture(scope="module")
+def cluster_address() -> Iterator[str]:
+    """One cluster of two single-threaded worker processes for the library-level tests of a module."""
+    with local_process_cluster(2) as address:
+        yield address

@@ -211,8 +211,9 @@ def test_the_callees_compiled_beside_the_fork_are_the_ones_the_kernel_calls(tmp_
     """`compile_the_kernels_last_callees` helps only if it compiles the very signatures the kernel's typing asks
     for: in a fresh cache, with them compiled first, the kernel's compile compiles none of them again (it loads
     them), nor the torque command the fork compiles first for more cables than DOFs, for the statics: the kernel
-    calls that very compiled function, and it inlines no m = n branch. And the fork's compile-only run compiles nothing of the distribution's later stages, which the kernel
-    calls by address. The planar point, the smallest kernel, with its own sizes."""
+    calls that very compiled function, and it inlines no m = n branch. And the fork's compile-only run compiles
+    nothing of the distribution's later stages, which the kernel calls by address. The planar point, the smallest
+    kernel, with its own sizes."""
     environment = {**os.environ, CACHE_ENVIRONMENT_VARIABLE: str(tmp_path)}
     result = subprocess.run([sys.executable, "-c", _KERNEL_AFTER_ITS_CALLEES, str(PLANAR_POINT)], env=environment,
                             capture_output=True, text=True, check=True)

@@ -35,7 +35,7 @@ from cablebot_cli.studies.executor import plan_tasks
 from cablebot_cli.studies.study_file import csv_path, parts_directory, read_columns, read_kept_runs, read_parts, read_study
 from cablebot_cli.studies.sweep import run_sweep
 
-from conftest import assert_alias_bomb_refused, local_process_cluster
+from conftest import assert_alias_bomb_refused
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 CIRCLE = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
@@ -63,13 +63,6 @@ grid:
       - {{field: controller.gains.sliding_slope, values: [10, 20]}}
       - {{field: controller.gains.switching_gain, values: [100, 200]}}
 """
-
-
-@pytest.fixture(scope="module")
-def cluster_address():
-    """One LocalCluster (two single-threaded worker processes) for the library-level tests of this module."""
-    with local_process_cluster(2) as address:
-        yield address
 
 
 @pytest.fixture

@@ -29,7 +29,7 @@ from cablebot_cli.studies.tune_file import (
     record_path,
 )
 
-from conftest import EQ24_DAMPING, EQ24_STIFFNESS, assert_alias_bomb_refused, decoupled_error, local_process_cluster
+from conftest import EQ24_DAMPING, EQ24_STIFFNESS, assert_alias_bomb_refused, decoupled_error
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 P2P = REPOSITORY / "scenarios" / "icasbot_p2p_eq24_dlcc.yaml"
@@ -48,12 +48,6 @@ optimizer: {{popsize: 2}}
 seed: 1
 """
 """Start: Eq. 24 (q_z = 700, 500), whose DLCC on this 4 s move is 2.918 kg, bound at t = 0."""
-
-
-@pytest.fixture(scope="module")
-def cluster_address():
-    with local_process_cluster(2) as address:
-        yield address
 
 
 @pytest.fixture(scope="module")

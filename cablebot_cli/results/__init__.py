@@ -45,7 +45,7 @@ from cablebot_cli.results.layout import (
     LAYOUT_VERSION,
     RESULT_KINDS,
 )
-from cablebot_cli.results.reading import ResultFile, file_kind, read_result
+from cablebot_cli.results.reading import ResultFile, file_kind, read_result, read_run_group
 from cablebot_cli.results.writing import (
     GainsLike,
     atomic_h5_file,
@@ -69,6 +69,7 @@ __all__ = [
     "atomic_h5_file",
     "file_kind",
     "read_result",
+    "read_run_group",
     "write_dlcc",
     "write_gains_group",
     "write_root_attributes",

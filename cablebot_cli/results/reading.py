@@ -229,20 +229,33 @@ def read_result(path: StrPath) -> ResultFile:
 
 def _read_result_file(source: Path) -> ResultFile:
     """The body of `read_result`, letting h5py's errors through."""
-    datasets: dict[str, np.ndarray] = {}
-    dataset_attrs: dict[str, dict[str, Any]] = {}
     with h5py.File(source, "r") as file:
         root_attributes = _read_attributes(file.attrs)
         _check_layout(source, root_attributes)
-        group_attrs: dict[str, dict[str, Any]] = {"": root_attributes}
+        datasets, dataset_attrs, group_attrs = _read_group(file)
+    return ResultFile(source, root_attributes, datasets, dataset_attrs, {"": root_attributes, **group_attrs})
 
-        def collect(name: str, item: h5py.Dataset | h5py.Group) -> None:
-            """Store one object's content and attributes under its path (visititems callback)."""
-            if isinstance(item, h5py.Dataset):
-                datasets[name] = _read_dataset(item)
-                dataset_attrs[name] = _read_attributes(item.attrs)
-            else:
-                group_attrs[name] = _read_attributes(item.attrs)
 
-        file.visititems(collect)
-    return ResultFile(source, root_attributes, datasets, dataset_attrs, group_attrs)
+def read_run_group(path: Path, group: h5py.Group, attributes: dict[str, Any]) -> ResultFile:
+    """The run that `write_run_group` stored in `group` of the open file at `path` (e.g. a study's kept run), read
+    fully into memory as a result file whose root attributes are `attributes`: paths relative to the group."""
+    datasets, dataset_attrs, group_attrs = _read_group(group)
+    return ResultFile(path, attributes, datasets, dataset_attrs, {"": attributes, **group_attrs})
+
+
+def _read_group(group: h5py.Group) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]], dict[str, dict[str, Any]]]:
+    """Every dataset below `group` by its path relative to it, each dataset's attributes, and each subgroup's."""
+    datasets: dict[str, np.ndarray] = {}
+    dataset_attrs: dict[str, dict[str, Any]] = {}
+    group_attrs: dict[str, dict[str, Any]] = {}
+
+    def collect(name: str, item: h5py.Dataset | h5py.Group) -> None:
+        """Store one object's content and attributes under its path (visititems callback)."""
+        if isinstance(item, h5py.Dataset):
+            datasets[name] = _read_dataset(item)
+            dataset_attrs[name] = _read_attributes(item.attrs)
+        else:
+            group_attrs[name] = _read_attributes(item.attrs)
+
+    group.visititems(collect)
+    return datasets, dataset_attrs, group_attrs

@@ -44,7 +44,7 @@ from cablebot_cli import __version__
 from cablebot_cli.errors import InputError, missing_extra
 from cablebot_cli.files import StrPath, atomic_write_text
 from cablebot_cli.provenance import software_versions
-from cablebot_cli.results import ResultFile, atomic_h5_file, file_kind, write_run_group
+from cablebot_cli.results import ResultFile, atomic_h5_file, file_kind, read_run_group, write_run_group
 from cablebot_cli.studies.description import Sweep, SweepDescription
 from cablebot_cli.studies.executor import PointResult
 
@@ -321,25 +321,11 @@ def read_kept_runs(path: StrPath, point_names: Sequence[str] | None = None) -> l
         for point, runs in file.get("recordings", {}).items():
             point_name = f"point {point}" if point_names is None else point_names[int(point)]
             for run_name, group in runs.items():
-                result = _kept_result(Path(path), group, f"{point_name} {run_name}", str(runs.attrs["scenario_yaml"]))
-                kept.append(KeptRun(int(point), run_name, result))
+                attributes = {"kind": "simulation", "scenario_name": f"{point_name} {run_name}",
+                              "status": str(group["monitors/status"].asstr()[()]),
+                              "scenario_yaml": str(runs.attrs["scenario_yaml"])}
+                kept.append(KeptRun(int(point), run_name, read_run_group(Path(path), group, attributes)))
     return kept
-
-
-def _kept_result(path: Path, group: h5py.Group, name: str, scenario_yaml: str) -> ResultFile:
-    """The run stored in `group` (a simulation file's layout) as a simulation result named `name`."""
-    datasets: dict[str, np.ndarray] = {}
-    dataset_attrs: dict[str, dict[str, Any]] = {}
-
-    def collect(dataset_path: str, item: h5py.Dataset | h5py.Group) -> None:
-        if isinstance(item, h5py.Dataset):
-            datasets[dataset_path] = np.asarray(item.asstr()[()] if h5py.check_string_dtype(item.dtype) else item[()])
-            dataset_attrs[dataset_path] = dict(item.attrs)
-
-    group.visititems(collect)
-    attributes = {"kind": "simulation", "scenario_name": name, "status": str(datasets["monitors/status"]),
-                  "scenario_yaml": scenario_yaml}
-    return ResultFile(path, attributes, datasets, dataset_attrs, {"": attributes})
 
 
 def read_study(path: StrPath, *, as_dataset: bool = False) -> pandas.DataFrame | xarray.Dataset:
