@@ -9,8 +9,9 @@ The public API is loaded on first use, so that `import cablebot_cli` (and `cable
 * `find_dlcc(scenario, progress=None)` → a `DlccResult` (`cablebot_cli.dlcc`);
 * `design_gains(controller)` → a `GainSet` (`cablebot_cli.controllers.design`);
 * `read_result(path)` → a `ResultFile` (`cablebot_cli.results`);
-* `read_study(path, as_dataset=False)` → a study's table as a pandas DataFrame, or for a grid an xarray Dataset
-  (`cablebot_cli.studies.study_file`).
+* `read_study(path, as_dataset=False)` → a study's table as a pandas DataFrame, or an xarray Dataset
+  (`cablebot_cli.studies.study_file`);
+* `InputError`, what every refusal of bad input raises, and its kind for scenarios, `ScenarioError`.
 """
 
 from importlib import import_module
@@ -26,6 +27,8 @@ _PUBLIC_API = {
     "design_gains": "cablebot_cli.controllers.design",
     "read_result": "cablebot_cli.results",
     "read_study": "cablebot_cli.studies.study_file",
+    "InputError": "cablebot_cli.errors",
+    "ScenarioError": "cablebot_cli.scenario.errors",
 }
 
 __all__ = ["__version__", *_PUBLIC_API]

@@ -24,16 +24,17 @@ from cablebot_cli.output_set import OutputSet
 from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, file_kind, read_result
 from cablebot_cli.results.layout import ZERO_BASED
 
-_MIXED_UNITS = re.compile(r"^(?P<linear>.+?) \(x, y, z\), (?P<angular>.+?) \(roll, pitch, yaw\)$")
-_LINEAR_COLUMNS = frozenset({"x", "y", "z"})
+_UNIT_OF_NAMES = re.compile(r"(?P<unit>[^,()]+?) \((?P<names>[^()]*)\)")
+"""One part of a per-DOF dataset's units, "m (x, y, z)": results.writing states a unit for each kind of DOF present,
+"m (x, z), rad (pitch)" for a planar robot, "m (x, y, z), rad (roll, pitch, yaw)" for a spatial one."""
 
 
 def _column_units(units: str, column: str) -> str:
-    """The unit of one column: a pose-like dataset states "m (x, y, z), rad (roll, pitch, yaw)"."""
-    mixed = _MIXED_UNITS.match(units)
-    if mixed is None:
-        return units
-    return mixed["linear"] if column in _LINEAR_COLUMNS else mixed["angular"]
+    """The unit of one column: that of the part of `units` that names it, else `units` whole."""
+    for part in _UNIT_OF_NAMES.finditer(units):
+        if column in (name.strip() for name in part["names"].split(",")):
+            return part["unit"].strip()
+    return units
 
 
 def _header(name: str, units: str, description: str = "") -> str:

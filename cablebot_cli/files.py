@@ -54,6 +54,26 @@ def refuse_overwrite(paths: Sequence[Path], *, force: bool) -> None:
         )
 
 
+def refuse_colliding_outputs(outputs: Sequence[Path], inputs: Sequence[Path]) -> None:
+    """InputError when two of the files a command writes are one file (`-o study.csv`, whose CSV twin is the
+    study file itself), or when one of them is an input it reads (`-o` naming the sweep file)."""
+    seen: dict[Path, Path] = {}
+    for output in outputs:
+        resolved = output.resolve()
+        if resolved in seen:
+            raise InputError(
+                f"{output}: this output name makes two of the files written one file ({seen[resolved]} and "
+                f"{output}); give the output a name ending in .h5"
+            )
+        seen[resolved] = output
+    for source in inputs:
+        resolved = source.resolve()
+        if resolved in seen:
+            raise InputError(
+                f"{seen[resolved]}: this output would overwrite the input file {source}; choose another output path"
+            )
+
+
 def refuse_unless_resumable(
     outputs: Sequence[Path], progress: Path, *, resume: bool, force: bool, discard_progress: Callable[[], None],
     file_noun: str, run_noun: str, progress_holds: str, resuming_does: str,

@@ -24,6 +24,8 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import TypeVar
 
+import typer
+
 Result = TypeVar("Result")
 
 EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
@@ -88,7 +90,8 @@ def _quiet_about_interruptions(default_hook: Callable) -> Callable:
 def handling_interrupts() -> Iterator[None]:
     """Raise `Interrupted` on SIGINT and SIGTERM inside the block (main thread only; a no-op elsewhere).
 
-    An exception that ends the block after a signal arrived leaves it as that signal's `Interrupted`.
+    An exception that ends the block after a signal arrived leaves it as that signal's `Interrupted`, except the
+    exit a command chose after handling the signal itself (`typer.Exit`: a study that reported what it kept).
     """
     global _pending
     if threading.current_thread() is not threading.main_thread():
@@ -101,7 +104,7 @@ def handling_interrupts() -> Iterator[None]:
     try:
         yield
     except Exception as error:
-        if _pending is not None:
+        if _pending is not None and not isinstance(error, typer.Exit):
             raise Interrupted(_pending) from error
         raise
     finally:
@@ -120,6 +123,13 @@ def raise_if_interrupted() -> None:
 def abandoned_work() -> bool:
     """Whether an interruption left work running in a background thread (then the process must end at once)."""
     return _abandoned
+
+
+def abandon_running_work() -> None:
+    """Record that an interruption leaves work running in threads that cannot be stopped (a compiled kernel in a
+    Dask worker thread), so that the command line ends the process at once instead of waiting for it."""
+    global _abandoned
+    _abandoned = True
 
 
 def run_interruptibly(work: Callable[[], Result]) -> Result:

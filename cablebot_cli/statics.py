@@ -19,7 +19,12 @@ from cablebot_cli.controllers.smc import motor_torque_command_into, redundant_to
 from cablebot_cli.errors import InputError
 from cablebot_cli.jit import mark_compiled_code_cached
 from cablebot_cli.outcome import BOUND_NAMES
-from cablebot_cli.robot.distribution import DISTRIBUTION_METHODS, distribution_workspace, later_stages
+from cablebot_cli.robot.distribution import (
+    DISTRIBUTION_CLOSED_FORM,
+    DISTRIBUTION_METHODS,
+    distribution_workspace,
+    later_stages,
+)
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.robot.motors import envelope_usage
@@ -58,7 +63,10 @@ class StaticEquilibrium:
     tension_lower: np.ndarray  # (m,) the lowest tension allowed [N]: max(T_min, −stall/r)
     tension_upper: np.ndarray  # (m,) the highest [N]: stall/r
     distributed: bool  # more cables than DOFs: T came from the tension distribution
-    realisable: bool  # some tension within the bounds holds the weight (always True when m = n and S_j is regular)
+    # Some tension within the bounds holds the weight (always True when m = n and S_j is regular); for the
+    # closed-form distribution, which may leave the bounds where tensions within them exist: its T is within them.
+    realisable: bool
+    closed_form: bool  # T came from the closed-form distribution
     binding_cable: int  # 0-based cable whose bound the distribution could not meet, −1 when none
     binding_bound: str  # "min_tension", "motor_lower" or "motor_upper" for that cable, "" when none
     condition: float  # condition number of S_j (the monitors' definition)
@@ -141,6 +149,7 @@ def static_equilibrium(
         tension_upper=upper,
         distributed=cable_count > dof_count,
         realisable=bool(realisable),
+        closed_form=cable_count > dof_count and int(distribution_method) == DISTRIBUTION_CLOSED_FORM,
         binding_cable=int(binding_cable),
         binding_bound=BOUND_NAMES[int(binding_bound)],
         condition=jacobian_condition(kinematics.jacobian),

@@ -24,6 +24,14 @@ from cablebot_cli.kernel_arrays import (
 from cablebot_cli.robot.linalg import lu_factor_in_place, one_norm_condition
 from cablebot_cli.robot.motors import cable_tension, envelope_usage, torque_envelope, winding_speed
 
+BOUND_ROUND_OFF = 1e-9
+"""How far a torque or tension may pass its bound, relative to the step's scale (the envelope's larger side
+[N·m], the largest tension or the bound's size [N]), and still count as on it. The tension distribution holds
+a cable at its bound (a torque on the envelope, a tension at min_tension), and the plant's T = (τ + …)/r of
+that τ comes back from the bound by round-off (1.9999999999999998 N for a bound of 2 N, −4e-18 N for 0):
+without this margin such a cable read as a violation, and a DLCC trial as infeasible. It is the distribution's
+own FEASIBILITY_TOLERANCE, far below any physical excess: 1e-7 N on a 100 N cable."""
+
 
 @compiled_inline
 def redundant_jacobian_condition(
@@ -145,23 +153,36 @@ def track_cable_extremes(
 ) -> tuple:
     """Fold this step's torques, envelopes and tensions (m,) into the running per-cable extremes (envelope usage
     and its step, the smallest torque margin [N·m], the extreme tensions [N]). Returns (the motor whose torque is
-    furthest outside its envelope, −1 when all are inside; its envelope usage; whether a cable is slack, T < 0)."""
+    furthest outside its envelope, −1 when all are inside; its envelope usage; whether a cable is slack, T < 0),
+    each beyond BOUND_ROUND_OFF."""
     worst_motor = -1
     worst_ratio = -np.inf
     slack = False
+    slack_below = -BOUND_ROUND_OFF * largest_magnitude(tension)
     for motor in range(torque.shape[0]):
         ratio = envelope_usage(torque[motor], lower[motor], upper[motor])
         if ratio > max_ratio[motor]:
             max_ratio[motor] = ratio
             max_ratio_step[motor] = step
         min_margin[motor] = min(min_margin[motor], upper[motor] - torque[motor], torque[motor] - lower[motor])
-        if (torque[motor] > upper[motor] or torque[motor] < lower[motor]) and ratio > worst_ratio:
+        round_off = BOUND_ROUND_OFF * max(abs(upper[motor]), abs(lower[motor]))
+        outside = torque[motor] > upper[motor] + round_off or torque[motor] < lower[motor] - round_off
+        if outside and ratio > worst_ratio:
             worst_motor = motor
             worst_ratio = ratio
         min_tension[motor] = min(min_tension[motor], tension[motor])
         max_tension[motor] = max(max_tension[motor], tension[motor])
-        slack = slack or tension[motor] < 0.0
+        slack = slack or tension[motor] < slack_below
     return worst_motor, worst_ratio, slack
+
+
+@compiled_inline
+def largest_magnitude(values: np.ndarray) -> float:
+    """max |values| (0 for none): the scale of BOUND_ROUND_OFF for this step's tensions [N]."""
+    largest = 0.0
+    for value in values:
+        largest = max(largest, abs(value))
+    return largest
 
 
 @compiled_inline
@@ -175,7 +196,8 @@ def first_violation(
     precedence: no tension in the bounds realises the controller's force (the binding cable, its model tension
     [N], its smc.BOUND_FROM_*); a torque outside its envelope (the worst motor, its envelope usage); in the error
     window, ‖e_xyz‖ above E (the largest translational error's DOF, ‖e_xyz‖ [m]) or a DOF's |e_j| above its own
-    bound; a tension below min_tension (the cable, T [N]). STATUS_COMPLETED when none."""
+    bound; a tension below min_tension by more than BOUND_ROUND_OFF (the cable, T [N]). STATUS_COMPLETED when
+    none."""
     if distribution_failed:
         return STATUS_TENSION_INFEASIBLE, binding_cable, model_tension[binding_cable], binding_bound
     if worst_motor >= 0:
@@ -190,8 +212,9 @@ def first_violation(
         for dof in range(error.shape[0]):
             if abs(error[dof]) > dof_error_bound[dof]:
                 return STATUS_ERROR_BOUND, dof, abs(error[dof]), 0
+    below = min_tension - BOUND_ROUND_OFF * max(largest_magnitude(tension), abs(min_tension))
     for motor in range(tension.shape[0]):
-        if tension[motor] < min_tension:
+        if tension[motor] < below:
             return STATUS_MIN_TENSION, motor, tension[motor], 0
     return STATUS_COMPLETED, -1, np.nan, 0
 

@@ -342,6 +342,10 @@ def statics_verdict(equilibrium: StaticEquilibrium) -> str:
     (and how many more are below theirs), else the motor furthest beyond its stall torque."""
     if equilibrium.feasible:
         return "holds: every tension within its bounds"
+    if not equilibrium.realisable and equilibrium.binding_cable >= 0 and equilibrium.closed_form:
+        return (f"cannot hold with the closed-form distribution: its tensions leave the bounds (cable "
+                f"{equilibrium.binding_cable + 1}, {equilibrium.binding_bound} bound); the quadratic one finds "
+                "tensions within them whenever any exist")
     if not equilibrium.realisable and equilibrium.binding_cable >= 0:
         return (f"cannot hold: no tensions within the bounds hold the weight (cable {equilibrium.binding_cable + 1}, "
                 f"{equilibrium.binding_bound} bound)")

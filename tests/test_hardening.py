@@ -394,3 +394,24 @@ def test_export_writes_one_wide_table_with_units_and_refuses_to_overwrite(tmp_pa
     assert len(lines) == 1 + 251
     assert_input_error(runner.invoke(app, ["export", str(result_file), "--csv", str(directory)]), "refusing to overwrite")
     assert runner.invoke(app, ["export", str(result_file), "--csv", str(directory), "--force", "-q"]).exit_code == 0
+
+
+@pytest.mark.parametrize(
+    "scenario, expected",
+    [
+        ("planar_4cable_circle.yaml", {"pose x": "m", "pose pitch": "rad", "velocity pitch": "rad/s", "error z": "m"}),
+        ("camera_4cable_waypoints.yaml", {"pose x": "m", "pose z": "m", "velocity y": "m/s"}),
+        ("fig9_planar_point.yaml", {"pose x": "m", "error z": "m", "velocity z": "m/s"}),
+    ],
+)
+def test_exported_per_dof_columns_of_every_robot_class_carry_their_own_unit(tmp_path, scenario, expected):
+    """A planar robot's datasets say "m (x, z), rad (pitch)": its columns were headed with that whole text, a
+    spatial robot's alone with their own unit."""
+    result = tmp_path / "run.h5"
+    simulated = runner.invoke(app, ["simulate", str(SCENARIOS / scenario), "--set", "simulation.duration=0.2",
+                                    "-o", str(result), "-q"])
+    assert simulated.exit_code == 0, simulated.output
+    assert runner.invoke(app, ["export", str(result), "--csv", str(tmp_path / "csv"), "-q"]).exit_code == 0
+    header = (tmp_path / "csv" / "run.csv").read_text(encoding="utf-8").splitlines()[0].split(",")
+    for column, unit in expected.items():
+        assert f"{column} [{unit}]" in header, (column, [name for name in header if name.startswith(column)])

@@ -238,6 +238,19 @@ def test_the_statics_verdict_says_when_a_tension_only_falls_short_of_min_tension
     )
 
 
+
+def test_the_statics_verdict_of_the_closed_form_distribution_blames_the_method_not_the_pose():
+    """At the Fig. 9 robot's start pose the closed form gives cable 2 a negative tension, but tensions within the
+    bounds exist: the quadratic distribution holds the pose. The verdict said "no tensions within the bounds hold
+    the weight", which was false; it now says that the closed form left them."""
+    closed_form = statics_of(_scenario("fig9_planar_point.yaml", "controller.distribution=closed_form"))
+    quadratic = statics_of(_scenario("fig9_planar_point.yaml"))
+    assert quadratic.feasible and not closed_form.feasible and closed_form.tension[1] < 0
+    assert statics_verdict(closed_form) == (
+        "cannot hold with the closed-form distribution: its tensions leave the bounds (cable 2, min_tension bound); "
+        "the quadratic one finds tensions within them whenever any exist"
+    )
+
 # --- Closed loop of each class ---------------------------------------------------------------------------------------
 
 
@@ -396,3 +409,16 @@ def test_the_statics_notice_names_the_distribution_for_more_cables_than_dofs(mon
     assert distributed.exit_code == square.exit_code == 0
     assert "compiling the statics and the tension distribution" in distributed.stderr
     assert "compiling" not in square.stderr
+
+
+def test_a_cable_the_distribution_holds_at_min_tension_is_not_a_violation():
+    """The Fig. 9 robot off centre with min_tension = 2 N: the quadratic distribution holds cable 1 at its bound
+    for most of the run, and the plant's tensions of those torques come back from 2 N by round-off on both
+    sides. The run completes; its smallest tension is the bound to round-off (BOUND_ROUND_OFF, 1e-9 of the
+    largest tension), and it was below 2 N at some step, so the test runs through the tolerance."""
+    scenario = _scenario("fig9_planar_point.yaml", "trajectory.center=[0.4,0,0.2]", "limits.min_tension=2")
+    run = simulate(scenario)
+    assert run.monitors.status == "completed"
+    smallest = float(np.min(run.monitors.min_tension))
+    assert smallest < 2.0
+    assert smallest == pytest.approx(2.0, abs=1e-9 * float(np.max(run.monitors.max_tension)))

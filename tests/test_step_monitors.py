@@ -128,3 +128,31 @@ def test_the_running_extremes_are_numpys_over_the_steps_and_name_the_worst_motor
     np.testing.assert_array_equal(min_tension, tension.min(axis=0))
     np.testing.assert_array_equal(max_tension, tension.max(axis=0))
     assert outside.any() and (tension < 0.0).any()  # the data exercise both branches
+
+
+def test_a_tension_held_at_min_tension_up_to_round_off_is_on_its_bound_and_one_further_off_is_below_it():
+    """The distribution holds a cable at min_tension and the plant's T = (τ + …)/r of that τ comes back from it by
+    round-off (1.9999999999999998 N for 2 N, −4e-18 N for 0 in the runs that showed it): that is on the bound.
+    A micronewton below is a violation (BOUND_ROUND_OFF is 1e-9 of the step's largest tension, here 5e-9 N)."""
+    one_ulp_below = np.nextafter(1.0, 0.0)
+    assert _violation(tension=(5.0, one_ulp_below))[0] == STATUS_COMPLETED
+    assert _violation(tension=(5.0, 1.0 - 1e-6))[:2] == (STATUS_MIN_TENSION, 1)
+    assert _violation(tension=(5.0, 1.0 - 4e-9))[0] == STATUS_COMPLETED
+    assert _violation(tension=(5.0, 1.0 - 6e-9))[0] == STATUS_MIN_TENSION
+
+
+def test_a_torque_on_its_envelope_up_to_round_off_is_inside_and_a_cable_at_zero_up_to_round_off_is_not_slack():
+    upper, lower = np.array([2.0, 2.0]), np.array([-1.5, -1.5])
+    extremes = [np.empty(2), np.empty(2, dtype=np.int64), np.empty(2), np.empty(2), np.empty(2)]
+
+    def step(torque, tension):
+        reset_cable_extremes(*extremes)
+        return track_cable_extremes(0, np.array(torque), lower, upper, np.array(tension), *extremes)
+
+    worst_motor, _, slack = step([1.0, np.nextafter(2.0, 3.0)], [10.0, -4e-18])
+    assert worst_motor == -1 and not slack
+    worst_motor, _, _ = step([1.0, np.nextafter(-1.5, -3.0)], [10.0, 0.0])
+    assert worst_motor == -1
+    # 1e-9 of the envelope's larger side (2 N·m) is 2e-9 N·m; 1e-9 of the largest tension (10 N) is 1e-8 N.
+    worst_motor, worst_ratio, slack = step([1.0, 2.0 + 1e-8], [10.0, -2e-8])
+    assert (worst_motor, worst_ratio, slack) == (1, (2.0 + 1e-8) / 2.0, True)

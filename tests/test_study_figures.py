@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from cablebot_cli.studies.figures import ROUND_OFF, _varying_figures
+from cablebot_cli.studies.figures import ROUND_OFF, _varying_figures, _wilson
 from cablebot_cli.studies.study_file import Column
 
 
@@ -67,3 +67,23 @@ def test_histograms_leave_out_the_points_that_diverged_and_say_so(tmp_path):
     bars = drawn.axes[0].patches
     assert [bar.get_height() for bar in bars] == list(counts)
     assert bars[0].get_x() == edges[0] and "(1 diverged point left out)" in drawn.get_suptitle()
+
+
+@pytest.mark.parametrize("count", [3, 6, 7, 10, 12, 13, 14, 500])
+def test_violation_intervals_hold_their_share_when_no_point_or_every_point_violates(count):
+    """At a share of 0 or 1 the Wilson interval's end is the share; computed, it came out ~1e-17 past it for
+    these counts, a negative error bar that matplotlib refused. Inside, the closed form to 1e-12: for 1 hit in
+    `count`, (p + z²/2n ∓ z√(p(1−p)/n + z²/4n²)) / (1 + z²/n) with z = 1.959964."""
+    from cablebot_cli.studies.figures import violation_probabilities
+
+    statuses = np.array(["completed"] * (count - 1) + ["torque_limit"])
+    probabilities = violation_probabilities([Column("status", "", "point", statuses)])
+    for share, low, high in probabilities.values():
+        assert low <= share <= high
+    assert probabilities["status torque_limit"][1] > 0.0
+    z, share = 1.959964, 1 / count
+    half = z * np.sqrt(share * (1 - share) / count + z**2 / (4 * count**2))
+    centre = share + z**2 / (2 * count)
+    expected = ((centre - half) / (1 + z**2 / count), (centre + half) / (1 + z**2 / count))
+    assert probabilities["status torque_limit"][1:] == pytest.approx(expected, rel=1e-6)
+    assert _wilson(0, count)[0] == 0.0 and _wilson(count, count)[1] == 1.0

@@ -443,6 +443,7 @@ def test_ctrl_c_keeps_the_finished_points_and_exits_130(write_sweep, tmp_path):
         stop_group(process)
     again = shlex.join(["cablebot", "sweep", str(sweep_path), "-o", str(output), "--resume"])
     assert process.returncode == 130 and f"run again with: {again}\n" in errors and "Traceback" not in errors, errors
+    assert "output set" not in errors  # its parts are not the study's output set, which it did not write
     assert any(parts_directory(output).glob("part-*.h5")) and not output.exists()
 
 
@@ -659,5 +660,7 @@ def test_monte_carlo_pictures_and_violation_probabilities(write_sweep, tmp_path,
     assert probabilities["status completed"][0] == float(np.mean(frame["status"] == "completed"))
     assert runner.invoke(app, ["plot", str(study), "-q"]).exit_code == 0
     assert sorted(path.name for path in (tmp_path / "mc_plots").iterdir()) == ["histograms.png", "violations.png"]
-    with pytest.raises(Exception, match="no grid"):
-        read_study(study, as_dataset=True)
+    dataset = read_study(study, as_dataset=True)  # a Monte Carlo alone: the `sample` dimension
+    assert dict(dataset.sizes) == {"sample": 12}
+    np.testing.assert_array_equal(dataset["payload.mass"].values, frame["payload.mass"].values)
+    np.testing.assert_array_equal(dataset["max position error"].values, frame["max position error"].values)

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.interrupts import Interrupted, abandon_running_work
 from cablebot_cli.outcome import Run
 from cablebot_cli.scenario import Scenario
 from cablebot_cli.studies.description import Point, Sweep
@@ -174,9 +175,7 @@ def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Client]:
     from distributed import Client, LocalCluster
 
     if scheduler is not None:
-        scheduler_file = Path(scheduler)
-        options = {"scheduler_file": str(scheduler_file)} if scheduler_file.is_file() else {"address": scheduler}
-        with Client(**options, timeout="30s") as client:
+        with _connected_client(scheduler) as client:
             yield client
         return
     from cablebot_cli.jit import available_cores
@@ -193,8 +192,45 @@ def dask_client(scheduler: str | None, workers: int | None) -> Iterator[Client]:
         scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
         silence_logs=logging.ERROR,
     )
-    with cluster, Client(cluster) as client:
+    client = Client(cluster)
+    interrupted = False
+    try:
         yield client
+    except Interrupted:
+        # Closing would wait for the runs on the worker threads, minutes for a long point, and the command has
+        # kept every finished one: it ends the process now (`abandon_running_work`).
+        interrupted = True
+        abandon_running_work()
+        raise
+    finally:
+        if not interrupted:
+            client.close()
+            cluster.close()
+
+
+SCHEDULER_CONNECT_TIMEOUT = "30s"
+
+
+def _connected_client(scheduler: str) -> Client:
+    """A `Client` of the running cluster at `scheduler` (an address, or a scheduler file), or InputError naming
+    the option and what it expects when there is none there (a malformed address, no such file, no answer)."""
+    from distributed import Client
+
+    scheduler_file = Path(scheduler)
+    if scheduler_file.suffix == ".json" and not scheduler_file.is_file():
+        raise InputError(
+            f"--scheduler: {scheduler}: no such scheduler file (`dask scheduler --scheduler-file` writes it)"
+        )
+    options = {"scheduler_file": str(scheduler_file)} if scheduler_file.is_file() else {"address": scheduler}
+    try:
+        return Client(**options, timeout=SCHEDULER_CONNECT_TIMEOUT)
+    except (OSError, ValueError, TypeError, KeyError, AssertionError) as error:  # what distributed raises for each
+        reason = str(error).strip() or type(error).__name__
+        raise InputError(
+            f"--scheduler: cannot connect to a Dask scheduler at {scheduler} ({reason}); expected the address of a "
+            "running scheduler, such as tcp://10.0.0.5:8786 (what `dask scheduler` prints), or the path of its "
+            "scheduler file"
+        ) from None
 
 
 def run_tasks(client: Client, tasks: Sequence[Task]) -> Iterator[list[PointResult]]:

@@ -22,8 +22,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import StrPath, refuse_overwrite
+from cablebot_cli.files import StrPath
+from cablebot_cli.interrupts import raise_if_interrupted
 from cablebot_cli.outcome import DIVERGENCE_STATUSES
+from cablebot_cli.output_set import OutputSet
 from cablebot_cli.plots import default_plot_directory
 from cablebot_cli.plots.canvas import FORMATS, new_figure, require_matplotlib, save_figure
 from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS, RUN_COLORS, RunOverlay
@@ -49,7 +51,7 @@ def plot_study(
 ) -> list[Path]:
     """Write every figure of the study file at `path` into `output_dir` (default `<stem>_plots/` beside it)
     as `<view>.<fmt>`; returns the paths. InputError for an unknown format, no matplotlib, or existing figures
-    without `force`."""
+    without `force`. The figures appear together or not at all (`cablebot_cli.output_set`)."""
     if fmt not in FORMATS:
         raise InputError(f"unknown figure format {fmt!r}; expected one of {', '.join(FORMATS)}")
     require_matplotlib()
@@ -77,10 +79,10 @@ def plot_study(
     if directory.exists() and not directory.is_dir():
         raise InputError(f"{directory}: is a file; expected a directory for the figures")
     targets = [directory / f"{name}.{fmt}" for name in makers]
-    refuse_overwrite(targets, force=force)
-    directory.mkdir(parents=True, exist_ok=True)
-    for target, make in zip(targets, makers.values()):
-        save_figure(make(), target, fmt)
+    with OutputSet(directory, expected=targets, force=force) as output:
+        for target, make in zip(targets, makers.values()):
+            save_figure(make(), output.staged(target), fmt)
+            raise_if_interrupted()
     return targets
 
 
@@ -196,7 +198,9 @@ def _wilson(hits: int, count: int) -> tuple[float, float]:
     denominator = 1 + _WILSON_Z**2 / count
     centre = (share + _WILSON_Z**2 / (2 * count)) / denominator
     half = _WILSON_Z * math.sqrt(share * (1 - share) / count + _WILSON_Z**2 / (4 * count**2)) / denominator
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # The interval holds the share; at a share of 0 or 1 its end meets it, and round-off would put that end
+    # ~1e-17 on the wrong side of it (a negative error bar).
+    return min(share, max(0.0, centre - half)), max(share, min(1.0, centre + half))
 
 
 def _figure_violations(footer: ResultFile, columns: list[Column]) -> Figure:

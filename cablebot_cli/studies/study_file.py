@@ -54,6 +54,8 @@ if TYPE_CHECKING:
 
 STUDY_KIND = "study"
 STUDY_LAYOUT_VERSION = 1
+SAMPLE_DIMENSION = "sample"
+"""The Dataset dimension of a sweep's random samples (`read_study(..., as_dataset=True)`)."""
 POINT_COLUMNS = ("status", "message", "point wall time")
 """The columns every row has besides its index and parameters."""
 _PART_GLOB = "part-*.h5"
@@ -103,7 +105,8 @@ class PartWriter:
     def __init__(self, directory: Path, fingerprint: str) -> None:
         self.directory = directory
         self.fingerprint = fingerprint
-        self._serial = len(list(directory.glob(_PART_GLOB)))  # the directory appears with the first part
+        # After the highest number on disk, not the count of parts: a run killed while it removed them leaves gaps.
+        self._serial = max((_part_number(part) for part in directory.glob(_PART_GLOB)), default=0)
 
     def write(self, results: Sequence[PointResult]) -> None:
         if not results:
@@ -127,12 +130,18 @@ class PartWriter:
                     write_run_group(file.create_group(f"points/{result.index}/runs/{name}", track_order=True), run)
 
 
+def _part_number(part: Path) -> int:
+    """NNNNN of `part-NNNNN.h5` (0 for a name that is not a number: never written by cablebot)."""
+    digits = part.stem.removeprefix("part-")
+    return int(digits) if digits.isdigit() else 0
+
+
 def read_parts(directory: Path, fingerprint: str) -> dict[int, FinishedPoint]:
-    """Every finished point in the part files of `directory`; InputError when they belong to another sweep or
-    were written by another version of cablebot."""
+    """Every finished point in the part files of `directory`; InputError when they belong to another sweep, were
+    written by another version of cablebot, or one cannot be read."""
     finished: dict[int, FinishedPoint] = {}
     for part in sorted(directory.glob(_PART_GLOB)):
-        with h5py.File(part, "r") as file:
+        with _open_part(part) as file:
             if file.attrs.get("sweep_sha256") != fingerprint:
                 raise InputError(
                     f"{directory}: these partial results come from a different sweep (its file or base scenario "
@@ -154,6 +163,18 @@ def read_parts(directory: Path, fingerprint: str) -> dict[int, FinishedPoint]:
                     has_runs=f"points/{index}/runs" in file,
                 )
     return finished
+
+
+def _open_part(part: Path) -> h5py.File:
+    """A part file open for reading. cablebot writes each whole, by a rename, so one that does not open was damaged
+    on disk (or by hand): its points are lost, the others can still be resumed."""
+    try:
+        return h5py.File(part, "r")
+    except OSError as error:
+        raise InputError(
+            f"{part}: a file of partial results is damaged and cannot be read ({error}); delete it to compute its "
+            "points again with --resume, or pass --force to start the sweep again"
+        ) from None
 
 
 def _python_scalar(value: Any) -> Any:
@@ -333,9 +354,10 @@ def read_study(path: StrPath, *, as_dataset: bool = False) -> pandas.DataFrame |
 
     Returns a pandas DataFrame, one row per point (index `point`), one column per parameter, point column and
     summary figure, with `.attrs["units"]` (column → unit), `.attrs["roles"]` and `.attrs["sweep"]` (the
-    validated sweep description as a dict). With `as_dataset=True` (grid sweeps only; needs xarray, the
-    `studies` extra) an xarray Dataset with one dimension per grid axis (named by its first field; zipped fields
-    are coordinates along it) and every other column as a variable with a `units` attribute.
+    validated sweep description as a dict). With `as_dataset=True` (needs xarray, the `studies` extra) an xarray
+    Dataset with one dimension per grid axis (named by its first field; zipped fields are coordinates along it),
+    then, when the sweep samples at random, a last dimension `sample` (its fields are coordinates along it: every
+    grid point draws the same samples), and every other column as a variable with a `units` attribute.
     """
     columns, attributes = read_columns(path)
     description = SweepDescription.model_validate_json(attributes["sweep_json"])
@@ -351,24 +373,27 @@ def read_study(path: StrPath, *, as_dataset: bool = False) -> pandas.DataFrame |
 
 
 def _dataset(path: StrPath, columns: Iterable[Column], description: SweepDescription) -> xarray.Dataset:
-    if not description.is_grid:
-        raise InputError(f"{path}: a Monte Carlo study has no grid; read it as a table (as_dataset=False)")
     try:
         import xarray
     except ImportError:
         raise missing_extra("reading a study as an xarray Dataset needs xarray", "studies") from None
-    shape = description.grid_shape()
     groups = description.axis_groups()
+    dimensions = [group[0].field for group in groups]
+    shape = description.grid_shape()
     dimension_of = {axis.field: group[0].field for group in groups for axis in group}
+    if description.random is not None:
+        # Every grid point draws the same samples (point_values), so a random field varies along `sample` alone.
+        dimensions.append(SAMPLE_DIMENSION)
+        shape = (*shape, description.random.samples)
+        dimension_of.update({field: SAMPLE_DIMENSION for field in description.random.fields})
     coordinates: dict[str, Any] = {}
     variables: dict[str, Any] = {}
     for column in columns:
-        grid = column.values.reshape(shape)
+        values = column.values.reshape(shape)
         if column.name in dimension_of:
-            dimension = dimension_of[column.name]
-            position = [group[0].field for group in groups].index(dimension)
-            along = np.moveaxis(grid, position, 0)[(slice(None),) + (0,) * (len(shape) - 1)]
-            coordinates[column.name] = (dimension, along)
+            position = dimensions.index(dimension_of[column.name])
+            along = np.moveaxis(values, position, 0)[(slice(None),) + (0,) * (len(shape) - 1)]
+            coordinates[column.name] = (dimension_of[column.name], along)
         else:
-            variables[column.name] = (tuple(group[0].field for group in groups), grid, {"units": column.unit})
+            variables[column.name] = (tuple(dimensions), values, {"units": column.unit})
     return xarray.Dataset(variables, coords=coordinates, attrs={"study": description.name})

@@ -27,9 +27,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cablebot_cli.budget import check_fits
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import refuse_unless_resumable
+from cablebot_cli.files import refuse_colliding_outputs, refuse_unless_resumable
+from cablebot_cli.output_set import check_output_directory
 from cablebot_cli.studies.tune_description import Secondary, Tuning
+from cablebot_cli.writer_lock import exclusive_writer, lock_path
 
 if TYPE_CHECKING:
     from distributed import Client
@@ -228,16 +231,22 @@ def run_tune(
 
     target = Path(output) if output is not None else default_tune_path(tuning)
     record_file = record_path(target)
-    refuse_unless_resumable(
-        [target, csv_path(target), best_scenario_path(target)], record_file, resume=resume, force=force,
-        discard_progress=record_file.unlink, file_noun="tune", run_noun="search",
-        progress_holds="the evaluations of an interrupted search", resuming_does="continue it",
-    )
-    record = EvaluationRecord(record_file, tuning.fingerprint())
-    known = record.read() if resume else {}
-    result = search(tuning, known, record.append, scheduler=scheduler, workers=workers, progress=progress)
-    write_tune(target, tuning, result, force=True)
-    record.remove()
+    outputs = [target, csv_path(target), best_scenario_path(target)]
+    names = [path.name for path in (*outputs, record_file, lock_path(target))]
+    check_output_directory(target.parent, names, what="tune")
+    refuse_colliding_outputs(outputs, [tuning.path, tuning.path.parent / tuning.description.base])
+    check_fits(tuning.base, "dlcc", str(tuning.path))  # the gains it varies do not change a search's size
+    with exclusive_writer(target, command="tune"):
+        refuse_unless_resumable(
+            outputs, record_file, resume=resume, force=force,
+            discard_progress=record_file.unlink, file_noun="tune", run_noun="search",
+            progress_holds="the evaluations of an interrupted search", resuming_does="continue it",
+        )
+        record = EvaluationRecord(record_file, tuning.fingerprint())
+        known = record.read() if resume else {}
+        result = search(tuning, known, record.append, scheduler=scheduler, workers=workers, progress=progress)
+        write_tune(target, tuning, result, force=True)
+        record.remove()
     return TuneReport(result, target, csv_path(target), best_scenario_path(target))
 
 
