@@ -81,11 +81,18 @@ def _run_series(result: ResultFile, group: str) -> list[str]:
     prefix = f"{group}/" if group else ""
     time_path = f"{prefix}time"
     length = result.datasets[time_path].shape[0]
-    series = [
-        path for path, values in result.datasets.items()
+    candidates = {
+        path: values for path, values in result.datasets.items()
         if path.startswith(prefix) and path != time_path and not path[len(prefix):].startswith(_NOT_TIME_SERIES)
-        and values.ndim in (1, 2) and values.shape[0] == length
-    ]
+    }
+    # Every (N, k) dataset of a run is a time series; a 1-D one of another length is an axis (`dof`, `cable_number`).
+    for path, values in candidates.items():
+        if values.ndim == 2 and values.shape[0] != length:
+            raise InputError(
+                f"{result.path}: dataset '{path}' has {values.shape[0]} rows where the run has {length} samples; "
+                "is this a complete cablebot result?"
+            )
+    series = [path for path, values in candidates.items() if values.ndim in (1, 2) and values.shape[0] == length]
     return [time_path, *series]
 
 
@@ -94,6 +101,7 @@ def _tables(result: ResultFile) -> dict[str, str]:
     if result.kind == "simulation":
         if "time" not in result.datasets:
             raise InputError(f"{result.path}: the run has no recorded time series to export")
+        result.run("")  # refuses a run whose datasets are missing or misshapen, as `plot` does, not to drop columns
         return {f"{result.path.stem}.csv": _table(result, _run_series(result, ""), "")}
     tables: dict[str, str] = {}
     history = [path for path in result.datasets if path.startswith("dlcc/history/")]
@@ -102,6 +110,7 @@ def _tables(result: ResultFile) -> dict[str, str]:
     tables["history.csv"] = _table(result, history, "dlcc/history/")
     for group in (DLCC_LAST_FEASIBLE, DLCC_FIRST_INFEASIBLE):
         if f"{group}/time" in result.datasets:
+            result.run(group)
             tables[f"{group.rsplit('/', 1)[1]}.csv"] = _table(result, _run_series(result, group), f"{group}/")
     profile = [path for path in result.datasets if path.startswith("dlcc/profile/")]
     if profile:

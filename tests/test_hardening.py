@@ -5,6 +5,7 @@ DLCC searches that stop when their bracket stops shrinking; `--version`, short r
 import csv
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -415,3 +416,22 @@ def test_exported_per_dof_columns_of_every_robot_class_carry_their_own_unit(tmp_
     header = (tmp_path / "csv" / "run.csv").read_text(encoding="utf-8").splitlines()[0].split(",")
     for column, unit in expected.items():
         assert f"{column} [{unit}]" in header, (column, [name for name in header if name.startswith(column)])
+
+
+@pytest.mark.parametrize(
+    "damage, expected",
+    [
+        (lambda file: file.__delitem__("cable/tension"), "missing dataset 'cable/tension'"),
+        (lambda file: (file.__delitem__("pose"), file.create_dataset("pose", data=np.zeros((1, 6)))),
+         "dataset 'pose' has 1 rows where the run has"),
+    ],
+)
+def test_export_refuses_a_result_missing_or_misshaping_a_dataset_instead_of_dropping_its_columns(
+    tmp_path, result_file, damage, expected
+):
+    damaged = tmp_path / "damaged.h5"
+    shutil.copy(result_file, damaged)
+    with h5py.File(damaged, "a") as file:
+        damage(file)
+    assert_input_error(runner.invoke(app, ["export", str(damaged), "--csv", str(tmp_path / "csv")]), expected)
+    assert not (tmp_path / "csv").exists()
