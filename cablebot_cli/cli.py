@@ -282,13 +282,13 @@ def statics(
 ) -> None:
     """Print the tensions, motor torques and verdict that hold the robot at rest at one pose."""
     from cablebot_cli.jobs import static_capacity_of
-    from cablebot_cli.statics import statics_of
+    from cablebot_cli.statics import checked_statics_inputs, statics_at
     from cablebot_cli.summary import format_table, statics_summary
 
     scenario = console.read_scenario(scenario_file, overrides, quiet=False)
-    at_pose = None if pose is None else console.parse_pose(pose)
+    at_pose, carried = checked_statics_inputs(scenario, None if pose is None else console.parse_pose(pose), payload)
     console.announce_statics_compile(scenario, quiet=False)
-    equilibrium = statics_of(scenario, at_pose, payload)
+    equilibrium = statics_at(scenario, at_pose, carried)
     capacity = static_capacity_of(scenario, equilibrium.pose)
     typer.echo(format_table(statics_summary(equilibrium, scenario.robot_class.dof_names, capacity)))
 
@@ -514,13 +514,14 @@ def compare(
     ] = False,
 ) -> None:
     """Print the summary figures of several result files side by side, with their differences from the first."""
-    from cablebot_cli.compare import format_comparison, load_comparison, write_comparison
+    from cablebot_cli.compare import check_comparison_output, format_comparison, load_comparison, write_comparison
 
     comparison = load_comparison(result_files, force=force)
+    output = None if output_dir is None else check_comparison_output(comparison, output_dir, fmt=fmt, force=force)
     typer.echo(format_comparison(comparison))
-    if output_dir is not None:
+    if output is not None:
         _collect_garbage_from_here()  # matplotlib's figures hold reference cycles
-        written = write_comparison(comparison, output_dir, fmt=fmt, force=force)
+        written = write_comparison(comparison, output)
         typer.echo("wrote " + ", ".join(str(path) for path in written))
 
 

@@ -14,12 +14,16 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.results import ResultFile, read_result
 from cablebot_cli.summary import SummaryRow
+
+if TYPE_CHECKING:
+    from cablebot_cli.plots.overlay_figures import RunOverlay
 
 SAME_SECTIONS: tuple[str, ...] = ("robot", "trajectory")
 """Scenario sections that must agree between compared files (unless forced)."""
@@ -167,28 +171,57 @@ def comparison_markdown(comparison: Comparison) -> str:
     return f"# cablebot comparison\n\n{files}\n\n" + "\n".join(lines) + "\n"
 
 
-def write_comparison(comparison: Comparison, directory: Path, *, fmt: str = "png", force: bool = False) -> list[Path]:
-    """Write `compare.csv`, `compare.md` and the overlay figures (`plots.overlay_figures`) into `directory`.
+@dataclass(frozen=True)
+class ComparisonOutput:
+    """Where `write_comparison` writes (checked by `check_comparison_output`) and the runs its figures overlay."""
 
-    Refuses (InputError) before writing anything when a target exists and `force` is False. Returns the paths.
-    """
-    from cablebot_cli.files import atomic_write_text, refuse_overwrite
-    from cablebot_cli.plots.canvas import FORMATS, require_matplotlib, save_figure
-    from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS, comparison_overlay
+    directory: Path
+    fmt: str  # figure format: png, svg or pdf
+    overlay: RunOverlay
+
+    @property
+    def tables(self) -> list[Path]:
+        return [self.directory / "compare.csv", self.directory / "compare.md"]
+
+    @property
+    def figures(self) -> list[Path]:
+        from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS
+
+        return [self.directory / f"compare_{view}.{self.fmt}" for view in OVERLAY_VIEWS]
+
+
+def check_comparison_output(comparison: Comparison, directory: Path, *, fmt: str = "png",
+                            force: bool = False) -> ComparisonOutput:
+    """Refuse (InputError) an output `write_comparison` cannot write, writing nothing: an unknown figure format,
+    no matplotlib, a directory that is a file, an existing target unless `force`, or a file without a recorded
+    run to overlay. `cablebot compare` checks before it prints its table."""
+    from cablebot_cli.files import refuse_overwrite
+    from cablebot_cli.output_set import refuse_file_as_directory
+    from cablebot_cli.plots.canvas import FORMATS, require_matplotlib
+    from cablebot_cli.plots.overlay_figures import comparison_overlay
 
     if fmt not in FORMATS:
         raise InputError(f"unknown figure format {fmt!r}; expected one of {', '.join(FORMATS)}")
     require_matplotlib()
-    if directory.exists() and not directory.is_dir():
-        raise InputError(f"{directory}: is a file; expected a directory for the comparison")
-    tables = [directory / "compare.csv", directory / "compare.md"]
-    figures = [directory / f"compare_{view}.{fmt}" for view in OVERLAY_VIEWS]
-    refuse_overwrite([*tables, *figures], force=force)
-    overlay = comparison_overlay(comparison)  # before writing: a file without a recorded run refuses
-    made = [make(overlay) for make in OVERLAY_VIEWS.values()]
-    directory.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(tables[0], comparison_csv(comparison))
-    atomic_write_text(tables[1], comparison_markdown(comparison))
-    for figure, target in zip(made, figures):
-        save_figure(figure, target, fmt)
-    return [*tables, *figures]
+    refuse_file_as_directory(directory, "the comparison")
+    overlay = comparison_overlay(comparison)  # refuses a file without a recorded run
+    output = ComparisonOutput(directory, fmt, overlay)
+    refuse_overwrite([*output.tables, *output.figures], force=force)
+    return output
+
+
+def write_comparison(comparison: Comparison, output: ComparisonOutput) -> list[Path]:
+    """Write `compare.csv`, `compare.md` and the overlay figures (`plots.overlay_figures`) where `output` (from
+    `check_comparison_output`) says. Returns the paths."""
+    from cablebot_cli.files import atomic_write_text
+    from cablebot_cli.plots.canvas import save_figure
+    from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS
+
+    made = [make(output.overlay) for make in OVERLAY_VIEWS.values()]  # drawn before anything is written
+    output.directory.mkdir(parents=True, exist_ok=True)
+    csv_path, markdown_path = output.tables
+    atomic_write_text(csv_path, comparison_csv(comparison))
+    atomic_write_text(markdown_path, comparison_markdown(comparison))
+    for figure, target in zip(made, output.figures):
+        save_figure(figure, target, output.fmt)
+    return [*output.tables, *output.figures]

@@ -8,6 +8,7 @@ Library modules are imported inside the functions, as in `cli.py`, so that impor
 
 from __future__ import annotations
 
+import re
 import shlex
 import signal
 import sys
@@ -67,8 +68,10 @@ def scenario_summary(scenario: Scenario) -> str:
 def write_text(path: Path, text: str, force: bool) -> None:
     """Write `text` to `path` (UTF-8) as a one-file output set, refusing to replace an existing file unless
     `force` (and a directory in any case)."""
+    from cablebot_cli.files import refuse_overlong_names
     from cablebot_cli.output_set import OutputSet
 
+    refuse_overlong_names(path, "output")
     if path.is_dir():
         raise InputError(f"{path}: is a directory; expected an output file name")
     if path.exists() and not force:
@@ -218,9 +221,33 @@ def refuse_workers_with_scheduler(scheduler: str | None, workers: int | None) ->
         raise InputError("--workers sizes the local cluster; it cannot be combined with --scheduler")
 
 
+_POSE_SEPARATOR = re.compile(r"\s*,\s*|\s+")
+"""Between two values of `--pose`: a comma (spaces around it allowed), or spaces."""
+
+
 def parse_pose(text: str) -> tuple[float, ...]:
-    """The numbers of `--pose '0, 0, 0.45'` (commas or spaces, optional brackets)."""
+    """The numbers of `--pose '0, 0, 0.45'` (commas or spaces, optional brackets); for `statics` and `plot` (a map
+    file), which check them against the robot (`statics.checked_pose`).
+
+    An empty entry (`0,,0.45`, a leading or trailing comma) is refused rather than skipped, and so is a digit
+    separator (`0_1`, which Python's float reads as 1): either is a value the user did not mean to give."""
+    values = []
+    for position, entry in enumerate(_POSE_SEPARATOR.split(text.strip().strip("[]").strip()), start=1):
+        value = _pose_number(entry)
+        if value is None:
+            found = repr(entry) if entry else "an empty entry"
+            raise InputError(
+                f"--pose: expected numbers separated by commas or spaces, found {found} (value {position}) in {text!r}"
+            )
+        values.append(value)
+    return tuple(values)
+
+
+def _pose_number(entry: str) -> float | None:
+    """One value of `--pose`, or None when `entry` is not a plain number (empty, or with an underscore)."""
+    if not entry or "_" in entry:
+        return None
     try:
-        return tuple(float(item) for item in text.strip().strip("[]").replace(",", " ").split())
+        return float(entry)
     except ValueError:
-        raise InputError(f"--pose: expected numbers separated by commas or spaces, found {text!r}") from None
+        return None

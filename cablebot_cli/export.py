@@ -20,7 +20,7 @@ import numpy as np
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
-from cablebot_cli.output_set import OutputSet
+from cablebot_cli.output_set import OutputSet, refuse_file_as_directory
 from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, file_kind, read_result
 from cablebot_cli.results.layout import ZERO_BASED
 
@@ -146,8 +146,7 @@ def export_csv(result_path: StrPath, directory: StrPath, *, force: bool = False)
     except (KeyError, IndexError, ValueError, OSError, RuntimeError) as error:  # h5py's errors of a damaged file
         raise InputError(f"{result_path}: malformed result file, cannot export it ({type(error).__name__}: {error})") from None
     target_directory = Path(directory)
-    if target_directory.exists() and not target_directory.is_dir():
-        raise InputError(f"{target_directory}: is a file; expected a directory for the CSV files")
+    refuse_file_as_directory(target_directory, "the CSV files")
     targets = [target_directory / name for name in tables]
     with OutputSet(target_directory, expected=targets, force=force) as output:
         for target, text in zip(targets, tables.values()):

@@ -27,6 +27,47 @@ NumberFriendlyYamlLoader.add_implicit_resolver(
 )
 
 
+DEFAULT_NAME_MAX = 255
+"""The longest file name (bytes) of the common file systems: assumed where the system does not say."""
+
+
+def longest_file_name(directory: Path) -> int:
+    """The longest file name (bytes) the file system of the existing `directory` allows."""
+    try:
+        return os.pathconf(directory, "PC_NAME_MAX")
+    except (OSError, ValueError):
+        return DEFAULT_NAME_MAX
+
+
+def refuse_overlong_names(path: Path, what: str) -> None:
+    """InputError naming the first component of `path` (a directory or the file name) longer than its file system
+    allows (that of the deepest existing directory above it), `what` naming the path ("output", "result file"):
+    every system call on such a path fails with "File name too long", whatever it asks."""
+    directory = Path(path.anchor or ".")
+    for component in path.parts[1:] if path.anchor else path.parts:
+        limit = longest_file_name(directory)
+        if len(os.fsencode(component)) > limit:
+            shown = component if len(component) <= 24 else f"{component[:20]}…"
+            raise InputError(
+                f"{path}: path component {shown!r} of {len(component)} characters is longer than the file system "
+                f"allows ({limit}); choose a shorter {what} path"
+            )
+        if os.path.isdir(directory / component):  # os.path.isdir, unlike Path.is_dir, says False for any failure
+            directory = directory / component
+
+
+def refuse_unless_regular_file(path: Path, noun: str) -> None:
+    """InputError unless `path` is an existing regular file, saying what it is instead: a path with a name too
+    long for its file system, nothing ("no such `noun`"), a directory, or another kind of file (a device, a pipe)."""
+    refuse_overlong_names(path, noun)
+    if not path.exists():
+        raise InputError(f"{path}: no such {noun}")
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory; expected a {noun} (.h5)")
+    if not path.is_file():
+        raise InputError(f"{path}: is not a regular file (a device or a pipe?); expected a {noun} (.h5)")
+
+
 def temporary_path(target: Path) -> Path:
     """A hidden temporary file beside `target` (same directory, so the final rename is atomic)."""
     return target.with_name(f".{target.name}.tmp-{os.getpid()}")
@@ -87,8 +128,11 @@ def refuse_unless_resumable(
     * A record without --resume: refused, naming both ways on.
     * No record, --resume, the study's file complete and no --force: refused, there is nothing to resume.
     * No record: existing outputs are refused unless --force.
+
+    A path with a name too long for its file system is refused first (`refuse_overlong_names`).
     """
     target = outputs[0]
+    refuse_overlong_names(target, f"{file_noun} file")
     if target.is_dir():
         raise InputError(f"{target}: is a directory; expected a {file_noun} file name (.h5)")
     if progress.exists() and force and not resume:

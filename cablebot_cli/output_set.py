@@ -31,6 +31,7 @@ from pathlib import Path
 from types import TracebackType
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.files import longest_file_name, refuse_overlong_names
 from cablebot_cli.interrupts import interruptions_deferred
 
 STAGING_PREFIX = ".cablebot-tmp-"
@@ -126,13 +127,6 @@ def clean_debris(directory: Path) -> None:
             entry.unlink(missing_ok=True)
 
 
-def _name_max(directory: Path) -> int:
-    try:
-        return os.pathconf(directory, "PC_NAME_MAX")
-    except (OSError, ValueError):
-        return 255
-
-
 def _existing_ancestor(path: Path) -> Path:
     for candidate in (path, *path.parents):
         if candidate.exists():
@@ -141,21 +135,31 @@ def _existing_ancestor(path: Path) -> Path:
 
 
 def check_output_directory(directory: Path, names: Sequence[str], *, what: str = "output") -> None:
-    """Refuse (InputError) an output directory that cannot hold `names`: a path through a file, a directory that
-    cannot be created or written, or a file name too long for its file system. Creates nothing."""
+    """Refuse (InputError) an output directory that cannot hold `names`: a path with a name too long for its file
+    system, a path through a file, a directory that cannot be created or written, or a file name too long for its
+    file system. Creates nothing."""
+    refuse_overlong_names(directory, what)
     ancestor = _existing_ancestor(directory)
     if not ancestor.is_dir():
         raise InputError(f"{directory}: {ancestor} is a file, not a directory; cannot write the {what} there")
     if not os.access(ancestor, os.W_OK | os.X_OK):
         verb = "write into" if ancestor == directory else f"create {directory} in"
         raise InputError(f"{directory}: cannot {verb} {ancestor} (permission denied); choose another {what} path")
-    limit = _name_max(ancestor)
+    limit = longest_file_name(ancestor)
     for name in names:
         if len(name.encode("utf-8", "surrogateescape")) > limit:
             raise InputError(
                 f"{directory / name}: file name of {len(name)} characters is longer than the file system allows "
                 f"({limit}); choose a shorter output name (or a shorter scenario `name`)"
             )
+
+
+def refuse_file_as_directory(directory: Path, purpose: str) -> None:
+    """Refuse (InputError) an output directory for `purpose` ("the figures") that is a file, or whose path has a
+    name too long for its file system; a directory that does not exist yet is fine."""
+    refuse_overlong_names(directory, "output")
+    if directory.exists() and not directory.is_dir():
+        raise InputError(f"{directory}: is a file; expected a directory for {purpose}")
 
 
 def refuse_existing(targets: Sequence[Path], *, force: bool) -> None:

@@ -348,16 +348,23 @@ def _step_count(duration: float, time_step: float) -> int:
 
 def _check_start(scenario: Scenario, robot: RobotArrays, initial_pose: np.ndarray) -> None:
     """Refuse a start the model cannot integrate: a rank-deficient or ill-conditioned Jacobian at X(0)."""
-    kinematics = cable_kinematics(
-        initial_pose, np.zeros(initial_pose.size), robot.base_points, robot.platform_points, robot.coordinates
-    )
+    check_controllable_pose(scenario, robot, initial_pose, field="robot.cables", pose_name="the start pose")
+
+
+def check_controllable_pose(
+    scenario: Scenario, robot: RobotArrays, pose: np.ndarray, *, field: str, pose_name: str
+) -> None:
+    """Refuse (InputError naming `field`) a pose (n,) where the cable Jacobian S_j is rank-deficient or
+    ill-conditioned, cond(S_j) above `limits.max_condition`: the cables cannot control every DOF there, and the
+    model's solve of the tensions means nothing. `pose_name` says which pose it is ("the start pose")."""
+    kinematics = cable_kinematics(pose, np.zeros(pose.size), robot.base_points, robot.platform_points, robot.coordinates)
     condition = jacobian_condition(kinematics.jacobian)
     if not np.isfinite(condition) or condition > scenario.limits.max_condition:
         raise InputError(
-            f"robot.cables: the cable Jacobian S_j is rank-deficient or ill-conditioned at the start pose "
-            f"{np.array2string(initial_pose, precision=4)} (cond = {condition:.3g} > limits.max_condition = "
+            f"{field}: the cable Jacobian S_j is rank-deficient or ill-conditioned at {pose_name} "
+            f"{np.array2string(pose, precision=4)} (cond = {condition:.3g} > limits.max_condition = "
             f"{scenario.limits.max_condition:.3g}); the cables cannot control every DOF of the "
-            f"{scenario.robot.kind} robot there: the geometry is degenerate or the start pose is outside the "
+            f"{scenario.robot.kind} robot there: the geometry is degenerate or {pose_name} is outside the "
             "workspace the cables can control."
         )
 

@@ -9,6 +9,7 @@ closed loop can never disagree about a pose. At rest the envelope is ±stall tor
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numba
@@ -28,8 +29,8 @@ from cablebot_cli.robot.distribution import (
 from cablebot_cli.robot.dynamics import restrict_to_class_into, rigid_body_terms_into
 from cablebot_cli.robot.kinematics import cable_kinematics, jacobian_condition
 from cablebot_cli.robot.motors import envelope_usage
-from cablebot_cli.scenario import Scenario, broadcast
-from cablebot_cli.simulator import reference_samples, robot_arrays, start_pose
+from cablebot_cli.scenario import Scenario, broadcast, workspace_problem
+from cablebot_cli.simulator import check_controllable_pose, reference_samples, robot_arrays, start_pose
 
 
 @dataclass(frozen=True)
@@ -178,32 +179,59 @@ def compile_the_distributed_rest_command() -> None:
 
 
 def statics_of(
-    scenario: Scenario, pose: tuple[float, ...] | None = None, payload: float | None = None
+    scenario: Scenario, pose: Sequence[float] | None = None, payload: float | None = None
 ) -> StaticEquilibrium:
     """`cablebot statics`: the tensions, torques and verdict at rest at `pose` (the class's n DOFs; default the
-    scenario's start pose) carrying `payload` kg (default `payload.mass`), with the scenario's distribution."""
-    robot_class = scenario.robot_class
-    if pose is None:
-        pose_values = start_pose(scenario, reference_samples(scenario, np.zeros(1)))
-    else:
-        if len(pose) != robot_class.dof_count:
-            raise InputError(
-                f"--pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) for a "
-                f"{scenario.robot.kind} robot, got {len(pose)}"
-            )
-        pose_values = np.array(pose, dtype=float)
-    z = pose_values[robot_class.z_slot]
-    if not 0.0 < z < scenario.robot.frame_height:
-        raise InputError(f"--pose: z = {z:g} m is outside the workspace (0 < z < {scenario.robot.frame_height:g} m)")
-    carried = scenario.payload.mass if payload is None else payload
-    if not (np.isfinite(carried) and carried >= 0.0):
-        raise InputError(f"--payload: expected a mass of at least 0 kg, found {carried}")
+    scenario's start pose) carrying `payload` kg (default `payload.mass`), with the scenario's distribution; both
+    checked by `checked_statics_inputs`."""
+    return statics_at(scenario, *checked_statics_inputs(scenario, pose, payload))
+
+
+def statics_at(scenario: Scenario, pose: np.ndarray, payload_kg: float) -> StaticEquilibrium:
+    """`statics_of` for a pose (n,) and a payload [kg] that `checked_statics_inputs` gave."""
     options = EquilibriumOptions.of(scenario)
     return static_equilibrium(
         robot_arrays(scenario),
-        pose_values,
-        scenario.robot.platform.mass + carried,
+        pose,
+        scenario.robot.platform.mass + payload_kg,
         min_tension=options.min_tension,
         distribution_method=options.distribution_method,
         tension_weights=options.tension_weights,
     )
+
+
+def checked_statics_inputs(
+    scenario: Scenario, pose: Sequence[float] | None, payload: float | None
+) -> tuple[np.ndarray, float]:
+    """The pose (n,) and the payload [kg] `statics_of` computes with: `pose` checked by `checked_pose` (None: the
+    start pose), `payload` a finite mass of at least 0 kg (None: `payload.mass`). InputError naming `--pose` or
+    `--payload`; `cablebot statics` calls it (then `statics_at`) before it announces a compile, so that a refusal is
+    all it prints."""
+    carried = scenario.payload.mass if payload is None else payload
+    if not (np.isfinite(carried) and carried >= 0.0):
+        raise InputError(f"--payload: expected a finite mass of at least 0 kg, found {carried}")
+    if pose is None:
+        return start_pose(scenario, reference_samples(scenario, np.zeros(1))), carried
+    return checked_pose(scenario, pose), carried
+
+
+def checked_pose(scenario: Scenario, pose: Sequence[float]) -> np.ndarray:
+    """A pose given on the command line (`statics --pose`, `plot MAP --pose`) as an (n,) array, checked
+    as the scenario's start pose is: one finite value per DOF of the robot class, inside the workspace (z within
+    the frame, |pitch| below limits.max_pitch) and where the cables control every DOF (cond(S_j) within
+    limits.max_condition). InputError naming `--pose` otherwise."""
+    robot_class = scenario.robot_class
+    if len(pose) != robot_class.dof_count:
+        raise InputError(
+            f"--pose: expected {robot_class.dof_count} values ({', '.join(robot_class.dof_names)}) for a "
+            f"{scenario.robot.kind} robot, got {len(pose)}"
+        )
+    values = np.array(pose, dtype=float)
+    for name, value in zip(robot_class.dof_names, values):
+        if not np.isfinite(value):
+            raise InputError(f"--pose: expected a finite number for {name}, found {value}")
+    problem = workspace_problem(scenario, values)
+    if problem is not None:
+        raise InputError(f"--pose: {problem}")
+    check_controllable_pose(scenario, robot_arrays(scenario), values, field="--pose", pose_name="this pose")
+    return values

@@ -3,8 +3,11 @@ the line or `--set` override, the field path and what was expected; no traceback
 the `validate` and `schema` commands, and the lazy imports."""
 
 import json
+import os
+import resource
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
@@ -13,9 +16,15 @@ from typer.testing import CliRunner
 
 import cablebot_cli.scenario
 from cablebot_cli.cli import app
+from cablebot_cli.jobs import simulate_to_file
 from cablebot_cli.presets import ROBOT_PRESETS
+from cablebot_cli.scenario import MAX_SCENARIO_BYTES, load_scenario
+
+from conftest import REPOSITORY
 
 runner = CliRunner()
+FIG9 = REPOSITORY / "scenarios" / "fig9_planar_point.yaml"
+ICASBOT = REPOSITORY / "scenarios" / "icasbot_circle.yaml"
 
 
 def line_of(text: str, fragment: str) -> int:
@@ -85,6 +94,11 @@ BAD_FILE_CASES = [
      "expected one of 'circle', 'set_point', 'waypoints', found 'spiral'"),
     ("unknown preset", lambda text: text.replace("robot: icasbot", "robot: icasbott"), "robot:", "robot",
      "unknown robot preset 'icasbott'; expected a mapping or one of: icasbot"),
+    ("negative min_tension", lambda text: text + "limits:\n  min_tension: -1\n", "min_tension", "limits.min_tension",
+     "expected a tension of at least 0 N (a cable cannot push, [R12]), found -1"),
+    ("min_tension above the stall tension", lambda text: text + "limits:\n  min_tension: 60\n", "min_tension",
+     "limits.min_tension", "expected at most 50 N, the stall tension of the shared motor (stall_torque / "
+     "drum_radius = 0.75 N·m / 0.015 m, the largest tension it holds at rest), found 60 N"),
 ]
 
 
@@ -340,3 +354,160 @@ def test_a_study_file_without_its_telling_section_is_still_not_taken_for_a_scena
     result = runner.invoke(app, ["simulate", str(sweep), "-o", str(tmp_path / "out.h5")])
     assert_input_error(result, f"{sweep}: this is not a scenario file", "run those with cablebot sweep, tune or workspace")
     assert not (tmp_path / "out.h5").exists()
+
+
+# ---- inputs that are not regular files ------------------------------------------------------------------------
+
+
+def _limit_memory() -> None:
+    """In the child: at most 3 GB of address space, so that reading without bound fails instead of filling the
+    machine."""
+    resource.setrlimit(resource.RLIMIT_AS, (3_000_000_000, 3_000_000_000))
+
+
+def test_an_endless_device_is_refused_after_the_limit():
+    completed = subprocess.run([sys.executable, "-m", "cablebot_cli", "validate", "/dev/zero"], capture_output=True,
+                               text=True, preexec_fn=_limit_memory, timeout=120, cwd=REPOSITORY,
+                               env={**os.environ, "PYTHONPATH": str(REPOSITORY)})
+    assert completed.returncode == 2, completed.stderr
+    assert completed.stderr.startswith("error: /dev/zero: the input is longer than 1048576 bytes")
+    assert "not a regular file" in completed.stderr and "at most 1048576 bytes" in completed.stderr
+
+
+def _feed(fifo: Path, byte_count: int, written: list[int]) -> None:
+    """Write `byte_count` bytes of YAML comment into `fifo` until its reader closes it; count them in `written`."""
+    chunk = b"#" * 65536
+    with open(fifo, "wb", buffering=0) as stream:
+        try:
+            while written[0] < byte_count:
+                written[0] += stream.write(chunk)
+        except BrokenPipeError:
+            pass
+
+
+def test_a_pipe_is_read_no_further_than_one_byte_past_the_limit(tmp_path):
+    """A FIFO fed 4 MiB: refused once 1 MiB + 1 byte are read, so its writer is cut off at about that (plus what
+    the pipe buffers), not drained."""
+    fifo = tmp_path / "scenario.yaml"
+    os.mkfifo(fifo)
+    written = [0]
+    feeder = threading.Thread(target=_feed, args=(fifo, 4 * MAX_SCENARIO_BYTES, written), daemon=True)
+    feeder.start()
+    try:
+        result = runner.invoke(app, ["validate", str(fifo)])
+    finally:
+        os.close(os.open(fifo, os.O_RDONLY | os.O_NONBLOCK))  # releases a writer still waiting for a reader
+        feeder.join(timeout=30)
+    assert_input_error(result, f"{fifo}: the input is longer than {MAX_SCENARIO_BYTES} bytes")
+    assert written[0] < 2 * MAX_SCENARIO_BYTES
+
+
+# ---- --pose and --payload --------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("scenario", "arguments", "expected"),
+    [
+        (FIG9, ["--pose", "nan,0.45"], "--pose: expected a finite number for x, found nan"),
+        (FIG9, ["--pose", "0,inf"], "--pose: expected a finite number for z, found inf"),
+        (ICASBOT, ["--pose", "0,0,1.5,nan,0,0"], "--pose: expected a finite number for roll, found nan"),
+        (FIG9, ["--pose", "1e300,0.45"], "--pose: the cable Jacobian S_j is rank-deficient or ill-conditioned at this pose"),
+        (FIG9, ["--pose", "0,1.5"], "--pose: z = 1.5 m is outside the workspace (0 < z < 1.2 m)"),
+        (FIG9, ["--pose", "0,,0.45"], "--pose: expected numbers separated by commas or spaces, found an empty entry (value 2)"),
+        (FIG9, ["--pose", ",0,0.45"], "found an empty entry (value 1) in ',0,0.45'"),
+        (FIG9, ["--pose", "0,0.45,"], "found an empty entry (value 3) in '0,0.45,'"),
+        (FIG9, ["--pose", "0_1,0.45"], "--pose: expected numbers separated by commas or spaces, found '0_1' (value 1)"),
+        (FIG9, ["--payload", "inf"], "--payload: expected a finite mass of at least 0 kg, found inf"),
+    ],
+    ids=["nan x", "inf z", "nan roll", "far outside", "z below the floor", "empty entry", "leading comma",
+         "trailing comma", "underscore", "infinite payload"],
+)
+def test_statics_refuses_a_pose_or_payload_it_cannot_mean(scenario, arguments, expected):
+    assert_input_error(runner.invoke(app, ["statics", str(scenario), *arguments]), expected)
+
+
+@pytest.fixture(scope="module")
+def fig9_map(tmp_path_factory) -> Path:
+    """A 2 × 2 map of the Fig. 9 robot."""
+    directory = tmp_path_factory.mktemp("map")
+    description = directory / "map.yaml"
+    description.write_text(f"name: fig9_map\nbase: {FIG9}\nworkspace:\n  axes: {{x: {{values: [-0.1, 0.1]}}, z: "
+                           "{values: [0.4, 0.5]}}\n", encoding="utf-8")
+    path = directory / "fig9.map.h5"
+    assert runner.invoke(app, ["workspace", str(description), "-o", str(path), "-q"]).exit_code == 0
+    return path
+
+
+@pytest.mark.parametrize(
+    ("pose", "expected"),
+    [("nan,0.45", "--pose: expected a finite number for x"), ("1e300,0.45", "ill-conditioned at this pose"),
+     ("0,1.5", "--pose: z = 1.5 m is outside the workspace"), ("0,,0.45", "found an empty entry")],
+    ids=["nan", "far outside", "below the floor", "empty entry"],
+)
+def test_plot_of_a_map_checks_its_pose_as_statics_does(fig9_map, tmp_path, pose, expected):
+    pytest.importorskip("matplotlib")
+    output = tmp_path / "figures"
+    assert_input_error(runner.invoke(app, ["plot", str(fig9_map), "-o", str(output), "--pose", pose]), expected)
+    assert not output.exists()
+
+
+# ---- paths with a name too long for the file system ---------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def fig9_result(tmp_path_factory) -> Path:
+    """Half a second of the Fig. 9 circle."""
+    scenario = load_scenario(FIG9, ["simulation.duration=0.5", "simulation.time_step=0.002"])
+    return simulate_to_file(scenario, tmp_path_factory.mktemp("fig9") / "fig9.h5").result_path
+
+
+LONG_NAME = "a" * 300
+
+
+@pytest.mark.parametrize(
+    "arguments",
+    [
+        ["simulate", str(FIG9), "-o", "{long}/x.h5"],
+        ["plot", "{result}", "-o", "{long}"],
+        ["compare", "{result}", "{result}", "-o", "{long}"],
+        ["export", "{result}", "--csv", "{long}"],
+        ["schema", "-o", "{long}/s.json"],
+        ["export", "{long}.h5", "--csv", "{directory}/csv"],
+        ["compare", "{long}.h5", "{result}"],
+        ["plot", "{long}.h5", "-o", "{directory}/figures"],
+    ],
+    ids=["simulate -o", "plot -o", "compare -o", "export --csv", "schema -o", "export input", "compare input",
+         "plot input"],
+)
+def test_a_path_component_too_long_for_the_file_system_is_named(fig9_result, tmp_path, arguments):
+    values = {"long": str(tmp_path / LONG_NAME), "result": str(fig9_result), "directory": str(tmp_path)}
+    result = runner.invoke(app, [argument.format(**values) for argument in arguments])
+    assert_input_error(result, f"path component '{LONG_NAME[:20]}…' of 30", "characters is longer than the file "
+                               "system allows (255)")
+    assert list(tmp_path.iterdir()) == []
+
+
+# ---- messages ---------------------------------------------------------------------------------------------
+
+
+def test_no_cables_names_the_classs_minimum():
+    result = runner.invoke(app, ["validate", str(FIG9), "--set", "robot.cables=[]"])
+    assert_input_error(result, "robot.cables: expected at least 2 cables for a planar_point robot (x, z), got 0")
+
+
+def test_a_one_motor_list_says_that_a_shared_motor_is_a_mapping():
+    motor = "{stall_torque: 0.75, no_load_speed: 286.47, drum_radius: 0.015, rotor_inertia: 3.3e-6}"
+    result = runner.invoke(app, ["validate", str(FIG9), "--set", f"robot.motors=[{motor}]"])
+    assert_input_error(result, "robot.motors: expected a list of exactly 3 motors (one per cable, in cable order), "
+                               "got 1; one motor shared by all cables is written as a mapping, not a list")
+
+
+@pytest.mark.parametrize(("make_input", "expected"), [
+    (lambda directory: directory, "is a directory; expected a result file (.h5)"),
+    (lambda directory: Path("/dev/zero"), "is not a regular file (a device or a pipe?); expected a result file (.h5)"),
+], ids=["directory", "device"])
+def test_plot_says_what_an_input_that_is_not_a_file_is(tmp_path, make_input, expected):
+    path = make_input(tmp_path / "results")
+    (tmp_path / "results").mkdir()
+    assert_input_error(runner.invoke(app, ["plot", str(path), "-o", str(tmp_path / "figures")]), f"{path}: {expected}")
+    assert not (tmp_path / "figures").exists()

@@ -110,6 +110,23 @@ def test_the_output_directory_gets_the_tables_and_figures_and_is_not_overwritten
     assert again.exit_code == 2 and "--force" in again.output
 
 
+@pytest.mark.parametrize("refused", ["unknown format", "existing output"])
+def test_an_output_it_cannot_write_is_refused_before_the_table_is_printed(fig9_pair, tmp_path, refused):
+    """The checks of -o come before any output, as the README's exit code 2 says: nothing on stdout, nothing
+    written."""
+    pytest.importorskip("matplotlib")
+    directory = tmp_path / "out"
+    if refused == "existing output":
+        assert runner.invoke(app, ["compare", *map(str, fig9_pair), "-o", str(directory)]).exit_code == 0
+    before = sorted(directory.iterdir()) if directory.exists() else []
+    options = ["--format", "jpg"] if refused == "unknown format" else []
+    outcome = runner.invoke(app, ["compare", *map(str, fig9_pair), "-o", str(directory), *options])
+    assert outcome.exit_code == 2
+    assert outcome.stdout == ""
+    assert ("unknown figure format 'jpg'" if refused == "unknown format" else "--force") in outcome.stderr
+    assert (sorted(directory.iterdir()) if directory.exists() else []) == before
+
+
 def test_the_path_is_drawn_in_the_plane_the_runs_move_in(icasbot_path, tmp_path):
     """The circle moves in x–y at constant z; the point-to-point move goes down in x–z at y = 0: each run's path
     figure takes the two DOFs of most travel (an x–y picture of the move would be a dot on a line)."""
@@ -201,6 +218,7 @@ def test_a_dlcc_file_without_a_feasible_payload_has_no_run_to_overlay(icasbot_pa
     directory = tmp_path / "out"
     outcome = runner.invoke(app, ["compare", str(icasbot_path), str(dlcc_path), "-o", str(directory)])
     assert outcome.exit_code == 2
+    assert outcome.stdout == ""  # refused before the table is printed
     message = " ".join(outcome.stderr.split())  # the console wraps long lines
     assert f"{dlcc_path}:" in message and "'infeasible_at_minimum'" in message and DLCC_LAST_FEASIBLE in message
     assert "leave out -o" in message

@@ -74,6 +74,7 @@ def test_the_other_unbounded_commands_collect_garbage_again(monkeypatch, restore
     read = SimpleNamespace(scenario=load_scenario(REPOSITORY / "scenarios" / "icasbot_circle.yaml"))
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(reader, lambda *args, **kwargs: read)
+    monkeypatch.setattr("cablebot_cli.compare.check_comparison_output", lambda *args, **kwargs: read)
     monkeypatch.setattr("cablebot_cli.compare.format_comparison", lambda comparison: "")
     seen = _collector_state_during(monkeypatch, *worker.rsplit(".", 1))
     assert _run_main(monkeypatch, arguments) == cli.EXIT_INPUT_ERROR

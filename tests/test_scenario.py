@@ -235,7 +235,7 @@ def test_per_motor_parameters(minimal_path):
     robot = load_scenario(minimal_path, [f"robot.motors=[{', '.join(motors)}]"]).robot
 
     assert [m.stall_torque for m in robot.motor_list] == [0.75] * 5 + [1.5]
-    with pytest.raises(ScenarioError, match=r"robot\.motors: expected one motor shared by all cables or exactly 6"):
+    with pytest.raises(ScenarioError, match=r"robot\.motors: expected a list of exactly 6 motors .*, got 5; one motor shared"):
         load_scenario(minimal_path, [f"robot.motors=[{', '.join(motors[:5])}]"])
 
 

@@ -34,7 +34,7 @@ from cablebot_cli.plots.run_figures import (
 )
 from cablebot_cli.files import StrPath
 from cablebot_cli.interrupts import raise_if_interrupted
-from cablebot_cli.output_set import OutputSet
+from cablebot_cli.output_set import OutputSet, refuse_file_as_directory
 from cablebot_cli.plots.sources import has_recording, recorded_run
 from cablebot_cli.results import DLCC_FIRST_INFEASIBLE, DLCC_LAST_FEASIBLE, ResultFile, read_result
 
@@ -137,8 +137,7 @@ def plot_result(
     require_matplotlib()
     result = read_result(path)
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
-    if directory.exists() and not directory.is_dir():
-        raise InputError(f"{directory}: is a file; expected a directory for the figures")
+    refuse_file_as_directory(directory, "the figures")
     _require_datasets(result)
     figure_makers = views(result)
     targets = [directory / f"{name}.{fmt}" for name in figure_makers]

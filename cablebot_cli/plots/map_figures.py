@@ -21,13 +21,15 @@ import numpy as np
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.interrupts import raise_if_interrupted
-from cablebot_cli.output_set import OutputSet
+from cablebot_cli.output_set import OutputSet, refuse_file_as_directory
 from cablebot_cli.plots.canvas import FORMATS, new_figure, require_matplotlib, save_figure
 from cablebot_cli.studies.map_file import MapFile, read_map_file
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+
+    from cablebot_cli.scenario import Scenario
 
 MAX_SLICES = 6
 """Most slices drawn of a 3-axis map (evenly chosen along the slicing axis, both ends included)."""
@@ -40,18 +42,15 @@ def plot_map(path: StrPath, output_dir: StrPath | None = None, *, fmt: str = "pn
              pose: Sequence[float] | None = None) -> list[Path]:
     """Write the figures of the map file at `path` into `output_dir` (default `<stem>_plots/` beside it) as
     `<view>.<fmt>`, as one output set; `pose` (the class's DOFs) is where the `robot` view shows the robot.
-    Returns the paths. InputError for an unknown format, no matplotlib, a file that is not a map, a pose of the
-    wrong length, or existing figures without `force`."""
+    Returns the paths. InputError for an unknown format, no matplotlib, a file that is not a map, a `pose` that
+    `statics.checked_pose` refuses, or existing figures without `force`."""
     from cablebot_cli.plots import default_plot_directory
 
     if fmt not in FORMATS:
         raise InputError(f"unknown figure format {fmt!r}; expected one of {', '.join(FORMATS)}")
     require_matplotlib()
     stored = read_map_file(path)
-    dof_names = stored.attrs["dof_names"]
-    shown_pose = np.array(stored.attrs["fixed_pose"] if pose is None else pose, dtype=float)
-    if shown_pose.size != len(dof_names):
-        raise InputError(f"--pose: expected {len(dof_names)} values ({', '.join(dof_names)}), got {shown_pose.size}")
+    shown_pose = _shown_pose(stored, pose)
     makers: dict[str, Callable[[], Figure]] = {}
     if "capacity" in stored.arrays:
         makers["capacity"] = lambda: figure_capacity(stored)
@@ -61,14 +60,30 @@ def plot_map(path: StrPath, output_dir: StrPath | None = None, *, fmt: str = "pn
         makers["condition"] = lambda: figure_condition(stored)
     makers["robot"] = lambda: figure_robot(stored, shown_pose)
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
-    if directory.exists() and not directory.is_dir():
-        raise InputError(f"{directory}: is a file; expected a directory for the figures")
+    refuse_file_as_directory(directory, "the figures")
     targets = [directory / f"{name}.{fmt}" for name in makers]
     with OutputSet(directory, expected=targets, force=force) as output:
         for target, make in zip(targets, makers.values()):
             save_figure(make(), output.staged(target), fmt)
             raise_if_interrupted()
     return targets
+
+
+def _shown_pose(stored: MapFile, pose: Sequence[float] | None) -> np.ndarray:
+    """Where the `robot` view shows the robot: the map's fixed pose, or `pose` (`--pose`), checked against the
+    map's scenario as `statics --pose` is (`statics.checked_pose`)."""
+    from cablebot_cli.statics import checked_pose
+
+    if pose is None:
+        return np.array(stored.attrs["fixed_pose"], dtype=float)
+    return checked_pose(_map_scenario(stored), pose)
+
+
+def _map_scenario(stored: MapFile) -> Scenario:
+    """The base scenario the map was computed with, as the file records it."""
+    from cablebot_cli.scenario import Scenario
+
+    return Scenario.from_yaml(stored.attrs["scenario_yaml"], f"{stored.path}: scenario_yaml")
 
 
 def _slices(stored: MapFile) -> tuple[list[tuple[str, float, tuple]], tuple[str, ...]]:
@@ -190,11 +205,9 @@ def figure_feasible_region(stored: MapFile) -> Figure:
 def figure_robot(stored: MapFile, pose: np.ndarray) -> Figure:
     """The robot at `pose` (the class's DOFs): exit points, cables and platform, in 3-D and in two views."""
     from cablebot_cli.robot.kinematics import cable_kinematics
-    from cablebot_cli.scenario import Scenario
     from cablebot_cli.simulator import robot_arrays
 
-    scenario = Scenario.from_yaml(stored.attrs["scenario_yaml"], f"{stored.path}: scenario_yaml")
-    robot = robot_arrays(scenario)
+    robot = robot_arrays(_map_scenario(stored))
     kinematics = cable_kinematics(pose, np.zeros_like(pose), robot.base_points, robot.platform_points,
                                   robot.coordinates)
     full_pose = np.zeros(6)

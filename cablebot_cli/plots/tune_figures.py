@@ -17,7 +17,7 @@ import numpy as np
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
-from cablebot_cli.output_set import OutputSet
+from cablebot_cli.output_set import OutputSet, refuse_file_as_directory
 from cablebot_cli.plots.canvas import FORMATS, add_figure_legend, new_figure, require_matplotlib, save_figure
 from cablebot_cli.results import ResultFile
 from cablebot_cli.studies.tune_file import best_so_far, read_tune_file
@@ -112,8 +112,7 @@ def plot_tune(path: StrPath, output_dir: StrPath | None = None, *, fmt: str = "p
     source = Path(path)
     tune = read_tune_file(source)
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(source)
-    if directory.exists() and not directory.is_dir():
-        raise InputError(f"{directory}: is a file; expected a directory for the figures")
+    refuse_file_as_directory(directory, "the figures")
     targets = [directory / f"{name}.{fmt}" for name in _VIEWS]
     with OutputSet(directory, expected=targets, force=force) as output:
         for target, make in zip(targets, _VIEWS.values()):

@@ -15,7 +15,7 @@ import yaml
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import atomic_write_text
-from cablebot_cli.scenario import read_yaml_document
+from cablebot_cli.scenario import read_input_text, read_yaml_document
 
 COMMANDS: tuple[str, ...] = ("simulate", "dlcc")
 """The commands whose figures a baseline holds, in file order."""
@@ -184,13 +184,7 @@ def _parse_baseline(document: object) -> Baseline:
 
 def read_baseline(path: Path) -> Baseline:
     """Read a baseline file; raises InputError naming the file and what is wrong with it."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"{path}: cannot read the baseline: {error.strerror}") from None
-    except UnicodeDecodeError as error:
-        raise InputError(f"{path}: malformed baseline, expected UTF-8 text, found an undecodable byte at offset "
-                         f"{error.start}") from None
+    text = read_input_text(path, "baseline")
     try:
         document = read_yaml_document(text, str(path))
     except InputError as error:

@@ -4,6 +4,7 @@ it fully into a `ResultFile`, which rebuilds the runs and summary rows it holds.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -14,7 +15,7 @@ import numpy as np
 
 from cablebot_cli import __version__
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import StrPath
+from cablebot_cli.files import StrPath, refuse_unless_regular_file
 from cablebot_cli.outcome import Monitors, Recording, Run
 from cablebot_cli.reprs import fields_repr
 from cablebot_cli.results.layout import (
@@ -36,7 +37,8 @@ def file_kind(path: StrPath) -> str | None:
     "tune", "map"), or None when `path` is no file, not HDF5 or too damaged to open: its reader then says what
     is wrong with it."""
     source = Path(path)
-    if not source.is_file() or not h5py.is_hdf5(source):
+    # os.path.isfile, unlike Path.is_file, says False for a path it cannot even ask about (a name too long).
+    if not os.path.isfile(source) or not h5py.is_hdf5(source):
         return None
     try:
         with h5py.File(source, "r") as file:
@@ -214,8 +216,7 @@ def read_result(path: StrPath) -> ResultFile:
     `LAYOUT_VERSION`.
     """
     source = Path(path)
-    if not source.is_file():
-        raise InputError(f"{source}: no such result file")
+    refuse_unless_regular_file(source, "result file")
     if not h5py.is_hdf5(source):
         raise InputError(f"{source} is not an HDF5 file")
     try:

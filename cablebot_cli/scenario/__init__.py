@@ -25,7 +25,7 @@ from cablebot_cli.scenario.disturbance import (
 from cablebot_cli.scenario.errors import ScenarioError
 from cablebot_cli.scenario.fields import MAX_CABLES, MAX_DOFS, broadcast
 from cablebot_cli.scenario.loader import load_scenario
-from cablebot_cli.scenario.model import Scenario, scenario_json_schema
+from cablebot_cli.scenario.model import Scenario, scenario_json_schema, workspace_problem
 from cablebot_cli.scenario.robot import Cable, Motor, Payload, Platform, Robot
 from cablebot_cli.scenario.simulation import Dlcc, Limits, Simulation
 from cablebot_cli.scenario.trajectory import (
@@ -35,7 +35,13 @@ from cablebot_cli.scenario.trajectory import (
     Waypoint,
     WaypointTrajectory,
 )
-from cablebot_cli.scenario.yaml_reading import MAX_SCENARIO_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES, read_yaml_document
+from cablebot_cli.scenario.yaml_reading import (
+    MAX_SCENARIO_BYTES,
+    MAX_YAML_DEPTH,
+    MAX_YAML_NODES,
+    read_input_text,
+    read_yaml_document,
+)
 
 __all__ = [
     "MAX_CABLES",
@@ -69,6 +75,8 @@ __all__ = [
     "WaypointTrajectory",
     "broadcast",
     "load_scenario",
+    "read_input_text",
     "read_yaml_document",
     "scenario_json_schema",
+    "workspace_problem",
 ]

@@ -68,6 +68,18 @@ def sized_list(element: Any, most: int, noun: str) -> Any:
     return Annotated[tuple[element, ...], Field(min_length=1, max_length=most), BeforeValidator(check_count)]
 
 
+def capped_list(element: Any, most: int, noun: str) -> Any:
+    """A list of at most `most` elements whose least count depends on the robot (a class's DOFs), checked where
+    the message can say which robot wants how many: an empty list is left to that check too."""
+
+    def check_count(value: Any) -> Any:
+        if isinstance(value, (list, tuple)) and len(value) > most:
+            raise ValueError(f"expected at most {most} {noun}, got {len(value)}")
+        return value
+
+    return Annotated[tuple[element, ...], Field(max_length=most), BeforeValidator(check_count)]
+
+
 Point3 = fixed_list(FiniteFloat, 3, "coordinates (x, y, z)")
 """A point (x, y, z), m."""
 Pose = sized_list(FiniteFloat, MAX_DOFS, "values (one per DOF of the robot class)")

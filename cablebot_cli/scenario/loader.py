@@ -23,7 +23,7 @@ from cablebot_cli.scenario.messages import describe_value, validation_message
 from cablebot_cli.scenario.model import Scenario
 from cablebot_cli.scenario.origins import DataPath, Origins
 from cablebot_cli.scenario.overrides import apply_override
-from cablebot_cli.scenario.yaml_reading import parse_yaml, read_scenario_text
+from cablebot_cli.scenario.yaml_reading import parse_yaml, read_input_text
 
 
 def load_scenario(
@@ -37,7 +37,7 @@ def load_scenario(
     `frame: z_up` to frame F.
     """
     source = Path(path)
-    return scenario_from_text(read_scenario_text(source), str(source), overrides, on_note)
+    return scenario_from_text(read_input_text(source), str(source), overrides, on_note)
 
 
 def scenario_from_text(

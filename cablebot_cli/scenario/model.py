@@ -24,7 +24,7 @@ from cablebot_cli.scenario.fields import MAX_DOFS, FieldError, Section
 from cablebot_cli.scenario.frames import GIVEN_IN_FRAME_F, InputFrame, scenario_data_in_frame_f, z_up_rule
 from cablebot_cli.scenario.messages import validation_message
 from cablebot_cli.scenario.origins import DataPath, Origins
-from cablebot_cli.scenario.robot import Payload, Robot
+from cablebot_cli.scenario.robot import Motor, Payload, Robot
 from cablebot_cli.scenario.simulation import Dlcc, Limits, Simulation
 from cablebot_cli.scenario.trajectory import Trajectory
 
@@ -141,6 +141,26 @@ class Scenario(Section):
                 raise FieldError(path, problem)
         return self
 
+    @model_validator(mode="after")
+    def _check_min_tension_below_stall(self) -> Scenario:
+        # Above a motor's stall tension no tension lies within that cable's bounds: the statics cannot hold any
+        # pose and the closed loop diverges, so the scenario is refused rather than run.
+        min_tension = self.limits.min_tension
+        if min_tension is None:
+            return self
+        motors = self.robot.motor_list
+        weakest = min(motors, key=lambda motor: motor.stall_torque / motor.drum_radius)
+        stall_tension_n = weakest.stall_torque / weakest.drum_radius
+        if min_tension > stall_tension_n:
+            which = "the shared motor" if isinstance(self.robot.motors, Motor) else f"motor {motors.index(weakest) + 1}"
+            raise FieldError(
+                ("limits", "min_tension"),
+                f"expected at most {stall_tension_n:.6g} N, the stall tension of {which} (stall_torque / "
+                f"drum_radius = {weakest.stall_torque:g} N·m / {weakest.drum_radius:g} m, the largest tension it "
+                f"holds at rest), found {min_tension:g} N",
+            )
+        return self
+
     @model_validator(mode="wrap")
     @classmethod
     def _convert_to_frame_f(
@@ -184,6 +204,13 @@ def _full_pose(pose: Sequence[float], coordinates: Sequence[int]) -> tuple[float
     for value, coordinate in zip(pose, coordinates):
         full[coordinate] = value
     return tuple(full)
+
+
+def workspace_problem(scenario: Scenario, pose: Sequence[float]) -> str | None:
+    """Why `pose` (the robot class's DOFs, frame F) lies outside the scenario's workspace, or None when it lies
+    inside: the check of the scenario's own poses, for a pose given elsewhere (`statics --pose`)."""
+    full_pose = _full_pose(pose, scenario.robot.robot_class.coordinates)
+    return _workspace_problem(full_pose, scenario.robot.frame_height, scenario.limits.max_pitch)
 
 
 def _workspace_problem(pose: Sequence[float], frame_height_m: float, max_pitch_rad: float) -> str | None:

@@ -18,8 +18,8 @@ from cablebot_cli.scenario.fields import (
     PositiveFloat,
     PrincipalInertia,
     Section,
+    capped_list,
     one_or_each,
-    sized_list,
 )
 
 _GEOMETRY_TOLERANCE_M = 1e-9
@@ -72,7 +72,8 @@ class Motor(Section):
     )
 
 
-CableList = sized_list(Cable, MAX_CABLES, "cables")
+CableList = capped_list(Cable, MAX_CABLES, "cables")
+"""The cables; `Robot` checks that there are at least as many as its class has DOFs."""
 MotorSpec = one_or_each(Motor, MAX_CABLES, "motors (one per cable, in cable order)")
 """One motor shared by all cables, or one per cable in cable order."""
 
@@ -132,8 +133,8 @@ class Robot(Section):
         if isinstance(self.motors, tuple) and len(self.motors) != self.cable_count:
             raise FieldError(
                 ("motors",),
-                f"expected one motor shared by all cables or exactly {self.cable_count} (one per cable), "
-                f"got {len(self.motors)}",
+                f"expected a list of exactly {self.cable_count} motors (one per cable, in cable order), got "
+                f"{len(self.motors)}; one motor shared by all cables is written as a mapping, not a list",
             )
         for index, cable in enumerate(self.cables):
             if robot_class.point_attachments and any(abs(value) > _GEOMETRY_TOLERANCE_M for value in cable.platform_point):

@@ -57,11 +57,12 @@ class Limits(Section):
     error_window_start: NonNegativeFloat = Field(
         0.0, description="Start t_on of the error window, s (only with error_window = all)."
     )
-    min_tension: FiniteFloat | None = Field(
+    min_tension: NonNegativeFloat | None = Field(
         0.0,
         description="[R12] Minimum cable tension T_min, N: a tension below it is a constraint violation (a cable "
-        "cannot push, so the default 0 makes every negative tension one); it is also the lower bound of the "
-        "tension distribution. null = negative tensions are only reported as slack.",
+        "cannot push, so the default 0 makes every negative tension one, and a negative T_min is refused); it is "
+        "also the lower bound of the tension distribution, at most each motor's stall tension stall_torque / "
+        "drum_radius. null = negative tensions are only reported as slack.",
     )
     max_condition: Annotated[FiniteFloat, Field(gt=1)] = Field(
         1e6, description="Condition number of the Jacobian S_j above which the run counts as diverged (no unit)."
@@ -80,6 +81,17 @@ class Limits(Section):
             raise ValueError(
                 "expected an error bound greater than 0 m, found 0; omit position_error (or set it to null) "
                 "for no error constraint"
+            )
+        return value
+
+    @field_validator("min_tension", mode="before")
+    @classmethod
+    def _explain_negative_tension(cls, value: Any) -> Any:
+        # A negative bound would let the distribution and the monitors accept a cable that pushes.
+        if type(value) in (int, float) and value < 0:
+            raise ValueError(
+                f"expected a tension of at least 0 N (a cable cannot push, [R12]), found {value:g}; set min_tension "
+                "to null to only report negative tensions as slack"
             )
         return value
 

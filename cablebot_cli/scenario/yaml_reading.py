@@ -1,4 +1,5 @@
-"""Reading YAML text for the scenario loader, refusing hostile input before it is built.
+"""Reading YAML text for the scenario loader (and the other YAML inputs: study descriptions, baselines),
+refusing hostile input before it is built.
 
 A hostile document (too large, control characters, deep nesting, aliases that expand exponentially) is refused
 with a `ScenarioError` naming the line, before PyYAML spends time or memory on it.
@@ -6,6 +7,7 @@ with a `ScenarioError` naming the line, before PyYAML spends time or memory on i
 
 from __future__ import annotations
 
+import io
 import re
 import sys
 from pathlib import Path
@@ -27,9 +29,10 @@ _CONTROL_CHARACTERS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
 """Characters a scenario must not hold: C0 and C1 controls other than tab, line feed and carriage return."""
 
 
-def read_scenario_text(path: Path, noun: str = "scenario file") -> str:
-    """The UTF-8 text of the `noun` ("scenario file", "sweep file", …) at `path`, refusing one larger than
-    `MAX_SCENARIO_BYTES` before reading it."""
+def read_input_text(path: Path, noun: str = "scenario file") -> str:
+    """The UTF-8 text of the `noun` ("scenario file", "sweep file", "baseline", …) at `path`, refusing one larger
+    than `MAX_SCENARIO_BYTES`: a regular file by its size, before reading it; anything else (a device, a pipe) once
+    one byte more than the limit has been read, so that an endless input is never read whole."""
     try:
         size = path.stat().st_size
     except OSError:
@@ -38,14 +41,29 @@ def read_scenario_text(path: Path, noun: str = "scenario file") -> str:
         raise ScenarioError(
             f"{path}: the file is {size} bytes; a {noun} may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
         )
+    content = _read_at_most(path, MAX_SCENARIO_BYTES + 1, noun)
+    if len(content) > MAX_SCENARIO_BYTES:
+        raise ScenarioError(
+            f"{path}: the input is longer than {MAX_SCENARIO_BYTES} bytes (it is not a regular file, whose size "
+            f"would say so: a device or a pipe?); a {noun} may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
+        )
     try:
-        return path.read_text(encoding="utf-8")
+        # Through a text stream, so that line ends are translated as when reading the file in text mode.
+        return io.TextIOWrapper(io.BytesIO(content), encoding="utf-8").read()
+    except UnicodeDecodeError as error:
+        raise ScenarioError(f"{path}: expected UTF-8 text, found an undecodable byte at offset {error.start}") from None
+
+
+def _read_at_most(path: Path, byte_count: int, noun: str) -> bytes:
+    """The first `byte_count` bytes of the file at `path` (all of it when shorter); ScenarioError when it cannot
+    be read."""
+    try:
+        with path.open("rb") as file:
+            return file.read(byte_count)
     except FileNotFoundError:
         raise ScenarioError(f"{path}: no such file; expected a {noun} (YAML)") from None
     except IsADirectoryError:
         raise ScenarioError(f"{path}: is a directory; expected a {noun} (YAML)") from None
-    except UnicodeDecodeError as error:
-        raise ScenarioError(f"{path}: expected UTF-8 text, found an undecodable byte at offset {error.start}") from None
     except OSError as error:
         raise ScenarioError(f"{path}: cannot read the {noun}: {error.strerror}") from None
 

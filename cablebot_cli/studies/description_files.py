@@ -14,7 +14,7 @@ from pydantic import BaseModel, ValidationError
 from cablebot_cli.errors import InputError
 from cablebot_cli.scenario.messages import validation_message
 from cablebot_cli.scenario.origins import Origins
-from cablebot_cli.scenario.yaml_reading import parse_yaml, read_scenario_text
+from cablebot_cli.scenario.yaml_reading import parse_yaml, read_input_text
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
@@ -31,7 +31,7 @@ class DescriptionFile:
 def read_description_file(source: Path, noun: str) -> DescriptionFile:
     """Read and parse the `noun` ("sweep file") at `source`; InputError naming the file (and the line) when it
     cannot be read or is not safe YAML."""
-    text = read_scenario_text(source, noun)
+    text = read_input_text(source, noun)
     data, key_lines = parse_yaml(text, str(source))
     return DescriptionFile(text=text, data=data, origins=Origins(str(source), key_lines))
 

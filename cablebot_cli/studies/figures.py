@@ -25,7 +25,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import StrPath
 from cablebot_cli.interrupts import raise_if_interrupted
 from cablebot_cli.outcome import DIVERGENCE_STATUSES
-from cablebot_cli.output_set import OutputSet
+from cablebot_cli.output_set import OutputSet, refuse_file_as_directory
 from cablebot_cli.plots import default_plot_directory
 from cablebot_cli.plots.canvas import FORMATS, new_figure, require_matplotlib, save_figure
 from cablebot_cli.plots.overlay_figures import OVERLAY_VIEWS, RUN_COLORS, RunOverlay
@@ -76,8 +76,7 @@ def plot_study(
     makers.update(_overlay_views(Path(path), description.name, kept, labels))
     makers.update(_recording_views(kept))
     directory = Path(output_dir) if output_dir is not None else default_plot_directory(path)
-    if directory.exists() and not directory.is_dir():
-        raise InputError(f"{directory}: is a file; expected a directory for the figures")
+    refuse_file_as_directory(directory, "the figures")
     targets = [directory / f"{name}.{fmt}" for name in makers]
     with OutputSet(directory, expected=targets, force=force) as output:
         for target, make in zip(targets, makers.values()):

@@ -42,7 +42,7 @@ import numpy as np
 
 from cablebot_cli import __version__
 from cablebot_cli.errors import InputError, missing_extra
-from cablebot_cli.files import StrPath, atomic_write_text
+from cablebot_cli.files import StrPath, atomic_write_text, refuse_unless_regular_file
 from cablebot_cli.provenance import software_versions
 from cablebot_cli.results import ResultFile, atomic_h5_file, file_kind, read_run_group, write_run_group
 from cablebot_cli.studies.description import Sweep, SweepDescription
@@ -299,8 +299,7 @@ def remove_parts(directory: Path) -> None:
 
 def _open_study(path: StrPath) -> h5py.File:
     source = Path(path)
-    if not source.is_file():
-        raise InputError(f"{source}: no such study file")
+    refuse_unless_regular_file(source, "study file")
     if not h5py.is_hdf5(source):
         raise InputError(f"{source} is not an HDF5 file")
     file = h5py.File(source, "r")
