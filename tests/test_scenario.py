@@ -330,6 +330,11 @@ def test_models_are_frozen(minimal_path):
             "limits.error_window_start",
             "expected 0 with error_window 'final'",
         ),
+        (  # a window opening after the run ends bounds no step: the run reported a max error of 0 m
+            "limits.error_window_start=1000",
+            "limits.error_window_start",
+            "expected a time before the run ends",
+        ),
     ],
 )
 def test_cross_field_checks(minimal_path, override, field, expected):

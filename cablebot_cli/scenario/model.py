@@ -142,6 +142,18 @@ class Scenario(Section):
         return self
 
     @model_validator(mode="after")
+    def _check_error_window_inside_the_run(self) -> Scenario:
+        # A window that opens after the run ends bounds nothing: the run would report a max error of 0 m.
+        limits = self.limits
+        if limits.error_window == "all" and limits.error_window_start >= self.duration:
+            raise FieldError(
+                ("limits", "error_window_start"),
+                f"expected a time before the run ends ({self.duration:g} s), found {limits.error_window_start:g} s: "
+                "the error bounds would apply to no step",
+            )
+        return self
+
+    @model_validator(mode="after")
     def _check_min_tension_below_stall(self) -> Scenario:
         # Above a motor's stall tension no tension lies within that cable's bounds: the statics cannot hold any
         # pose and the closed loop diverges, so the scenario is refused rather than run.
