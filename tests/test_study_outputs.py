@@ -195,3 +195,18 @@ def test_a_grid_with_random_samples_reads_as_a_dataset_with_a_sample_dimension(t
             {"controller.gains.sliding_slope": row["controller.gains.sliding_slope"]}
         ).isel(sample=point % 3)
         assert float(cell) == row["max position error"]
+
+
+def test_an_hdf5_file_given_as_a_sweep_file_or_a_study_of_another_kind_is_named_for_what_it_is(sweep_file, tmp_path):
+    """A study file given to `sweep` was "expected UTF-8 text, found an undecodable byte at offset 0", and a
+    simulation file given to read_study "not a cablebot study file of layout_version 1"."""
+    from cablebot_cli.errors import InputError
+    from cablebot_cli.studies.study_file import read_study
+
+    simulation = tmp_path / "run.h5"
+    simulated = runner.invoke(app, ["simulate", str(CIRCLE), "--set", "simulation.duration=0.1", "-o", str(simulation), "-q"])
+    assert simulated.exit_code == 0, simulated.output
+    result = runner.invoke(app, ["sweep", str(simulation), "-q"])
+    assert result.exit_code == 2 and "is an HDF5 file" in result.output and "expected a sweep file" in result.output
+    with pytest.raises(InputError, match="is a cablebot simulation file, not a study"):
+        read_study(simulation)

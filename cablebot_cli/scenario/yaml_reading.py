@@ -25,6 +25,8 @@ MAX_YAML_NODES = 50_000
 """Most YAML nodes a document may expand to, counting every alias as a copy of what it names ("billion laughs")."""
 MAX_YAML_DEPTH = 64
 """Deepest nesting of YAML collections a document may have."""
+_HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+"""The first eight bytes of an HDF5 file (one written without a user block, as h5py writes them)."""
 _CONTROL_CHARACTERS = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
 """Characters a scenario must not hold: C0 and C1 controls other than tab, line feed and carriage return."""
 
@@ -46,6 +48,11 @@ def read_input_text(path: Path, noun: str = "scenario file") -> str:
         raise ScenarioError(
             f"{path}: the input is longer than {MAX_SCENARIO_BYTES} bytes (it is not a regular file, whose size "
             f"would say so: a device or a pipe?); a {noun} may have at most {MAX_SCENARIO_BYTES} bytes (1 MiB)"
+        )
+    if content.startswith(_HDF5_SIGNATURE):
+        raise ScenarioError(
+            f"{path}: is an HDF5 file (a cablebot result or study?); expected a {noun} (YAML text). Results are "
+            "read by cablebot plot, export and compare"
         )
     try:
         # Through a text stream, so that line ends are translated as when reading the file in text mode.

@@ -303,8 +303,14 @@ def _open_study(path: StrPath) -> h5py.File:
     if not h5py.is_hdf5(source):
         raise InputError(f"{source} is not an HDF5 file")
     file = h5py.File(source, "r")
-    if file.attrs.get("kind") != STUDY_KIND or file.attrs.get("layout_version") != STUDY_LAYOUT_VERSION:
+    kind = file.attrs.get("kind")
+    if kind != STUDY_KIND or file.attrs.get("layout_version") != STUDY_LAYOUT_VERSION:
         file.close()
+        if kind != STUDY_KIND and isinstance(kind, str) and kind:
+            raise InputError(
+                f"{source} is a cablebot {kind} file, not a study (`cablebot sweep` writes those); "
+                "`cablebot export` and `cablebot plot` read it"
+            )
         raise InputError(f"{source} is not a cablebot study file of layout_version {STUDY_LAYOUT_VERSION}")
     return file
 
