@@ -317,6 +317,97 @@ def test_a_bad_sweep_file_exits_2_naming_the_field(write_sweep, tmp_path, change
     assert not output.exists() and not parts_directory(output).exists()
 
 
+def with_random(distribution: str, samples: int = 2) -> tuple[str, str]:
+    """The change to GRID_SWEEP that adds a random section drawing robot.platform.mass from `distribution`."""
+    section = f"random: {{samples: {samples}, seed: 1, fields: {{robot.platform.mass: {distribution}}}}}"
+    return ("batch_size: 3", f"batch_size: 3\n{section}")
+
+
+@pytest.mark.parametrize(
+    "change, expected",
+    [
+        (with_random("{distribution: uniform, low: 2.0, high: 1.0}"),
+         "sweep.yaml:9: random.fields.robot.platform.mass.high: expected a number greater than or equal to low = 2.0, "
+         "found 1.0"),
+        (with_random("{distribution: uniform, low: 0.0, high: .inf}"),
+         "sweep.yaml:9: random.fields.robot.platform.mass.high: expected a finite number, found inf"),
+        (with_random("{distribution: uniform, low: -1e308, high: 1e308}"),
+         "random.fields.robot.platform.mass.high: high - low = 1e+308 - (-1e+308) is beyond the float range"),
+        (with_random("{distribution: normal, mean: 1.0, std: .inf}"),
+         "random.fields.robot.platform.mass.std: expected a finite number, found inf"),
+        (with_random("{distribution: lognormal, median: .nan, sigma: 0.1}"),
+         "random.fields.robot.platform.mass.median: expected a finite number, found nan"),
+        (with_random("{distribution: choice, values: [1.0, 2.0], weights: [1, .nan]}"),
+         "random.fields.robot.platform.mass.weights[1]: expected a finite number, found nan"),
+        (with_random("{distribution: choice, values: [1.0, .inf]}"),
+         "random.fields.robot.platform.mass.values[1]: inf is not finite (NaN and inf are not allowed as scenario values)"),
+        (("values: [10, 20.5]", "values: [10, .nan]"),
+         "sweep.yaml:5: grid[0].values[1]: nan is not finite (NaN and inf are not allowed as scenario values)"),
+        (("controller.model_mass: nominal}", "controller.model_mass: nominal, robot.platform.mass: .inf}"),
+         "sweep.yaml:3: set.robot.platform.mass: inf is not finite (NaN and inf are not allowed as scenario values)"),
+        (("linspace: [0, 3, 4]", "linspace: [0, .inf, 4]"), "sweep.yaml:6: grid[1].linspace[1]: expected a finite number, found inf"),
+        (("linspace: [0, 3, 4]", "logspace: [.nan, 3, 4]"), "sweep.yaml:6: grid[1].logspace[0]: expected a finite number, found nan"),
+        (("linspace: [0, 3, 4]", "linspace: [0, 3, 100000000]"),
+         "sweep.yaml:6: grid[1]: 200000000 points (2 × 100000000 grid points); at most 1000000: use fewer values (or a "
+         "smaller count) on an axis, or split the study into several sweep files"),
+        (with_random("{distribution: uniform, low: 1.0, high: 2.0}", samples=10_000_000),
+         "sweep.yaml:9: random.samples: 80000000 points (2 × 4 grid points × 10000000 samples); at most 1000000: use "
+         "fewer values (or a smaller count) on an axis or fewer samples"),
+        (("batch_size: 3", "batch_size: 3\ncommand: dlcc"),
+         "sweep.yaml:6: grid[1].field: payload.mass has no effect under command: dlcc, whose search sets the payload itself"),
+    ],
+    ids=["uniform low above high", "uniform infinite high", "uniform range beyond floats", "normal infinite std",
+         "lognormal NaN median", "choice NaN weight", "choice infinite value", "NaN grid value", "infinite set value",
+         "infinite linspace stop", "NaN logspace start", "too many grid points", "too many samples",
+         "dlcc varying the payload"],
+)
+def test_a_bad_value_or_size_exits_2_before_any_point_is_made(write_sweep, tmp_path, change, expected):
+    old, new = change
+    assert old in GRID_SWEEP
+    sweep_path = write_sweep(GRID_SWEEP.replace(old, new))
+    output = tmp_path / "bad.h5"
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "-q"])
+
+    message = " ".join(result.output.split())
+    assert result.exit_code == 2 and str(sweep_path) in message and expected in message, message
+    assert not [warning for warning in caught if issubclass(warning.category, RuntimeWarning)]  # numpy's, from NaN
+    assert not output.exists() and not parts_directory(output).exists()
+
+
+def test_a_draw_beyond_the_float_range_is_named_not_finite(write_sweep, tmp_path):
+    sweep_path = write_sweep(GRID_SWEEP.replace(*with_random("{distribution: lognormal, median: 1.0, sigma: 1000.0}")))
+    output = tmp_path / "bad.h5"
+
+    result = runner.invoke(app, ["sweep", str(sweep_path), "-o", str(output), "-q"])
+
+    message = " ".join(result.output.split())
+    assert result.exit_code == 2 and "robot.platform.mass = inf) is invalid" in message, message
+    assert "robot.platform.mass: expected a finite number, found inf" in message, message
+    assert not output.exists() and not parts_directory(output).exists()
+
+
+def test_logspace_spaces_the_values_themselves_not_exponents():
+    description = SweepDescription.model_validate(
+        {"name": "log", "base": "x.yaml", "grid": [{"field": "payload.mass", "logspace": [0.01, 1, 3]}]}
+    )
+    assert point_values(description) == [{"payload.mass": 0.01}, {"payload.mass": 0.1}, {"payload.mass": 1.0}]
+
+
+def test_the_readme_example_sweep_file_is_valid():
+    readme = (REPOSITORY / "README.md").read_text(encoding="utf-8")
+    start = readme.index("name: circle_error_bound")
+    example = readme[start : readme.index("```", start)]
+    assert "base: ../scenarios/icasbot_circle_dlcc.yaml" in example  # relative to studies/, where the README saves it
+
+    sweep = read_sweep_text(example.replace("../scenarios/", f"{REPOSITORY}/scenarios/"))
+
+    assert len(sweep.points) == 15 * 2 * 20
+    assert sweep.points[0].scenario.disturbance.kind == "motor_torque"
+
+
 @pytest.mark.parametrize(
     "text, expected",
     [

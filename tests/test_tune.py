@@ -162,7 +162,8 @@ def test_the_secondary_figure_adds_to_the_cost():
         (("position_weight.2], bounds: [1.0, 1000.0], scale: log", "position_weight.2], bounds: [-1.0, 1000.0], scale: log"),
          "parameters[0].bounds: a log scale needs bounds > 0"),
         (("controller.gains.position_weight.2]", "controller.gains.position_wieght.2]"),
-         "bad.yaml:5: parameters.0 (q1_z): field controller.gains.position_wieght.2: expected a number"),
+         "bad.yaml:5: parameters.0 (q1_z): field controller.gains.position_wieght.2: unknown key 'position_wieght'; did "
+         "you mean 'position_weight'? valid keys here: design, position_weight, velocity_weight, input_weight"),
         (("controller.gains.position_weight.2]", "controller.gains.position_weight.2, controller.gains.position_weight.0]"),
          "bad.yaml:5: parameters.0 (q1_z): tied fields start from different values"),
         (("bounds: [1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "bounds: [1.0, 100.0], scale: log}}\n  - {{name: q2_z"),
@@ -173,6 +174,19 @@ def test_the_secondary_figure_adds_to_the_cost():
         (("seed: 1", "seed: -1"), "bad.yaml:9: seed: expected a number greater than or equal to 0, found -1"),
         (("[1.0, 1000.0], scale: log}}\n  - {{name: q2_z", "[1.0], scale: log}}\n  - {{name: q2_z"),
          "bad.yaml:5: parameters[0].bounds: expected exactly 2 values [low, high], got 1"),
+        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, mutation: 2.5}}"),
+         "bad.yaml:8: optimizer.mutation: expected a number less than 2, found 2.5"),
+        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, mutation: [0.5, .inf]}}"),
+         "bad.yaml:8: optimizer.mutation[1]: expected a finite number, found inf"),
+        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, mutation: [1.0, 0.5]}}"),
+         "bad.yaml:8: optimizer.mutation: expected [low, high] with low <= high, found [1.0, 0.5]"),
+        (("optimizer: {{popsize: 2}}", "optimizer: {{popsize: 2, tol: .inf}}"),
+         "bad.yaml:8: optimizer.tol: expected a finite number, found inf"),
+        (("budget: {{evaluations: 10}}", "budget: {{evaluations: 4}}"),
+         "bad.yaml:7: budget.evaluations: 4 evaluations do not fill one generation of 5 members (max(5, popsize 2 × 2 "
+         "parameters)); give at least 5 (the start gains are one more evaluation, on top of the budget)"),
+        (("dlcc.method: exact, ", "dlcc.method: exact, payload.mass: .nan, "),
+         "bad.yaml:3: set.payload.mass: nan is not finite (NaN and inf are not allowed as scenario values)"),
     ],
 )
 def test_a_bad_tune_file_exits_2_naming_the_field(tmp_path, change, expected):
@@ -185,6 +199,55 @@ def test_a_bad_tune_file_exits_2_naming_the_field(tmp_path, change, expected):
     assert result.exit_code == 2, result.output
     message = " ".join(result.output.split())
     assert str(path) in message and expected in message, message
+    assert not output.parent.exists()
+
+
+@pytest.mark.parametrize(
+    ("field", "expected"),
+    [
+        ("controller.gains.position_weight.2.1",
+         "controller.gains.position_weight.2 is 700.0, which has no key '1'"),
+        ("controller.gains.input_weight.2",
+         "controller.gains.input_weight is one number (0.1) for all its entries (one per DOF, motor or cable), so it has "
+         "no entry .2: search the whole field controller.gains.input_weight, or give one value per entry in set:"),
+        ("controller.law", "expected a number in the base scenario, found 'lqr' (a string)"),
+        ("controler.gains.position_weight.2", "unknown key 'controler'; did you mean 'controller'?"),
+        ("controller.gains.position_weight.9",
+         "expected an index 0..5 into controller.gains.position_weight (a list of 6 items), found '9'"),
+        ("dlcc.step", "expected a number in the base scenario, found null (give the field a value in set:)"),
+    ],
+    ids=["inside a number", "per-DOF entry of one number", "string field", "unknown section", "index out of range",
+         "null field"],
+)
+def test_a_field_that_is_not_a_number_says_what_it_is(tmp_path, field, expected):
+    path = tmp_path / "bad.yaml"
+    path.write_text(SMALL_TUNE.replace("controller.gains.position_weight.2]", f"{field}]"), encoding="utf-8")
+    output = tmp_path / "out" / "bad.tune.h5"
+
+    result = runner.invoke(app, ["tune", str(path), "-o", str(output), "-q"])
+
+    message = " ".join(result.output.split())
+    assert result.exit_code == 2 and f"bad.yaml:5: parameters.0 (q1_z): field {field}: {expected}" in message, message
+    assert ("per entry" in message) == ("input_weight" in field)  # the per-DOF hint only where it applies
+    assert not output.parent.exists()
+
+
+def test_an_unknown_field_is_named_with_the_closest_valid_key(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(SMALL_TUNE.replace(str(P2P), str(CIRCLE)).replace(
+        "  - {name: q1_z, fields: [controller.gains.position_weight.2], bounds: [1.0, 1000.0], scale: log}\n"
+        "  - {name: q2_z, fields: [controller.gains.velocity_weight.2], bounds: [1.0, 1000.0], scale: log}\n",
+        "  - {fields: [controller.gains.sliding_slop], bounds: [1.0, 100.0]}\n"), encoding="utf-8")
+    output = tmp_path / "out" / "bad.tune.h5"
+
+    result = runner.invoke(app, ["tune", str(path), "-o", str(output), "-q"])
+
+    message = " ".join(result.output.split())
+    assert result.exit_code == 2, message
+    assert message == (
+        f"error: {path}:5: parameters.0 (controller.gains.sliding_slop): field controller.gains.sliding_slop: unknown "
+        "key 'sliding_slop'; did you mean 'sliding_slope'? valid keys here: design, sliding_slope, switching_gain"
+    ), message
     assert not output.parent.exists()
 
 

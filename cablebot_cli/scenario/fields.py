@@ -21,6 +21,7 @@ from pydantic import (
     Tag,
     model_validator,
 )
+from pydantic.fields import FieldInfo
 
 from cablebot_cli.robot.classes import SPATIAL_DOF_NAMES
 
@@ -108,6 +109,11 @@ def one_or_list(single: Any, listed: Any) -> Any:
     ]
 
 
+def takes_one_or_each(field: FieldInfo) -> bool:
+    """Whether a model field is a `one_or_list` value: one value for all its entries, or a list of one each."""
+    return any(isinstance(item, Discriminator) and item.discriminator is _one_or_each_tag for item in field.metadata)
+
+
 def one_or_each(element: Any, most: int, noun: str) -> Any:
     """One `element` shared by every DOF (or motor), or a list with one each (its count checked by `Scenario`)."""
     return one_or_list(element, sized_list(element, most, noun))
@@ -162,11 +168,12 @@ class Section(BaseModel):
         if isinstance(data, Mapping):
             for key in data:
                 if key not in cls.model_fields:
-                    raise FieldError((key,), _unknown_key_message(key, list(cls.model_fields)))
+                    raise FieldError((key,), unknown_key_message(key, list(cls.model_fields)))
         return data
 
 
-def _unknown_key_message(key: object, valid_keys: list[str]) -> str:
+def unknown_key_message(key: object, valid_keys: list[str]) -> str:
+    """`unknown key 'mas'; did you mean 'mass'? valid keys here: mass, inertia_scaling`."""
     close = difflib.get_close_matches(str(key), valid_keys, n=1)
     suggestion = f"; did you mean {close[0]!r}?" if close else ";"
     return f"unknown key {key!r}{suggestion} valid keys here: {', '.join(valid_keys)}"

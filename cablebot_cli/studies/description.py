@@ -4,7 +4,7 @@ A sweep file names a base scenario and says which of its fields vary and how:
 
     name: circle_error_bound          # study name, used in the default output file name
     base: ../scenarios/icasbot_circle_dlcc.yaml   # relative to the sweep file
-    set: {simulation.duration: 4.0}   # fixed overrides of the base, as `--set` (optional)
+    set: {simulation.duration: 4.0, disturbance.kind: motor_torque}   # fixed overrides of the base, as `--set`
     command: dlcc                     # simulate (default) or dlcc, run at every point
     grid:                             # axes; several axes form their product, the last varying fastest
       - {field: limits.position_error, linspace: [0.01, 0.15, 15]}
@@ -15,12 +15,13 @@ A sweep file names a base scenario and says which of its fields vary and how:
       samples: 500
       seed: 2026
       fields:
-        payload.mass: {distribution: uniform, low: 0.0, high: 3.0}
+        disturbance.amplitude: {distribution: uniform, low: 0.0, high: 0.1}
     keep_recordings: none             # none (default), all, or a list of point indices
     batch_size: 8                     # most points per task (one kernel call)
 
-Field paths are those of `--set` (`robot.platform.inertia.0`, `disturbance.amplitude`); a value is any YAML
-value. Every point is validated as a scenario before anything runs (`expand_points`).
+Field paths are those of `--set` (`robot.platform.inertia.0`, `disturbance.amplitude`); a value is any finite
+YAML value. The point count is checked against MAX_SWEEP_POINTS from the axes and samples alone, then every point
+is validated as a scenario before anything runs (`expand_points`).
 
 This module stays light (no numpy-heavy imports beyond the sampler, no dask, no numba).
 """
@@ -45,21 +46,58 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.input_kinds import SWEEP, other_kind_message
 from cablebot_cli.scenario import Scenario, load_scenario
-from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
+from cablebot_cli.scenario.fields import (
+    FieldError,
+    FiniteFloat,
+    NonNegativeFloat,
+    PositiveFloat,
+    Section,
+    exact_count,
+    one_or_list,
+)
+from cablebot_cli.scenario.messages import describe_value
+from cablebot_cli.scenario.origins import DataPath
 from cablebot_cli.studies.description_files import read_description_file, validate_description
 
 FieldPath = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_]+(\.[A-Za-z0-9_]+)*$")]
 """A dotted field path of the scenario, as `--set` takes it."""
-Spacing = Annotated[tuple[float, float, int], exact_count(3, "values [start, stop, count]")]
-"""[start, stop, count] of an evenly or geometrically spaced axis."""
+Spacing = Annotated[tuple[FiniteFloat, FiniteFloat, int], exact_count(3, "values [start, stop, count]")]
+"""[start, stop, count] of an evenly or geometrically spaced axis (start and stop finite: numpy would spread NaN)."""
+PAYLOAD_FIELD = "payload.mass"
+"""The payload's mass [kg]: a `simulate` sweep runs its values as one batched kernel call; a DLCC search sets it
+itself, so a `dlcc` sweep cannot vary it."""
+MAX_SWEEP_POINTS = 1_000_000
+"""Most points in one sweep (grid points × samples), checked before any point is expanded: each point is then
+validated as a scenario and held in memory (about 1 ms and 14 kB per point, so some 17 min and 14 GB at the cap)."""
 
 SPACING_DIGITS = 12
 """linspace and logspace values are rounded to this many significant digits, so that `linspace: [0.01, 0.15, 15]`
 gives exactly 0.05 (and not 0.05000000000000001), the value a user would type."""
 
 
+def refuse_non_finite(location: DataPath, value: Any) -> None:
+    """Raise FieldError at the first NaN or ±inf inside the YAML value `value` (found at `location`).
+
+    A point's values reach its scenario as `--set` text, where NaN and inf would be read back as strings; the
+    scenario refuses them anyway, so they are refused here, where the message can say why.
+    """
+    if isinstance(value, float) and not math.isfinite(value):
+        raise FieldError(
+            location, f"{describe_value(value)} is not finite (NaN and inf are not allowed as scenario values)"
+        )
+    if isinstance(value, dict):
+        items: Any = value.items()
+    elif isinstance(value, list):
+        items = enumerate(value)
+    else:
+        return
+    for key, item in items:
+        refuse_non_finite((*location, key), item)
+
+
 class Axis(Section):
-    """One grid axis: a field and its values, given as a list or as a linear or geometric spacing."""
+    """One grid axis: a field and its values, given as a list or as a linear or geometric spacing (of the values
+    themselves: `logspace: [0.01, 1, 3]` gives 0.01, 0.1, 1)."""
 
     field: FieldPath = Field(description="Scenario field path, as --set takes it.")
     values: list[Any] | None = Field(None, description="The values, any YAML values.")
@@ -82,6 +120,16 @@ class Axis(Section):
             raise ValueError(f"axis {self.field!r}: logspace start and stop must be > 0")
         return self
 
+    @model_validator(mode="after")
+    def _finite_values(self) -> Axis:
+        refuse_non_finite(("values",), self.values or [])
+        return self
+
+    @property
+    def count(self) -> int:
+        """How many values the axis has, without computing a spacing's values."""
+        return len(self.values) if self.values is not None else (self.linspace or self.logspace)[2]
+
     def points(self) -> list[Any]:
         """The axis values in order (floats for a spacing)."""
         if self.values is not None:
@@ -98,25 +146,39 @@ class ZippedAxes(Section):
 
     @model_validator(mode="after")
     def _equal_lengths(self) -> ZippedAxes:
-        lengths = {axis.field: len(axis.points()) for axis in self.zip}
+        lengths = {axis.field: axis.count for axis in self.zip}
         if len(set(lengths.values())) > 1:
             raise ValueError(f"zipped axes must have equal lengths; found {lengths}")
         return self
 
 
 class Uniform(Section):
+    """Uniform on [low, high); low = high is allowed and draws low every time (as `std: 0` draws the mean)."""
+
     distribution: Literal["uniform"]
-    low: float
-    high: float
+    low: FiniteFloat
+    high: FiniteFloat
+
+    @model_validator(mode="after")
+    def _ordered_bounds(self) -> Uniform:
+        if self.high < self.low:
+            raise FieldError(
+                ("high",), f"expected a number greater than or equal to low = {self.low}, found {self.high}"
+            )
+        if not math.isfinite(self.high - self.low):
+            raise FieldError(("high",), f"high - low = {self.high} - ({self.low}) is beyond the float range; narrow it")
+        return self
 
     def sample(self, generator: np.random.Generator, count: int) -> np.ndarray:
         return generator.uniform(self.low, self.high, count)
 
 
 class Normal(Section):
+    """N(mean, std²); `std: 0` draws the mean every time."""
+
     distribution: Literal["normal"]
-    mean: float
-    std: float = Field(ge=0)
+    mean: FiniteFloat
+    std: NonNegativeFloat
 
     def sample(self, generator: np.random.Generator, count: int) -> np.ndarray:
         return generator.normal(self.mean, self.std, count)
@@ -126,8 +188,8 @@ class LogNormal(Section):
     """exp(N(ln median, sigma²)): a positive quantity spread by a factor e^sigma around its median."""
 
     distribution: Literal["lognormal"]
-    median: float = Field(gt=0)
-    sigma: float = Field(ge=0)
+    median: PositiveFloat
+    sigma: NonNegativeFloat
 
     def sample(self, generator: np.random.Generator, count: int) -> np.ndarray:
         return generator.lognormal(math.log(self.median), self.sigma, count)
@@ -138,12 +200,20 @@ class Choice(Section):
 
     distribution: Literal["choice"]
     values: list[Any] = Field(min_length=1)
-    weights: list[float] | None = None
+    weights: list[NonNegativeFloat] | None = None
 
     @model_validator(mode="after")
     def _weights_match(self) -> Choice:
-        if self.weights is not None and (len(self.weights) != len(self.values) or min(self.weights) < 0 or sum(self.weights) <= 0):
-            raise FieldError(("weights",), "expected one non-negative number per value, not all zero")
+        # A sum beyond the float range would make every probability 0 or NaN, which numpy refuses.
+        if self.weights is not None and (len(self.weights) != len(self.values) or not 0 < sum(self.weights) < math.inf):
+            raise FieldError(
+                ("weights",), "expected one non-negative number per value, not all zero, with a finite sum"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _finite_values(self) -> Choice:
+        refuse_non_finite(("values",), self.values)
         return self
 
     def sample(self, generator: np.random.Generator, count: int) -> list[Any]:
@@ -208,6 +278,56 @@ class SweepDescription(Section):
             raise ValueError(f"fields varied more than once: {', '.join(repeated)}")
         return self
 
+    @model_validator(mode="after")
+    def _finite_set(self) -> SweepDescription:
+        for field, value in self.set.items():
+            refuse_non_finite(("set", field), value)
+        return self
+
+    @model_validator(mode="after")
+    def _payload_not_varied_by_dlcc(self) -> SweepDescription:
+        if self.command == "dlcc" and PAYLOAD_FIELD in self.varied_fields():
+            raise FieldError(
+                self._where_varied(PAYLOAD_FIELD),
+                f"{PAYLOAD_FIELD} has no effect under command: dlcc, whose search sets the payload itself (from "
+                "dlcc.payload_min to dlcc.payload_max): vary it under command: simulate, or vary dlcc.payload_max",
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _at_most_max_points(self) -> SweepDescription:
+        count = self.point_count()
+        if count > MAX_SWEEP_POINTS:
+            factors = [" × ".join(str(size) for size in self.grid_shape()) + " grid points"] if self.grid else []
+            factors += [f"{self.random.samples} samples"] if self.random else []
+            remedies = ["fewer values (or a smaller count) on an axis"] if self.grid else []
+            remedies += ["fewer samples"] if self.random else []
+            raise FieldError(
+                self._largest_factor(),
+                f"{count} points ({' × '.join(factors)}); at most {MAX_SWEEP_POINTS}: use {' or '.join(remedies)}, "
+                "or split the study into several sweep files",
+            )
+        return self
+
+    def _where_varied(self, field: str) -> DataPath:
+        """The location in the file of the key that varies `field`: its grid axis's `field`, or its random field."""
+        for number, entry in enumerate(self.grid):
+            if isinstance(entry, Axis) and entry.field == field:
+                return ("grid", number, "field")
+            if isinstance(entry, ZippedAxes):
+                for inner, axis in enumerate(entry.zip):
+                    if axis.field == field:
+                        return ("grid", number, "zip", inner, "field")
+        return ("random", "fields", field)
+
+    def _largest_factor(self) -> DataPath:
+        """The location of the largest factor of the point count: a grid entry, or random.samples."""
+        shape = self.grid_shape()
+        largest_axis = max(range(len(shape)), key=shape.__getitem__, default=None)
+        if self.random is not None and (largest_axis is None or self.random.samples >= shape[largest_axis]):
+            return ("random", "samples")
+        return ("grid", largest_axis)
+
     @property
     def is_grid(self) -> bool:
         """A pure grid (no random part): its table reshapes to one dimension per axis."""
@@ -218,7 +338,12 @@ class SweepDescription(Section):
         return [entry.zip if isinstance(entry, ZippedAxes) else [entry] for entry in self.grid]
 
     def grid_shape(self) -> tuple[int, ...]:
-        return tuple(len(group[0].points()) for group in self.axis_groups())
+        """The number of values along each grid dimension."""
+        return tuple(group[0].count for group in self.axis_groups())
+
+    def point_count(self) -> int:
+        """Grid points × random samples, counted without expanding either."""
+        return math.prod(self.grid_shape()) * (self.random.samples if self.random else 1)
 
     def varied_fields(self) -> list[str]:
         """Every varied field path: grid axes in order, then the random fields."""
@@ -268,7 +393,16 @@ class Sweep:
 
 def override_text(field: str, value: Any) -> str:
     """`field=VALUE` with VALUE as JSON (valid YAML): floats as repr, so the scenario gets the exact value."""
-    return f"{field}={json.dumps(_plain(value))}"
+    return f"{field}={_value_text(value)}"
+
+
+def _value_text(value: Any) -> str:
+    """VALUE as JSON, but a non-finite float (a draw beyond the float range) in YAML's spelling: JSON's NaN and
+    Infinity read back as strings, and the scenario would say "found 'Infinity' (a string)", not "not finite"."""
+    value = _plain(value)
+    if isinstance(value, float) and not math.isfinite(value):
+        return ".nan" if math.isnan(value) else ("-.inf" if value < 0 else ".inf")
+    return json.dumps(value)
 
 
 def _plain(value: Any) -> Any:
@@ -382,7 +516,7 @@ def _with_overrides(base_data: dict, values: dict[str, Any]) -> dict:
             else:
                 raise _NotSettable(field)
             if position == len(keys) - 1:
-                container[step] = copy.deepcopy(_command_line_value(json.dumps(_plain(value))))
+                container[step] = copy.deepcopy(_command_line_value(_value_text(value)))
             else:
                 if isinstance(container, dict) and container.get(step) is None:
                     container[step] = {}

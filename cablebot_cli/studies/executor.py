@@ -25,7 +25,7 @@ from cablebot_cli.errors import InputError
 from cablebot_cli.interrupts import Interrupted, abandon_running_work
 from cablebot_cli.outcome import Run
 from cablebot_cli.scenario import Scenario
-from cablebot_cli.studies.description import Point, Sweep
+from cablebot_cli.studies.description import PAYLOAD_FIELD, Point, Sweep
 from cablebot_cli.summary import SummaryRow
 
 SIMULATION_RUN = "run"
@@ -35,9 +35,6 @@ RUN_AT_CAPACITY, RUN_ABOVE_CAPACITY = "last_feasible", "first_infeasible"
 
 if TYPE_CHECKING:
     from distributed import Client
-
-PAYLOAD_FIELD = "payload.mass"
-"""The field whose values a batched kernel call varies within one task."""
 
 STATUS_ERROR = "error"
 """Status of a point whose task raised (the message says what)."""

@@ -33,20 +33,35 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 import yaml
-from pydantic import Field, StrictStr, model_validator
+from pydantic import BaseModel, Field, StrictStr, model_validator
+from pydantic.fields import FieldInfo
 
 from cablebot_cli.errors import InputError
 from cablebot_cli.files import NumberFriendlyYamlLoader
 from cablebot_cli.input_kinds import TUNE, other_kind_message
 from cablebot_cli.scenario import Scenario, load_scenario
-from cablebot_cli.scenario.fields import FieldError, Section, exact_count, one_or_list
+from cablebot_cli.scenario.fields import (
+    FieldError,
+    FiniteFloat,
+    NonNegativeFloat,
+    Section,
+    exact_count,
+    one_or_list,
+    takes_one_or_each,
+    unknown_key_message,
+)
+from cablebot_cli.scenario.messages import describe_value
 from cablebot_cli.scenario.origins import Origins
-from cablebot_cli.studies.description import FieldPath, override_text
+from cablebot_cli.studies.description import FieldPath, override_text, refuse_non_finite
 from cablebot_cli.studies.description_files import read_description_file, validate_description
 
 Interval = Annotated[tuple[float, float], exact_count(2, "values [low, high]")]
 """[low, high]."""
-Mutation = one_or_list(float, Interval)
+MutationConstant = Annotated[FiniteFloat, Field(ge=0, lt=2)]
+"""A mutation constant in [0, 2), what scipy's differential_evolution accepts."""
+Mutation = one_or_list(
+    MutationConstant, Annotated[tuple[MutationConstant, MutationConstant], exact_count(2, "values [low, high]")]
+)
 """scipy's mutation constant, or [low, high] for dithering."""
 
 
@@ -110,8 +125,9 @@ class Objective(Section):
 
 
 class Budget(Section):
-    """When the search stops: after `evaluations` (rounded down to whole generations, at least one) and/or
-    after `wall_time` [s] (checked after each generation; a wall-time stop depends on the machine)."""
+    """When the search stops: after `evaluations` (rounded down to whole generations, of which it must allow at
+    least one; the start gains are evaluated on top of it) and/or after `wall_time` [s] (checked after each
+    generation; a wall-time stop depends on the machine)."""
 
     evaluations: int | None = Field(None, ge=1)
     wall_time: float | None = Field(None, gt=0, description="s")
@@ -128,8 +144,15 @@ class Optimizer(Section):
 
     popsize: int = Field(10, ge=2, description="Population members per parameter (scipy's popsize).")
     mutation: Mutation = (0.5, 1.0)
-    recombination: float = Field(0.7, ge=0, le=1)
-    tol: float = Field(0.01, ge=0, description="Relative convergence tolerance of the population's costs.")
+    recombination: Annotated[FiniteFloat, Field(ge=0, le=1)] = 0.7
+    tol: NonNegativeFloat = Field(0.01, description="Relative convergence tolerance of the population's costs.")
+
+    @model_validator(mode="after")
+    def _ordered_dither(self) -> Optimizer:
+        if isinstance(self.mutation, tuple) and self.mutation[0] > self.mutation[1]:
+            low, high = self.mutation
+            raise FieldError(("mutation",), f"expected [low, high] with low <= high, found [{low}, {high}]")
+        return self
 
 
 class TuneDescription(Section):
@@ -156,6 +179,25 @@ class TuneDescription(Section):
             raise ValueError(f"parameter names must differ; found {labels}")
         return self
 
+    @model_validator(mode="after")
+    def _finite_set(self) -> TuneDescription:
+        for name, value in self.set.items():
+            refuse_non_finite(("set", name), value)
+        return self
+
+    @model_validator(mode="after")
+    def _budget_fills_a_generation(self) -> TuneDescription:
+        # scipy evaluates the whole first generation whatever maxiter says, so a smaller budget would be overrun.
+        evaluations, size, parameters = self.budget.evaluations, self.population_size(), len(self.parameters)
+        if evaluations is not None and evaluations < size:
+            raise FieldError(
+                ("budget", "evaluations"),
+                f"{evaluations} evaluations do not fill one generation of {size} members (max(5, popsize "
+                f"{self.optimizer.popsize} × {parameters} parameter{'' if parameters == 1 else 's'})); give at least "
+                f"{size} (the start gains are one more evaluation, on top of the budget)",
+            )
+        return self
+
     def population_size(self) -> int:
         """Members of one generation: popsize × number of parameters, at least 5 (scipy's rule)."""
         return max(5, self.optimizer.popsize * len(self.parameters))
@@ -164,7 +206,7 @@ class TuneDescription(Section):
         """Generations after the initial one that the evaluation budget allows (scipy's maxiter)."""
         if self.budget.evaluations is None:
             return 100_000  # the wall time stops it
-        return max(0, self.budget.evaluations // self.population_size() - 1)
+        return self.budget.evaluations // self.population_size() - 1
 
 
 @dataclass(frozen=True)
@@ -233,7 +275,7 @@ def read_tune(path: str | Path) -> Tuning:
     base_yaml = base.to_yaml()
     base_data = yaml.load(base_yaml, Loader=NumberFriendlyYamlLoader)
     start = tuple(
-        _start_value(tune_file.origins, number, parameter, base_data)
+        _start_value(tune_file.origins, number, parameter, base, base_data)
         for number, parameter in enumerate(description.parameters)
     )
     tuning = Tuning(
@@ -243,19 +285,15 @@ def read_tune(path: str | Path) -> Tuning:
     return tuning
 
 
-def _start_value(origins: Origins, number: int, parameter: Parameter, base_data: dict) -> float:
+def _start_value(origins: Origins, number: int, parameter: Parameter, base: Scenario, base_data: dict) -> float:
     """The base scenario's value of the parameter's fields (equal for tied fields), inside the bounds (an error
-    names the parameter's line of the tune file, `origins`)."""
+    names the parameter's line of the tune file, `origins`); `base_data` is `base` as YAML data."""
     where = f"{origins.describe(('parameters', number))}: parameters.{number} ({parameter.label})"
     values = []
     for name in parameter.fields:
         value = _lookup(base_data, name)
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            shown = "absent" if value is None else f"{type(value).__name__} {value!r}"
-            raise InputError(
-                f"{where}: field {name}: expected a number in the base scenario, found {shown} (a per-DOF value "
-                "given as one number has no .N entries: search the whole field, or give one value per DOF in set:)"
-            )
+        if not _is_number(value):
+            raise InputError(f"{where}: field {name}: {_why_not_a_number(base, name)}")
         values.append(float(value))
     if len(set(values)) > 1:
         raise InputError(
@@ -280,6 +318,47 @@ def _lookup(data: Any, name: str) -> Any:
         else:
             return None
     return data
+
+
+def _is_number(value: Any) -> bool:
+    """Whether a scenario value is a number (a boolean is not)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _why_not_a_number(base: Scenario, name: str) -> str:
+    """Why the dotted field path `name` does not lead to a number of the base scenario, walked on its models so
+    that an unknown key is named with the closest valid one, as a sweep's point or `--set` names it."""
+    node: Any = base
+    field: FieldInfo | None = None  # the model field `node` is, when it is one (not an item of a list)
+    keys = name.split(".")
+    for position, key in enumerate(keys):
+        walked = ".".join(keys[:position])
+        if isinstance(node, BaseModel):
+            fields = type(node).model_fields
+            if key not in fields:
+                return unknown_key_message(key, list(fields))
+            node, field = getattr(node, key), fields[key]
+        elif isinstance(node, tuple):
+            if not (key.isdigit() and int(key) < len(node)):
+                return (
+                    f"expected an index 0..{len(node) - 1} into {walked} (a list of {len(node)} items), found {key!r}"
+                )
+            node, field = node[int(key)], None
+        elif _is_number(node) and key.isdigit() and field is not None and takes_one_or_each(field):
+            return (
+                f"{walked} is one number ({node:g}) for all its entries (one per DOF, motor or cable), so it has no "
+                f"entry .{key}: search the whole field {walked}, or give one value per entry in set:"
+            )
+        else:
+            return f"{walked} is {describe_value(node)}, which has no key {key!r}"
+    if node is None:
+        return "expected a number in the base scenario, found null (give the field a value in set:)"
+    if isinstance(node, tuple):
+        return (
+            f"expected a number in the base scenario, found a list of {len(node)} items: search one entry "
+            f"({name}.0 to {name}.{len(node) - 1})"
+        )
+    return f"expected a number in the base scenario, found {describe_value(node)}"
 
 
 def _check_bounds(tuning: Tuning, origins: Origins) -> None:
