@@ -348,10 +348,10 @@ def with_random(distribution: str, samples: int = 2) -> tuple[str, str]:
         (("linspace: [0, 3, 4]", "linspace: [0, .inf, 4]"), "sweep.yaml:6: grid[1].linspace[1]: expected a finite number, found inf"),
         (("linspace: [0, 3, 4]", "logspace: [.nan, 3, 4]"), "sweep.yaml:6: grid[1].logspace[0]: expected a finite number, found nan"),
         (("linspace: [0, 3, 4]", "linspace: [0, 3, 100000000]"),
-         "sweep.yaml:6: grid[1]: 200000000 points (2 × 100000000 grid points); at most 1000000: use fewer values (or a "
+         "sweep.yaml:6: grid[1]: 200000000 points (2 × 100000000 grid points); at most 100000: use fewer values (or a "
          "smaller count) on an axis, or split the study into several sweep files"),
         (with_random("{distribution: uniform, low: 1.0, high: 2.0}", samples=10_000_000),
-         "sweep.yaml:9: random.samples: 80000000 points (2 × 4 grid points × 10000000 samples); at most 1000000: use "
+         "sweep.yaml:9: random.samples: 80000000 points (2 × 4 grid points × 10000000 samples); at most 100000: use "
          "fewer values (or a smaller count) on an axis or fewer samples"),
         (("batch_size: 3", "batch_size: 3\ncommand: dlcc"),
          "sweep.yaml:6: grid[1].field: payload.mass has no effect under command: dlcc, whose search sets the payload itself"),

@@ -66,9 +66,10 @@ Spacing = Annotated[tuple[FiniteFloat, FiniteFloat, int], exact_count(3, "values
 PAYLOAD_FIELD = "payload.mass"
 """The payload's mass [kg]: a `simulate` sweep runs its values as one batched kernel call; a DLCC search sets it
 itself, so a `dlcc` sweep cannot vary it."""
-MAX_SWEEP_POINTS = 1_000_000
+MAX_SWEEP_POINTS = 100_000
 """Most points in one sweep (grid points × samples), checked before any point is expanded: each point is then
-validated as a scenario and held in memory (about 1 ms and 14 kB per point, so some 17 min and 14 GB at the cap)."""
+validated as a scenario and held in memory (about 1 ms and 14 kB per point, so some 2 min and 1.4 GB at the cap,
+which a machine with a few GB of memory can hold; a larger study is split into several sweep files)."""
 
 SPACING_DIGITS = 12
 """linspace and logspace values are rounded to this many significant digits, so that `linspace: [0.01, 0.15, 15]`
