@@ -185,6 +185,8 @@ def test_the_secondary_figure_adds_to_the_cost():
         (("budget: {{evaluations: 10}}", "budget: {{evaluations: 4}}"),
          "bad.yaml:7: budget.evaluations: 4 evaluations do not fill one generation of 5 members (max(5, popsize 2 × 2 "
          "parameters)); give at least 5 (the start gains are one more evaluation, on top of the budget)"),
+        (("budget: {{evaluations: 10}}", "budget: {{wall_time: .inf}}"),
+         "bad.yaml:7: budget.wall_time: expected a finite number, found inf"),
         (("dlcc.method: exact, ", "dlcc.method: exact, payload.mass: .nan, "),
          "bad.yaml:3: set.payload.mass: nan is not finite (NaN and inf are not allowed as scenario values)"),
     ],

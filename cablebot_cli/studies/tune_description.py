@@ -44,6 +44,7 @@ from cablebot_cli.scenario.fields import (
     FieldError,
     FiniteFloat,
     NonNegativeFloat,
+    PositiveFloat,
     Section,
     exact_count,
     one_or_list,
@@ -130,7 +131,7 @@ class Budget(Section):
     generation; a wall-time stop depends on the machine)."""
 
     evaluations: int | None = Field(None, ge=1)
-    wall_time: float | None = Field(None, gt=0, description="s")
+    wall_time: PositiveFloat | None = Field(None, description="s")
 
     @model_validator(mode="after")
     def _some_budget(self) -> Budget:
