@@ -83,7 +83,8 @@ def find_dlcc(scenario: Scenario, *, progress: ProgressCallback | None = None, t
         method=settings.method,
         outcome=outcome.outcome,
         capacity=outcome.capacity,
-        tolerance=settings.tolerance,
+        # What the capacity is known to: a linear search's increment, which need not be the tolerance it ignores.
+        tolerance=settings.linear_search_step if settings.method == "linear" else settings.tolerance,
         payload_min=settings.payload_min,
         payload_max=settings.payload_max,
         binding=outcome.binding,

@@ -157,7 +157,7 @@ class DlccResult:
     outcome: str  # "found" | "feasible_over_range" | "infeasible_at_minimum"
     capacity: float  # kg: the heaviest feasible payload found (within `tolerance`); payload_max when never
     #                  infeasible; NaN when even payload_min is infeasible
-    tolerance: float  # kg
+    tolerance: float  # kg: the width the capacity is known to (a linear search's step)
     payload_min: float  # kg
     payload_max: float  # kg
     binding: Trial | None  # the first infeasible trial just above the capacity (None when never infeasible)

@@ -105,6 +105,14 @@ def test_linear_bisect_and_grid_agree_on_a_monotone_case():
     assert capacities["grid"] == pytest.approx(2.098, abs=0.05)
 
 
+def test_a_linear_search_reports_its_step_as_what_the_capacity_is_known_to():
+    """With `dlcc.step` 0.5 kg the linear search knows the capacity to 0.5 kg, not to the 0.01 kg tolerance it does
+    not use (which its summary printed): the first infeasible increment lies one step above the answer."""
+    result = find_dlcc(load_scenario(CIRCLE, ["dlcc.method=linear", "dlcc.step=0.5", "dlcc.payload_max=6"]))
+    assert result.tolerance == 0.5
+    assert result.binding.payload_mass - result.capacity == pytest.approx(0.5, abs=1e-12)
+
+
 def test_exact_agrees_with_grid_on_the_known_payload_circle():
     grid = find_dlcc(load_scenario(CIRCLE_TORQUE, ["dlcc.method=grid", "dlcc.payload_min=13.0", "dlcc.payload_max=16.0"]))
     exact = find_dlcc(load_scenario(CIRCLE_TORQUE))
