@@ -4,23 +4,42 @@ first's. `exclusive_writer` holds an exclusive `flock` on a hidden lock file bes
 run, so the second run is refused at its start instead of failing halfway.
 
 The lock file, `.<output name>.lock`, is removed when the run ends; a killed run leaves it, unlocked (the
-kernel releases a dead process's locks), and the next run takes it over.
+kernel releases a dead process's locks), and the next run takes it over. `study_outputs` is what a study holds:
+the checks of its output names, then the lock.
 """
 
 from __future__ import annotations
 
 import fcntl
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
 from cablebot_cli.errors import InputError
+from cablebot_cli.files import refuse_colliding_outputs
+from cablebot_cli.output_set import check_output_directory
 
 
 def lock_path(target: Path) -> Path:
     """The lock file of the output `target`: `.<name>.lock` beside it."""
     return target.with_name(f".{target.name}.lock")
+
+
+@contextmanager
+def study_outputs(
+    outputs: Sequence[Path], progress: Path, *, inputs: Sequence[Path], command: str, what: str
+) -> Iterator[None]:
+    """Hold the outputs of a study (`cablebot <command>`: its `what` file first, then the files beside it) for the
+    block: InputError first when their directory cannot hold them or the record of its `progress` (names too long,
+    a path through a file), when two of them are one file or one is an input it reads, and then while another
+    process writes them (`exclusive_writer`)."""
+    target = outputs[0]
+    names = [path.name for path in (*outputs, progress, lock_path(target))]
+    check_output_directory(target.parent, names, what=what)
+    refuse_colliding_outputs(outputs, inputs)
+    with exclusive_writer(target, command=command):
+        yield
 
 
 @contextmanager

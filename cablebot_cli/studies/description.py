@@ -281,8 +281,7 @@ class SweepDescription(Section):
 
     @model_validator(mode="after")
     def _finite_set(self) -> SweepDescription:
-        for field, value in self.set.items():
-            refuse_non_finite(("set", field), value)
+        refuse_non_finite(("set",), self.set)
         return self
 
     @model_validator(mode="after")

@@ -15,8 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cablebot_cli.budget import check_fits
-from cablebot_cli.files import refuse_colliding_outputs, refuse_unless_resumable
-from cablebot_cli.output_set import check_output_directory
+from cablebot_cli.files import refuse_unless_resumable
 from cablebot_cli.studies.description import Sweep
 from cablebot_cli.studies.executor import PointResult, dask_client, plan_tasks, run_tasks
 from cablebot_cli.studies.study_file import (
@@ -27,7 +26,7 @@ from cablebot_cli.studies.study_file import (
     remove_parts,
     write_study,
 )
-from cablebot_cli.writer_lock import exclusive_writer, lock_path
+from cablebot_cli.writer_lock import study_outputs
 
 DEFAULT_STUDY_DIRECTORY = Path("results")
 STUDY_SUFFIX = ".study.h5"
@@ -74,19 +73,40 @@ def run_sweep(
     """
     started = time.perf_counter()
     target = Path(output) if output is not None else default_study_path(sweep)
-    outputs = [target, csv_path(target)]
     parts = parts_directory(target)
-    check_output_directory(target.parent, [path.name for path in (*outputs, parts, lock_path(target))], what="study")
-    refuse_colliding_outputs(outputs, [sweep.path, sweep.path.parent / sweep.description.base])
+    fingerprint = sweep.fingerprint()
     refuse_points_that_do_not_fit(sweep)
-    with exclusive_writer(target, command="sweep"):
-        return _run_locked(sweep, target, scheduler, workers, resume, force, progress, started)
+    inputs = [sweep.path, sweep.path.parent / sweep.description.base]
+    with study_outputs([target, csv_path(target)], parts, inputs=inputs, command="sweep", what="study"):
+        refuse_unless_resumable(
+            [target, csv_path(target)], parts, resume=resume, force=force,
+            discard_progress=lambda: remove_parts(parts), file_noun="study", run_noun="study",
+            progress_holds="partial results of an interrupted sweep", resuming_does="compute only the missing points",
+        )
+        finished = read_parts(parts, fingerprint) if parts.exists() else {}
+        reused = len(finished)
+        pending = [point for point in sweep.points if point.index not in finished]
+        report = progress or (lambda done, total, description: None)
+        report(reused, len(sweep.points), sweep.description.name)
+        if pending:
+            _compute(sweep, pending, PartWriter(parts, fingerprint), scheduler, workers, report, reused)
+            finished = read_parts(parts, fingerprint)
+        write_study(target, sweep, finished, force=True)
+        remove_parts(parts)
+    return SweepReport(
+        study_path=target,
+        csv_path=csv_path(target),
+        computed=len(pending),
+        reused=reused,
+        statuses=dict(Counter(point.status for point in finished.values())),
+        wall_seconds=time.perf_counter() - started,
+    )
 
 
 def refuse_points_that_do_not_fit(sweep: Sweep) -> None:
     """InputError, as `cablebot simulate` or `dlcc` gives it (`budget.check_fits`: the field and what would fit),
     for the first point whose run would not fit in this machine's memory. Points of one size are checked once:
-    a million-point study costs a dictionary lookup per point."""
+    a large study costs a set lookup per point."""
     checked: set[tuple] = set()
     for point in sweep.points:
         scenario = point.scenario
@@ -97,44 +117,6 @@ def refuse_points_that_do_not_fit(sweep: Sweep) -> None:
         if size not in checked:
             check_fits(scenario, sweep.description.command, f"{sweep.path}: point {point.index}")
             checked.add(size)
-
-
-def _run_locked(
-    sweep: Sweep,
-    target: Path,
-    scheduler: str | None,
-    workers: int | None,
-    resume: bool,
-    force: bool,
-    progress: ProgressCallback | None,
-    started: float,
-) -> SweepReport:
-    """`run_sweep` once it holds the output's lock (no other sweep writes its parts)."""
-    parts = parts_directory(target)
-    fingerprint = sweep.fingerprint()
-    refuse_unless_resumable(
-        [target, csv_path(target)], parts, resume=resume, force=force, discard_progress=lambda: remove_parts(parts),
-        file_noun="study", run_noun="study", progress_holds="partial results of an interrupted sweep",
-        resuming_does="compute only the missing points",
-    )
-    finished = read_parts(parts, fingerprint) if parts.exists() else {}
-    reused = len(finished)
-    pending = [point for point in sweep.points if point.index not in finished]
-    report = progress or (lambda done, total, description: None)
-    report(reused, len(sweep.points), sweep.description.name)
-    if pending:
-        _compute(sweep, pending, PartWriter(parts, fingerprint), scheduler, workers, report, reused)
-        finished = read_parts(parts, fingerprint)
-    write_study(target, sweep, finished, force=True)
-    remove_parts(parts)
-    return SweepReport(
-        study_path=target,
-        csv_path=csv_path(target),
-        computed=len(pending),
-        reused=reused,
-        statuses=dict(Counter(point.status for point in finished.values())),
-        wall_seconds=time.perf_counter() - started,
-    )
 
 
 def _compute(

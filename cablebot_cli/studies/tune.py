@@ -29,10 +29,9 @@ import numpy as np
 
 from cablebot_cli.budget import check_fits
 from cablebot_cli.errors import InputError
-from cablebot_cli.files import refuse_colliding_outputs, refuse_unless_resumable
-from cablebot_cli.output_set import check_output_directory
+from cablebot_cli.files import refuse_unless_resumable
 from cablebot_cli.studies.tune_description import Secondary, Tuning
-from cablebot_cli.writer_lock import exclusive_writer, lock_path
+from cablebot_cli.writer_lock import study_outputs
 
 if TYPE_CHECKING:
     from distributed import Client
@@ -232,11 +231,9 @@ def run_tune(
     target = Path(output) if output is not None else default_tune_path(tuning)
     record_file = record_path(target)
     outputs = [target, csv_path(target), best_scenario_path(target)]
-    names = [path.name for path in (*outputs, record_file, lock_path(target))]
-    check_output_directory(target.parent, names, what="tune")
-    refuse_colliding_outputs(outputs, [tuning.path, tuning.path.parent / tuning.description.base])
     check_fits(tuning.base, "dlcc", str(tuning.path))  # the gains it varies do not change a search's size
-    with exclusive_writer(target, command="tune"):
+    inputs = [tuning.path, tuning.path.parent / tuning.description.base]
+    with study_outputs(outputs, record_file, inputs=inputs, command="tune", what="tune"):
         refuse_unless_resumable(
             outputs, record_file, resume=resume, force=force,
             discard_progress=record_file.unlink, file_noun="tune", run_noun="search",

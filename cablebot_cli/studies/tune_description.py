@@ -182,8 +182,7 @@ class TuneDescription(Section):
 
     @model_validator(mode="after")
     def _finite_set(self) -> TuneDescription:
-        for name, value in self.set.items():
-            refuse_non_finite(("set", name), value)
+        refuse_non_finite(("set",), self.set)
         return self
 
     @model_validator(mode="after")
